@@ -7,9 +7,12 @@ file(GLOB GAITCONT_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/poincare/*.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/src/continuation/*.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/src/optimize/*.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/scan/*.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cc)
 add_library(gaitcont ${GAITCONT_SOURCES})
 add_library(gaitcont::gaitcont ALIAS gaitcont)
+# Position-independent so that the Python module (python/) can link the same static library.
+set_target_properties(gaitcont PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(gaitcont PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)

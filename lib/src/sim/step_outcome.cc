@@ -10,6 +10,7 @@ std::string_view ToString(StepOutcome outcome) {
     case StepOutcome::kNoHeelStrike: return "no_heel_strike";
     case StepOutcome::kNonFinite: return "non_finite";
     case StepOutcome::kIntegratorFailure: return "integrator_failure";
+    case StepOutcome::kInterrupted: return "interrupted";
   }
   return "unknown";
 }

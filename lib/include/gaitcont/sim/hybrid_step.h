@@ -24,6 +24,7 @@
 #include "gaitcont/model/hybrid_model.h"
 #include "gaitcont/sim/dop853.h"
 #include "gaitcont/sim/integrator_options.h"
+#include "gaitcont/sim/interrupt.h"
 #include "gaitcont/sim/odeint_dopri5.h"
 #include "gaitcont/sim/step_record.h"
 
@@ -184,6 +185,12 @@ StanceEnd RunStance(const M& model, Sys& sys, Stepper& stepper, const typename S
           }
         }
       }
+      break;
+    }
+    if (InterruptRequested()) {
+      end.outcome = StepOutcome::kInterrupted;
+      end.t = stepper.t();
+      *s_end = stepper.x();
       break;
     }
     const S& s = stepper.x();
@@ -385,6 +392,9 @@ void FillRecord(const M& model, const typename M::State& x0, const typename M::S
     case StepOutcome::kIntegratorFailure:
       rec->message = fmt::format("the integrator gave up at t = {:.6g} after {} steps", end.t,
                                  end.steps);
+      break;
+    case StepOutcome::kInterrupted:
+      rec->message = fmt::format("interrupted at t = {:.6g}", end.t);
       break;
     default:
       rec->message = fmt::format("{} at t = {:.6g}", model.FailureText(end.failure_index), end.t);
