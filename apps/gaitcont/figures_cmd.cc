@@ -1,10 +1,14 @@
 // gaitcont figures: the paper's figures and an animation of the gait; gaitcont plot: any CSV.
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <iostream>
 
 #include "common.h"
+#include "gaitcont/continuation/fig10_study.h"
+#include "gaitcont/io/fig10_figure.h"
 #include "gaitcont/io/figures.h"
+#include "gaitcont/io/output_file.h"
 #include "gaitcont/io/parameter_settings.h"
 #include "gaitcont/poincare/gait.h"
 
@@ -17,26 +21,62 @@ void AddSizeOptions(CLI::App* sub, FigureOptions* o) {
   sub->add_option("--height", o->height, "Image height in pixels (100..8000)")->capture_default_str();
 }
 
+// Fig. 10: the study's CSVs from `dir` (written by `study fig10`), or a fresh study whose
+// CSVs are written to the output directory first.
+std::vector<std::string> Fig10Files(const std::string& study_dir, const FigureOptions& fig) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> csvs;
+  std::vector<std::string> files;
+  const auto sweeps = Fig10Options::DefaultSweeps();
+  if (!study_dir.empty()) {
+    for (const auto& s : sweeps) {
+      const fs::path p = fs::path(study_dir) / ("fig10_" + s.parameter + ".csv");
+      if (!fs::is_regular_file(p)) {
+        throw std::invalid_argument(fmt::format(
+            "--study: '{}' has no {} (write it with `gaitcont study fig10 --out {}`)", study_dir,
+            p.filename().string(), study_dir));
+      }
+      csvs.push_back(p.string());
+    }
+  } else {
+    fs::create_directories(fig.out_dir);
+    for (const auto& s : sweeps) {
+      csvs.push_back((fs::path(fig.out_dir) / ("fig10_" + s.parameter + ".csv")).string());
+      CheckOutputPath(csvs.back(), "--out");
+    }
+    std::cerr << "figures fig10: running the parametric study (gaitcont study fig10)...\n";
+    const Fig10Study study = RunFig10Study(Fig10Options{});
+    for (std::size_t s = 0; s < study.sweeps.size(); ++s) WriteFileAtomically(csvs[s], Fig10Csv(study, s));
+    files = csvs;
+  }
+  const auto images = RenderFig10(csvs, fig);
+  files.insert(files.end(), images.begin(), images.end());
+  return files;
+}
+
 }  // namespace
 
 Command AddFiguresCommand(CLI::App& app) {
   struct Args {
     ModelOptions model;
     std::string which = "all";
-    std::string guess;
+    std::string guess, study;
     FigureOptions fig;
   };
   auto args = std::make_shared<Args>();
   auto* sub = app.add_subcommand(
-      "figures", "Render Fig. 8 (trajectories), Fig. 9 (stick diagram) and an animated GIF of the periodic gait");
+      "figures",
+      "Render Fig. 8 (trajectories), Fig. 9 (stick diagram), Fig. 10 (parametric study) and an animated GIF");
   args->model.Add(sub);
-  sub->add_option("which", args->which, "fig8, fig9, animation or all")
-      ->check(CLI::IsMember({"fig8", "fig9", "animation", "all"}))
+  sub->add_option("which", args->which, "fig8, fig9, fig10, animation or all (fig10: torso_biped only)")
+      ->check(CLI::IsMember({"fig8", "fig9", "fig10", "animation", "all"}))
       ->capture_default_str();
   sub->add_option("--out", args->fig.out_dir, "Output directory")->capture_default_str();
   sub->add_option("--steps", args->fig.steps, "Steps shown in Fig. 8 and the animation (1..100)")
       ->capture_default_str();
   sub->add_option("--guess", args->guess, "Initial guess of the fixed point (as for `gait`)");
+  sub->add_option("--study", args->study,
+                  "fig10: draw the CSVs of `study fig10 --out DIR` from DIR instead of running the study");
   AddSizeOptions(sub, &args->fig);
   sub->footer("Needs gnuplot (Debian gnuplot-nox). Exit status: 0 figures written, 3 no gait, 2 bad input.");
   return {sub, [args]() {
@@ -44,6 +84,21 @@ Command AddFiguresCommand(CLI::App& app) {
             std::string why;
             if (!a.fig.IsValid(&why)) throw std::invalid_argument("--" + why);
             auto map = a.model.Build();
+            const bool seed = map->model_name() == kDefaultModel;
+            if (a.which == "fig10" && !seed) {
+              throw std::invalid_argument(fmt::format(
+                  "fig10: the parametric study is of the torso_biped model, not '{}'", map->model_name()));
+            }
+            if (!a.study.empty() && a.which != "fig10" && a.which != "all") {
+              throw std::invalid_argument("--study: only for fig10 (or all)");
+            }
+            std::vector<std::string> files;
+            auto add = [&files](std::vector<std::string> f) { files.insert(files.end(), f.begin(), f.end()); };
+            if (a.which == "fig10") {
+              add(Fig10Files(a.study, a.fig));
+              for (const auto& f : files) std::cout << "wrote " << f << "\n";
+              return kExitOk;
+            }
             GaitOptions go;
             go.floquet_exact = false;
             if (!a.guess.empty()) go.fixed_point.initial_guess = ParseSection(a.guess, *map, "--guess");
@@ -52,11 +107,10 @@ Command AddFiguresCommand(CLI::App& app) {
               std::cout << "No periodic gait to draw: " << g.fixed_point.message << "\n";
               return kExitNumericalFailure;
             }
-            std::vector<std::string> files;
-            auto add = [&files](std::vector<std::string> f) { files.insert(files.end(), f.begin(), f.end()); };
             if (a.which == "fig8" || a.which == "all") add(RenderFig8(*map, g.fixed_point.z, a.fig));
             if (a.which == "fig9" || a.which == "all") add(RenderFig9(*map, g.fixed_point.z, a.fig));
             if (a.which == "animation" || a.which == "all") add(RenderAnimation(*map, g.fixed_point.z, a.fig));
+            if (a.which == "all" && seed) add(Fig10Files(a.study, a.fig));
             for (const auto& f : files) std::cout << "wrote " << f << "\n";
             return kExitOk;
           }};

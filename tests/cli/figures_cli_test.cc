@@ -5,7 +5,9 @@
 #include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
+#include <algorithm>
 
 #include "cli/cli_test_util.h"
 
@@ -45,6 +47,14 @@ TEST(FiguresCliTest, AllFiguresAreValidImagesOfTheStatedSize) {
     EXPECT_NE(svg.find("</svg>"), std::string::npos) << stem;  // written whole
     EXPECT_FALSE(std::filesystem::exists(dir + "/" + stem + ".tmp.svg"));
   }
+  // Fig. 10 from a fresh study: one panel per swept parameter at the stated size, and the three
+  // side by side.
+  for (const char* stem : {"fig10_l_T", "fig10_m_T", "fig10_psi"}) {
+    EXPECT_EQ(PngSize(dir + "/" + stem + ".png"), std::make_pair(640u, 480u)) << stem;
+    EXPECT_NE(ReadFile(dir + "/" + stem + ".svg").find("</svg>"), std::string::npos) << stem;
+    EXPECT_TRUE(std::filesystem::exists(dir + "/" + stem + ".csv")) << stem;
+  }
+  EXPECT_EQ(PngSize(dir + "/fig10.png"), std::make_pair(3 * 640u, 480u));
   const std::string gif = ReadFile(dir + "/animation.gif");
   ASSERT_GE(gif.size(), 10u);
   EXPECT_EQ(gif.substr(0, 6), "GIF89a");
@@ -78,6 +88,96 @@ TEST(FiguresCliTest, FigureEightDataIsTheComputedGait) {
   const double t_last = std::stod(last);
   EXPECT_LE(t_last, 2 * j["period"].get<double>());
   EXPECT_GT(t_last, 2 * j["period"].get<double>() - 0.005 - 1e-9);
+}
+
+// One CSV record split at commas outside double quotes.
+std::vector<std::string> Fields(const std::string& line) {
+  std::vector<std::string> f(1);
+  bool q = false;
+  for (char c : line) {
+    if (c == '"') q = !q;
+    else if (c == ',' && !q) f.emplace_back();
+    else f.back() += c;
+  }
+  return f;
+}
+
+// The Fig. 10 panels plot exactly the study's gaits: every gait row of the CSV (value, speed)
+// is a point of a curve of the data file and nothing else is; every located fold, period
+// doubling and branch end of the CSV is a marked event.
+TEST(FiguresCliTest, FigureTenDataIsTheStudy) {
+  const std::string dir = TempDir("fig10");
+  ASSERT_EQ(RunCli("study fig10 --quiet --out " + dir).exit_code, 0);
+  const CliResult r = RunCli("figures fig10 --study " + dir + " --out " + dir + "/img --width 500 --height 400");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_EQ(PngSize(dir + "/img/fig10_psi.png"), std::make_pair(500u, 400u));
+  EXPECT_EQ(PngSize(dir + "/img/fig10.png"), std::make_pair(1500u, 400u));
+  int unstable_all = 0, bifurcations_all = 0;
+  for (const std::string p : {"l_T", "m_T", "psi"}) {
+    std::istringstream csv(ReadFile(dir + "/fig10_" + p + ".csv"));
+    std::string line;
+    std::getline(csv, line);
+    const std::vector<std::string> head = Fields(line);
+    auto col = [&head](const std::string& n) {
+      return static_cast<std::size_t>(std::find(head.begin(), head.end(), n) - head.begin());
+    };
+    std::multiset<std::pair<double, double>> gaits, events, ends;
+    int stable = 0, unstable = 0, bifurcations = 0;
+    while (std::getline(csv, line)) {
+      const auto f = Fields(line);
+      ASSERT_EQ(f.size(), head.size()) << line;
+      if (f[col("speed")].empty()) continue;
+      const std::pair<double, double> v{std::stod(f[col("value")]), std::stod(f[col("speed")])};
+      const std::string ev = f[col("event")];
+      if (ev.empty()) {
+        gaits.insert(v);
+        (f[col("stable")] == "1" ? stable : unstable)++;
+      } else if (ev == "end") {
+        ends.insert(v);  // an interval end: on the curve, not marked
+      } else {
+        events.insert(v);
+        bifurcations += ev == "fold" || ev == "period_doubling" || ev == "neimark_sacker";
+      }
+    }
+    // Every panel has stable gaits and marked events (a bifurcation or a physical end); the
+    // unstable parts and the bifurcations are checked over the study below.
+    EXPECT_GT(stable, 20) << p;
+    EXPECT_FALSE(events.empty()) << p;
+    unstable_all += unstable;
+    bifurcations_all += bifurcations;
+    std::istringstream dat(ReadFile(dir + "/img/fig10_" + p + ".dat"));
+    std::multiset<std::pair<double, double>> plotted, marked;
+    bool in_events = false;
+    while (std::getline(dat, line)) {
+      if (line.rfind("# event", 0) == 0) in_events = true;
+      if (line.empty() || line[0] == '#') continue;
+      std::istringstream row(line);
+      std::pair<double, double> v;
+      row >> v.first >> v.second;
+      (in_events ? marked : plotted).insert(v);
+    }
+    EXPECT_EQ(marked, events) << p;
+    // A point is drawn twice where a curve changes style (ends one run, starts the next);
+    // event rows join runs. So the distinct plotted points are the gaits and events.
+    std::set<std::pair<double, double>> distinct(plotted.begin(), plotted.end());
+    std::set<std::pair<double, double>> expected(gaits.begin(), gaits.end());
+    expected.insert(events.begin(), events.end());
+    expected.insert(ends.begin(), ends.end());
+    for (const auto& v : distinct) EXPECT_TRUE(expected.count(v)) << p << " plots " << v.first << ", " << v.second;
+    for (const auto& v : gaits) EXPECT_TRUE(distinct.count(v)) << p << " misses " << v.first << ", " << v.second;
+  }
+  EXPECT_GT(unstable_all, 0);
+  EXPECT_GT(bifurcations_all, 0);
+  // The legend names the marked kinds.
+  const std::string gp = ReadFile(dir + "/img/fig10_psi.gp");
+  EXPECT_NE(gp.find("title \"fold\""), std::string::npos);
+  EXPECT_NE(gp.find("title \"no heel strike\""), std::string::npos);
+  EXPECT_NE(gp.find("unstable (dashed)"), std::string::npos);
+  // Bad input: a directory without the study, a model the study is not of.
+  const CliResult missing = RunCli("figures fig10 --study " + dir + "/img --out " + dir + "/x");
+  EXPECT_EQ(missing.exit_code, 2) << missing.out;
+  EXPECT_NE(missing.out.find("--study"), std::string::npos) << missing.out;
+  EXPECT_EQ(RunCli("figures fig10 --model rimless_wheel --out " + dir + "/x").exit_code, 2);
 }
 
 TEST(FiguresCliTest, PlotDrawsAnyCsvAndRefusesUnknownColumns) {

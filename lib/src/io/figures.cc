@@ -13,55 +13,18 @@
 
 #include "gaitcont/io/output_file.h"
 #include "gaitcont/poincare/walk.h"
+#include "gnuplot_script.h"
 
 namespace gaitcont {
 
 namespace fs = std::filesystem;
 
+using internal::Finish;
+using internal::Path;
+using internal::Quote;
+using internal::Terminals;
+
 namespace {
-
-std::string Path(const FigureOptions& o, const std::string& name) {
-  return (fs::path(o.out_dir) / name).string();
-}
-
-// gnuplot writes the images under temporary names; they are renamed once it succeeded.
-std::string Terminals(const FigureOptions& o, const std::string& stem, const std::string& body,
-                      std::vector<std::string>* files) {
-  std::string s;
-  for (const char* ext : {"svg", "png"}) {
-    const std::string tmp = Path(o, stem + ".tmp." + ext);
-    s += std::string(ext) == "svg"
-             ? fmt::format("set terminal svg size {},{} dynamic enhanced font 'Helvetica,12' background '#ffffff'\n",
-                           o.width, o.height)
-             : fmt::format("set terminal pngcairo size {},{} enhanced font 'Helvetica,10'\n", o.width, o.height);
-    s += fmt::format("set output '{}'\n{}\nunset output\n", tmp, body);
-    files->push_back(Path(o, stem + "." + ext));
-  }
-  return s;
-}
-
-void Finish(const FigureOptions& o, const std::string& stem, const std::string& script,
-            const std::vector<std::string>& images) {
-  const std::string gp = Path(o, stem + ".gp");
-  WriteFileAtomically(gp, script);
-  RunGnuplot(o.gnuplot, gp);
-  for (const auto& img : images) {
-    const fs::path p(img);
-    const fs::path tmp = p.parent_path() / (p.stem().string() + ".tmp" + p.extension().string());
-    fs::rename(tmp, p);
-  }
-}
-
-// Text for a double-quoted gnuplot string in enhanced mode: underscores literal.
-std::string Quote(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '"') out += "\\\"";
-    else if (c == '_') out += "\\\\_";
-    else out += c;
-  }
-  return out;
-}
 
 // A colour index per body role (gnuplot linetype).
 int RoleColor(const std::string& role) {
@@ -111,6 +74,7 @@ void RunGnuplot(const std::string& gnuplot, const std::string& script) {
   std::stringstream msg;
   msg << in.rdbuf();
   std::remove(log.c_str());
+  ThrowIfInterrupted();  // gnuplot got the same SIGINT
   if (status != 0) {
     if (WEXITSTATUS(status) == 127) {
       throw std::runtime_error(fmt::format(

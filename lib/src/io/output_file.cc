@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <unistd.h>
 
+#include "gaitcont/sim/interrupt.h"
+
 namespace gaitcont {
 
 namespace {
@@ -37,7 +39,12 @@ void CheckOutputPath(const std::string& path, std::string_view option) {
   std::remove(tmp.c_str());
 }
 
+void ThrowIfInterrupted() {
+  if (InterruptRequested()) throw Interrupted();
+}
+
 void WriteFileAtomically(const std::string& path, std::string_view content) {
+  ThrowIfInterrupted();
   const std::string tmp = TempName(path);
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
@@ -48,6 +55,10 @@ void WriteFileAtomically(const std::string& path, std::string_view content) {
       std::remove(tmp.c_str());
       throw std::runtime_error(fmt::format("write to '{}' failed", tmp));
     }
+  }
+  if (InterruptRequested()) {
+    std::remove(tmp.c_str());
+    throw Interrupted();
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     const int err = errno;

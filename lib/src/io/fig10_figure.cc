@@ -1,0 +1,276 @@
+#include "gaitcont/io/fig10_figure.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <stdexcept>
+
+#include "gaitcont/model/parameter.h"
+#include "gaitcont/models.h"
+#include "gnuplot_script.h"
+
+namespace gaitcont {
+
+namespace {
+
+using internal::Finish;
+using internal::Path;
+using internal::Quote;
+using internal::Terminals;
+
+// One CSV record; fields in double quotes may hold commas and "" (branch_output.cc's Quote).
+std::vector<std::string> SplitCsv(const std::string& line) {
+  std::vector<std::string> out(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        out.back() += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        out.back() += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      out.emplace_back();
+    } else if (c != '\r') {
+      out.back() += c;
+    }
+  }
+  return out;
+}
+
+double ToDouble(const std::string& text, const std::string& where) {
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !std::isfinite(v)) {
+    throw std::invalid_argument(fmt::format("{}: '{}' is not a finite number", where, text));
+  }
+  return v;
+}
+
+// The events marked on the panels: kind, legend text, gnuplot point type.
+struct EventStyle {
+  const char* kind;
+  const char* legend;
+  int point_type;
+};
+constexpr std::array<EventStyle, 6> kEventStyles = {{
+    {"fold", "fold", 7},
+    {"period_doubling", "period doubling", 5},
+    {"neimark_sacker", "Neimark-Sacker", 9},
+    {"singularity", "controller singularity", 2},
+    {"fall", "fall", 3},
+    {"no_heel_strike", "no heel strike", 6},
+}};
+
+// A torso_biped parameter in the paper's notation (gnuplot enhanced text).
+std::string Symbol(const std::string& parameter) {
+  if (parameter == "psi") return "{/Symbol y}";
+  if (parameter == "phi") return "{/Symbol f}";
+  if (parameter == "gamma") return "{/Symbol g}";
+  return parameter;  // l_T, m_T: the underscore sets the subscript, as in the paper
+}
+
+// Axis label of a torso_biped parameter, with its unit.
+std::string AxisLabel(const std::string& parameter) {
+  std::string unit, description;
+  for (const auto& p : FindModel("torso_biped").parameters) {
+    if (p.name == parameter) {
+      unit = p.unit;
+      description = p.description;
+    }
+  }
+  if (parameter == "l_T") description = "torso length";
+  if (parameter == "m_T") description = "torso mass";
+  if (parameter == "psi") description = "torso offset angle";
+  const std::string name = (description.empty() ? "" : Quote(description) + " ") + Symbol(parameter);
+  return unit.empty() || unit == "-" ? name : fmt::format("{} [{}]", name, unit);
+}
+
+std::string RadiusLegend(const std::string& label) {
+  // "R=0.2" -> "R = 0.2 m"; other labels as they are.
+  if (label.rfind("R=", 0) == 0 && label.find('/') == std::string::npos) {
+    return fmt::format("R = {} m", label.substr(2));
+  }
+  return Quote(label);
+}
+
+// The data file of a panel and the gnuplot plot command drawing it.
+struct PanelScript {
+  std::string data;
+  std::string plot;
+};
+
+PanelScript BuildPanel(const Fig10PanelData& panel, const std::string& dat_path) {
+  PanelScript out;
+  out.data = fmt::format("# Fig. 10 panel: speed [m/s] against {}; one block per curve and style, then "
+                         "one per event kind\n",
+                         panel.parameter);
+  int index = 0;
+  std::vector<std::string> clauses;
+  const std::string file = fmt::format("'{}'", dat_path);
+  for (std::size_t k = 0; k < panel.curves.size(); ++k) {
+    const Fig10Curve& c = panel.curves[k];
+    // Runs of equal stability; an event row joins the run before it to the run after it, a
+    // change without one gives the connecting segment to the new run.
+    std::array<std::string, 2> blocks;  // [0] unstable, [1] stable
+    int style = -1;
+    const Fig10Curve::Point* last = nullptr;
+    for (const auto& p : c.points) {
+      const std::string row = fmt::format("{:.17g} {:.17g}\n", p.value, p.speed);
+      if (p.stable < 0) {
+        if (style >= 0) blocks[style] += row;
+        last = &p;
+        continue;
+      }
+      if (p.stable != style) {
+        if (style >= 0) blocks[style] += "\n";
+        style = p.stable;
+        if (last != nullptr) blocks[style] += fmt::format("{:.17g} {:.17g}\n", last->value, last->speed);
+      }
+      blocks[style] += row;
+      last = &p;
+    }
+    const int lt = static_cast<int>(k % 8) + 1;
+    for (int s : {1, 0}) {
+      if (blocks[s].empty()) continue;
+      out.data += fmt::format("# {} {}\n{}\n\n", c.label, s ? "stable" : "unstable", blocks[s]);
+      clauses.push_back(fmt::format("{} index {} with lines lw 2 lt {} dt {} {}", file, index++, lt, s ? 1 : 2,
+                                    s ? fmt::format("title \"{}\"", RadiusLegend(c.label)) : "notitle"));
+    }
+  }
+  clauses.push_back("NaN with lines lw 2 dt 2 lc rgb '#777777' title \"unstable (dashed)\"");
+  for (const auto& e : kEventStyles) {
+    std::string block;
+    for (const auto& c : panel.curves) {
+      for (const auto& p : c.points) {
+        if (p.event == e.kind) block += fmt::format("{:.17g} {:.17g}\n", p.value, p.speed);
+      }
+    }
+    if (block.empty()) continue;
+    out.data += fmt::format("# event {}\n{}\n\n", e.kind, block);
+    clauses.push_back(fmt::format("{} index {} with points pt {} ps 1.4 lc rgb '#000000' title \"{}\"", file,
+                                  index++, e.point_type, e.legend));
+  }
+  out.plot = "plot ";
+  for (std::size_t i = 0; i < clauses.size(); ++i) out.plot += (i ? ", \\\n     " : "") + clauses[i];
+  out.plot += "\n";
+  return out;
+}
+
+std::string PanelSettings(const Fig10PanelData& panel) {
+  return fmt::format(
+      "set title \"walking speed against {}\"\nset xlabel \"{}\"\nset ylabel \"walking speed v [m/s]\"\n"
+      "set grid\nset key below horizontal maxcols 3 font ',9' spacing 1.1\nset autoscale\n"
+      "set offsets 0, 0, graph 0.05, graph 0.05\n",
+      Symbol(panel.parameter), AxisLabel(panel.parameter));
+}
+
+constexpr const char* kCaption = "Table I parameters, tan({/Symbol f}) = 0.01";
+
+}  // namespace
+
+Fig10PanelData ReadFig10Csv(const std::string& csv_path) {
+  std::ifstream in(csv_path);
+  if (!in) throw std::invalid_argument(fmt::format("{}: cannot open the study CSV", csv_path));
+  std::string line;
+  if (!std::getline(in, line)) throw std::invalid_argument(fmt::format("{}: the file is empty", csv_path));
+  const std::vector<std::string> header = SplitCsv(line);
+  auto column = [&](const char* name) {
+    for (std::size_t i = 0; i < header.size(); ++i) {
+      if (header[i] == name) return i;
+    }
+    throw std::invalid_argument(
+        fmt::format("{}: no column '{}' (not a `gaitcont study fig10` or `continue` CSV)", csv_path, name));
+  };
+  const std::size_t c_label = column("label"), c_param = column("param"), c_value = column("value"),
+                    c_event = column("event"), c_speed = column("speed"), c_stable = column("stable");
+  Fig10PanelData panel;
+  std::map<std::string, std::size_t> curve_of;
+  int line_no = 1;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty()) continue;
+    const std::vector<std::string> f = SplitCsv(line);
+    if (f.size() != header.size()) {
+      throw std::invalid_argument(fmt::format("{}:{}: {} fields, the header has {}", csv_path, line_no, f.size(),
+                                              header.size()));
+    }
+    if (panel.parameter.empty()) panel.parameter = f[c_param];
+    if (f[c_param] != panel.parameter) {
+      throw std::invalid_argument(fmt::format("{}:{}: parameter '{}' after '{}': one parameter per panel", csv_path,
+                                              line_no, f[c_param], panel.parameter));
+    }
+    const std::string where = fmt::format("{}:{}", csv_path, line_no);
+    if (f[c_value].empty() || f[c_speed].empty()) continue;  // an end without a gait
+    Fig10Curve::Point p;
+    p.value = ToDouble(f[c_value], where + " value");
+    p.speed = ToDouble(f[c_speed], where + " speed");
+    p.event = f[c_event];
+    p.stable = p.event.empty() ? (f[c_stable] == "1" ? 1 : 0) : -1;
+    auto [it, added] = curve_of.try_emplace(f[c_label], panel.curves.size());
+    if (added) panel.curves.push_back({f[c_label], {}});
+    panel.curves[it->second].points.push_back(std::move(p));
+  }
+  if (panel.curves.empty()) throw std::invalid_argument(fmt::format("{}: no gaits to draw", csv_path));
+  return panel;
+}
+
+std::vector<std::string> RenderFig10(const std::vector<std::string>& csv_paths, const FigureOptions& o) {
+  std::string why;
+  if (!o.IsValid(&why)) throw std::invalid_argument("figure options: " + why);
+  if (csv_paths.empty()) throw std::invalid_argument("fig10: no study CSV given");
+  std::error_code ec;
+  std::filesystem::create_directories(o.out_dir, ec);
+  if (ec) throw std::invalid_argument(fmt::format("--out: cannot create '{}' ({})", o.out_dir, ec.message()));
+
+  std::vector<std::string> files;
+  std::string combined;
+  for (const auto& csv : csv_paths) {
+    const Fig10PanelData panel = ReadFig10Csv(csv);
+    const std::string stem = "fig10_" + panel.parameter;
+    const std::string dat = Path(o, stem + ".dat");
+    const PanelScript ps = BuildPanel(panel, dat);
+    WriteFileAtomically(dat, ps.data);
+    files.push_back(dat);
+    const std::string body = PanelSettings(panel) + ps.plot;
+    std::vector<std::string> images;
+    const std::string script =
+        Terminals(o, stem, fmt::format("set label 99 \"{}\" at screen 0.01, screen 0.02 font ',8'\n{}", kCaption, body),
+                  &images);
+    Finish(o, stem, script, images);
+    files.push_back(Path(o, stem + ".gp"));
+    files.insert(files.end(), images.begin(), images.end());
+    combined += body;
+  }
+  FigureOptions wide = o;
+  wide.width = std::min(8000, o.width * static_cast<int>(csv_paths.size()));
+  std::vector<std::string> images;
+  const std::string script = Terminals(
+      wide, "fig10",
+      fmt::format("set multiplot layout 1,{} title \"Fig. 10: walking speed of the UVPDW walker ({}); "
+                  "stable gaits solid, unstable dashed\" font ',11'\n{}unset multiplot\n",
+                  csv_paths.size(), kCaption, combined),
+      &images);
+  Finish(wide, "fig10", script, images);
+  files.push_back(Path(o, "fig10.gp"));
+  files.insert(files.end(), images.begin(), images.end());
+  return files;
+}
+
+}  // namespace gaitcont
