@@ -1,0 +1,24 @@
+"""gaitcont: limit cycles, stability and continuation of walking robots with impacts.
+
+The C++ library is the only implementation; this package exposes it (docs/python.md):
+
+    import gaitcont
+    p = gaitcont.Params("data/params/table1.yaml", psi=0.05)   # or a dict, or keywords
+    g = gaitcont.gait(p)                        # fixed point, figures, multipliers
+    w = gaitcont.simulate(p, steps=20)          # per-step table and dense trajectory
+    b = gaitcont.branch(p, param="l_T", from_=0.0, to=1.0, start=0.3)
+    o = gaitcont.optimize(p, algorithm="cobyla")
+
+Options are keyword arguments named as the command line's; results are plain objects
+with numpy arrays; bad input raises ValueError naming the field; the GIL is released
+during computations and Ctrl-C (KeyboardInterrupt) stops them.
+"""
+
+from ._gaitcont import (Params, __version__, branch, continue_, gait, models,  # noqa: F401
+                        optimize, simulate)
+from ._types import (Branch, BranchEvent, Continuation, Gait, Optimization,  # noqa: F401
+                     Result, Table, Trajectory, Walk)
+
+__all__ = ["Params", "models", "simulate", "gait", "branch", "continue_", "optimize",
+           "Result", "Table", "Trajectory", "Gait", "Walk", "Branch", "BranchEvent",
+           "Continuation", "Optimization", "__version__"]

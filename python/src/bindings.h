@@ -1,0 +1,102 @@
+// Shared pieces of the Python bindings (module `gaitcont`, extension `gaitcont._gaitcont`).
+//
+// The bindings hold no numerics: every function builds the library's Options from keyword
+// arguments named as the command line's options (apps/gaitcont/*.cc), makes one library call
+// and converts the returned structs to plain Python objects (gaitcont/_types.py) holding
+// numpy arrays. Numbers are copied, never recomputed, so that they equal the command line's
+// JSON to the last digit.
+#pragma once
+
+#include <pybind11/complex.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <complex>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "gaitcont/poincare/floquet.h"
+#include "gaitcont/poincare/gait.h"
+#include "gaitcont/poincare/return_map.h"
+#include "gaitcont/sim/integrator_options.h"
+
+namespace gaitcont::python {
+
+namespace py = pybind11;
+
+// A parameter set: a model's return map carrying the parameters (bound as gaitcont.Params).
+struct Params {
+  std::unique_ptr<ReturnMap> map;
+
+  Params() = default;
+  explicit Params(std::unique_ptr<ReturnMap> m) : map(std::move(m)) {}
+  Params(const Params& other) : map(other.map ? other.map->Clone() : nullptr) {}
+  Params& operator=(const Params& other) {
+    map = other.map ? other.map->Clone() : nullptr;
+    return *this;
+  }
+};
+
+// The parameter set a computation uses: `source` is None (the model's defaults, Table I for
+// torso_biped), a gaitcont.Params, a dict or a path (str / os.PathLike) of a YAML file;
+// `model` (None or a name) selects or checks the model; `overrides` (None or a dict) are
+// applied on top. Throws std::invalid_argument (ValueError) naming the bad field.
+Params ResolveParams(const py::object& source, const py::object& model,
+                     const py::object& overrides);
+
+// The integrator options of the keyword arguments rtol, atol, integrator, max_time, applied to
+// the map (validated; std::invalid_argument names the field).
+void ApplyIntegrator(ReturnMap* map, double rtol, double atol, const std::string& integrator,
+                     double max_time);
+
+// Runs `work` with the GIL released on a worker thread, while the calling thread checks for
+// Python signals every ~50 ms. On KeyboardInterrupt (or any exception a signal handler
+// raises) it requests the library-wide interrupt (sim/interrupt.h), waits for the worker to
+// wind down, clears the request and re-raises the Python exception; the work's result is then
+// discarded. An exception thrown by `work` is rethrown on the calling thread.
+void RunInterruptible(const std::function<void()>& work);
+
+template <class R>
+R RunInterruptible(const std::function<R()>& work) {
+  std::optional<R> result;
+  RunInterruptible(std::function<void()>([&] { result.emplace(work()); }));
+  return std::move(*result);
+}
+
+// An instance of the result class `name` of gaitcont._types, its attributes from `fields`.
+py::object MakeResult(const char* name, const py::dict& fields);
+// A gaitcont.Table / Trajectory: `rows` x columns.size() values, row-major.
+py::object MakeTable(const char* name, const std::vector<std::string>& columns,
+                     const std::vector<double>& values);
+
+// numpy conversions (copies).
+py::array_t<double> Array(const std::vector<double>& v);
+py::array_t<double> Array(const SectionVector& v);
+py::array_t<double> Array(const SectionMatrix& m);
+// `rows` x `cols`, row-major values.
+py::array_t<double> Array2(std::size_t rows, std::size_t cols, const std::vector<double>& values);
+// Multipliers as a complex array (re, im copied) and their moduli as computed in C++.
+py::array_t<std::complex<double>> ComplexArray(const std::vector<Multiplier>& ms);
+py::array_t<double> AbsArray(const std::vector<Multiplier>& ms);
+// A double, or None when not finite (as the JSON's null).
+py::object Num(double v);
+// The map's parameters as {name: value} (numbers and choices).
+py::dict ParamsDict(const ReturnMap& map);
+// A Gait result object from a solved gait (the map supplies names and the report).
+py::object GaitObject(const ReturnMap& map, const GaitResult& g, const std::string& solver,
+                      const std::string& floquet, py::object trajectory);
+// The section coordinates of a Python sequence of the map's dimension, named `field`.
+SectionVector ToSection(const py::object& seq, const ReturnMap& map, const char* field);
+
+void BindParams(py::module_& m);
+void BindSimulate(py::module_& m);
+void BindGait(py::module_& m);
+void BindBranch(py::module_& m);
+void BindOptimize(py::module_& m);
+
+}  // namespace gaitcont::python

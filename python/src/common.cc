@@ -1,0 +1,166 @@
+// Conversions, the interruptible runner and the result objects shared by the bindings.
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include "bindings.h"
+#include "gaitcont/sim/interrupt.h"
+
+namespace gaitcont::python {
+
+void ApplyIntegrator(ReturnMap* map, double rtol, double atol, const std::string& integrator,
+                     double max_time) {
+  IntegratorOptions io;
+  io.rtol = rtol;
+  io.atol = atol;
+  io.max_time = max_time;
+  io.method = IntegrationMethodFromString(integrator);  // throws naming the allowed methods
+  map->set_integrator(io);                               // validates, names the field
+}
+
+void RunInterruptible(const std::function<void()>& work) {
+  std::mutex mutex;
+  std::condition_variable cv;
+  bool done = false;
+  std::exception_ptr error;
+  bool interrupted = false;
+  {
+    py::gil_scoped_release release;
+    ClearInterrupt();
+    std::thread worker([&] {
+      try {
+        work();
+      } catch (...) {
+        error = std::current_exception();
+      }
+      std::lock_guard<std::mutex> lock(mutex);
+      done = true;
+      cv.notify_all();
+    });
+    for (;;) {
+      {
+        std::unique_lock<std::mutex> lock(mutex);
+        if (cv.wait_for(lock, std::chrono::milliseconds(50), [&] { return done; })) break;
+      }
+      py::gil_scoped_acquire acquire;
+      // Runs the Python signal handlers (main thread only); a KeyboardInterrupt they raise
+      // stays set as the thread's Python error until it is re-raised below.
+      if (PyErr_CheckSignals() != 0) {
+        interrupted = true;
+        RequestInterrupt();  // every stance integration ends within milliseconds
+        break;
+      }
+    }
+    worker.join();
+    ClearInterrupt();
+  }
+  if (interrupted) throw py::error_already_set();
+  if (error) std::rethrow_exception(error);
+}
+
+py::object MakeResult(const char* name, const py::dict& fields) {
+  return py::module_::import("gaitcont._types").attr(name)(**fields);
+}
+
+py::object MakeTable(const char* name, const std::vector<std::string>& columns,
+                     const std::vector<double>& values) {
+  const std::size_t k = columns.size();
+  const std::size_t n = k == 0 ? 0 : values.size() / k;
+  py::tuple names(k);
+  for (std::size_t i = 0; i < k; ++i) names[i] = py::str(columns[i]);
+  return py::module_::import("gaitcont._types").attr(name)(Array2(n, k, values), names);
+}
+
+py::array_t<double> Array(const std::vector<double>& v) {
+  py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
+  auto r = a.mutable_unchecked<1>();
+  for (std::size_t i = 0; i < v.size(); ++i) r(static_cast<py::ssize_t>(i)) = v[i];
+  return a;
+}
+
+py::array_t<double> Array(const SectionVector& v) {
+  py::array_t<double> a(v.size());
+  auto r = a.mutable_unchecked<1>();
+  for (Eigen::Index i = 0; i < v.size(); ++i) r(i) = v[i];
+  return a;
+}
+
+py::array_t<double> Array(const SectionMatrix& m) {
+  py::array_t<double> a({m.rows(), m.cols()});
+  auto r = a.mutable_unchecked<2>();
+  for (Eigen::Index i = 0; i < m.rows(); ++i)
+    for (Eigen::Index j = 0; j < m.cols(); ++j) r(i, j) = m(i, j);
+  return a;
+}
+
+py::array_t<double> Array2(std::size_t rows, std::size_t cols, const std::vector<double>& values) {
+  py::array_t<double> a({static_cast<py::ssize_t>(rows), static_cast<py::ssize_t>(cols)});
+  auto r = a.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < rows; ++i)
+    for (std::size_t j = 0; j < cols; ++j)
+      r(static_cast<py::ssize_t>(i), static_cast<py::ssize_t>(j)) = values[i * cols + j];
+  return a;
+}
+
+py::array_t<std::complex<double>> ComplexArray(const std::vector<Multiplier>& ms) {
+  py::array_t<std::complex<double>> a(static_cast<py::ssize_t>(ms.size()));
+  auto r = a.mutable_unchecked<1>();
+  for (std::size_t i = 0; i < ms.size(); ++i)
+    r(static_cast<py::ssize_t>(i)) = std::complex<double>(ms[i].re, ms[i].im);
+  return a;
+}
+
+py::array_t<double> AbsArray(const std::vector<Multiplier>& ms) {
+  std::vector<double> v;
+  v.reserve(ms.size());
+  for (const auto& m : ms) v.push_back(m.abs);
+  return Array(v);
+}
+
+py::object Num(double v) { return std::isfinite(v) ? py::object(py::float_(v)) : py::none(); }
+
+py::dict ParamsDict(const ReturnMap& map) {
+  py::dict d;
+  for (const auto& info : map.parameter_info()) d[py::str(info.name)] = map.GetParameter(info.name);
+  for (const auto& c : map.choice_info()) d[py::str(c.name)] = map.GetChoice(c.name);
+  return d;
+}
+
+SectionVector ToSection(const py::object& seq, const ReturnMap& map, const char* field) {
+  const auto names = map.section_names();
+  std::string expected;
+  for (const auto& n : names) expected += (expected.empty() ? "" : ", ") + n;
+  if (py::isinstance<py::str>(seq) || !py::hasattr(seq, "__len__")) {
+    throw std::invalid_argument(fmt::format("{}: expected a sequence of {} numbers ({})", field,
+                                            map.dim(), expected));
+  }
+  const auto n = static_cast<int>(py::len(seq));
+  if (n != map.dim()) {
+    throw std::invalid_argument(
+        fmt::format("{}: has {} numbers; {} are needed ({})", field, n, map.dim(), expected));
+  }
+  SectionVector z(map.dim());
+  int i = 0;
+  for (const py::handle item : seq) {
+    if (py::isinstance<py::str>(item) || py::isinstance<py::bool_>(item) ||
+        !py::hasattr(item, "__float__")) {
+      throw std::invalid_argument(fmt::format("{}: element {} ({}) is not a number", field, i,
+                                              names[static_cast<std::size_t>(i)]));
+    }
+    const double x = item.cast<double>();
+    if (!std::isfinite(x)) {
+      throw std::invalid_argument(fmt::format("{}: element {} ({}) is not finite", field, i,
+                                              names[static_cast<std::size_t>(i)]));
+    }
+    z[i++] = x;
+  }
+  return z;
+}
+
+}  // namespace gaitcont::python

@@ -1,0 +1,172 @@
+// gaitcont.gait: the periodic gait (fixed point, figures, Floquet multipliers), as
+// `gaitcont gait` (apps/gaitcont/gait.cc).
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+#include "bindings.h"
+#include "gaitcont/io/report.h"
+#include "gaitcont/poincare/walk.h"
+
+namespace gaitcont::python {
+
+namespace {
+
+void AddFloquet(py::dict& d, const char* suffix, const std::optional<FloquetResult>& f) {
+  const bool ok = f.has_value() && f->ok;
+  d[py::str(fmt::format("multipliers_{}", suffix))] =
+      ok ? py::object(ComplexArray(f->multipliers)) : py::object(py::none());
+  d[py::str(fmt::format("multipliers_abs_{}", suffix))] =
+      ok ? py::object(AbsArray(f->multipliers)) : py::object(py::none());
+  d[py::str(fmt::format("jacobian_{}", suffix))] =
+      ok ? py::object(Array(f->jacobian)) : py::object(py::none());
+}
+
+}  // namespace
+
+py::object GaitObject(const ReturnMap& map, const GaitResult& g, const std::string& solver,
+                      const std::string& floquet, py::object trajectory) {
+  py::dict d;
+  const bool ok = g.converged;
+  const GaitFigures& f = g.figures;
+  d["model"] = std::string(map.model_name());
+  d["params"] = ParamsDict(map);
+  d["section"] = map.section_names();
+  d["converged"] = ok;
+  d["fixed_point"] = Array(g.fixed_point.z);
+  d["residual"] = Num(g.fixed_point.residual);
+  d["iterations"] = g.fixed_point.iterations;
+  auto fig = [&](double v) { return ok ? Num(v) : py::object(py::none()); };
+  d["period"] = fig(f.period);
+  d["step_length"] = fig(f.step_length);
+  d["speed"] = fig(f.speed);
+  d["specific_resistance"] = fig(f.specific_resistance);
+  d["alpha"] = fig(f.alpha);
+  d["thetaH_dot_min"] = fig(f.thetaH_dot_min);
+  d["impact_energy_loss"] = fig(f.impact_energy_loss);
+  d["input_work"] = fig(f.input_work);
+  d["invariant_drift"] = fig(f.invariant_drift);
+  const FloquetResult* fl = g.floquet();
+  const bool have = ok && fl != nullptr && fl->ok;
+  std::vector<Multiplier> none;
+  d["multipliers"] = ComplexArray(have ? fl->multipliers : none);
+  d["multipliers_abs"] = AbsArray(have ? fl->multipliers : none);
+  d["max_multiplier_abs"] = have ? Num(fl->max_abs) : py::object(py::none());
+  d["stable"] = g.stable();
+  AddFloquet(d, "exact", g.floquet_exact);
+  AddFloquet(d, "fd", g.floquet_fd);
+  d["solver"] = solver;
+  d["floquet"] = floquet;
+  d["termination"] = std::string(ToString(g.fixed_point.termination));
+  d["message"] = g.fixed_point.message;
+  d["map_evaluations"] = g.fixed_point.map_evaluations;
+  d["solve_seconds"] = g.fixed_point.seconds;
+  d["residual_history"] = Array(g.fixed_point.residual_history);
+  d["trajectory"] = std::move(trajectory);
+  d["integrator"] = py::dict(py::arg("method") = std::string(ToString(map.integrator().method)),
+                             py::arg("rtol") = map.integrator().rtol,
+                             py::arg("atol") = map.integrator().atol);
+  const GaitRunInfo info{solver, floquet};
+  d["report"] = GaitReportText(map, g, info);
+  d["solver_report"] = g.fixed_point.FullReport();
+  return MakeResult("Gait", d);
+}
+
+void BindGait(py::module_& m) {
+  const GaitOptions go;
+  const FixedPointOptions& fo = go.fixed_point;
+  const IntegratorOptions io;
+  m.def(
+      "gait",
+      [](const py::object& params, const py::object& model, const py::object& set, double rtol,
+         double atol, const std::string& integrator, double max_time, const py::object& guess,
+         const std::string& solver, const std::string& floquet, int warmup_steps,
+         double warmup_tolerance, int max_iterations, double residual_tolerance,
+         const std::string& jacobian, double fd_relative_step, bool trajectory,
+         double sample_dt) {
+        if (floquet != "fd" && floquet != "exact" && floquet != "both") {
+          throw std::invalid_argument(
+              fmt::format("floquet: '{}' is not allowed: one of fd, exact, both", floquet));
+        }
+        if (jacobian != "fd" && jacobian != "exact") {
+          throw std::invalid_argument(
+              fmt::format("jacobian: '{}' is not allowed: one of fd, exact", jacobian));
+        }
+        Params p = ResolveParams(params, model, set);
+        ReturnMap& map = *p.map;
+        ApplyIntegrator(&map, rtol, atol, integrator, max_time);
+        GaitOptions o;
+        o.fixed_point.solver = FixedPointSolverTypeFromString(solver);
+        if (!guess.is_none()) o.fixed_point.initial_guess = ToSection(guess, map, "guess");
+        o.fixed_point.warmup_steps = warmup_steps;
+        o.fixed_point.warmup_tolerance = warmup_tolerance;
+        o.fixed_point.max_iterations = max_iterations;
+        o.fixed_point.residual_tolerance = residual_tolerance;
+        o.fixed_point.jacobian =
+            jacobian == "exact" ? JacobianMethod::kExact : JacobianMethod::kFiniteDifference;
+        o.fixed_point.fd_relative_step = fd_relative_step;
+        std::string why;
+        if (!o.fixed_point.IsValid(&why)) throw std::invalid_argument(why);
+        o.floquet_fd = floquet != "exact";
+        o.floquet_exact = floquet != "fd";
+        WalkOptions wo;
+        wo.steps = 1;
+        wo.sample_dt = sample_dt;
+        if (!wo.IsValid(&why)) throw std::invalid_argument(why);
+        const auto columns = [&] {
+          std::vector<std::string> c{"t"};
+          for (const auto& name : map.trajectory_columns()) c.push_back(name);
+          return c;
+        }();
+        std::vector<double> rows;
+        const GaitResult g = RunInterruptible<GaitResult>([&] {
+          GaitResult r = SolveGait(map, o);
+          if (trajectory && r.converged) {
+            const TrajectorySink sink = [&rows](double t, const std::vector<double>& row) {
+              rows.push_back(t);
+              rows.insert(rows.end(), row.begin(), row.end());
+            };
+            (void)Walk(map, r.fixed_point.z, wo, &sink);
+          }
+          return r;
+        });
+        py::object traj = py::none();
+        if (trajectory && g.converged) traj = MakeTable("Trajectory", columns, rows);
+        return GaitObject(map, g, solver, floquet, traj);
+      },
+      py::arg("params") = py::none(), py::kw_only(), py::arg("model") = py::none(),
+      py::arg("set") = py::none(), py::arg("rtol") = io.rtol, py::arg("atol") = io.atol,
+      py::arg("integrator") = std::string(ToString(io.method)),
+      py::arg("max_time") = io.max_time, py::arg("guess") = py::none(),
+      py::arg("solver") = std::string(ToString(fo.solver)), py::arg("floquet") = "both",
+      py::arg("warmup_steps") = fo.warmup_steps, py::arg("warmup_tolerance") = fo.warmup_tolerance,
+      py::arg("max_iterations") = fo.max_iterations,
+      py::arg("residual_tolerance") = fo.residual_tolerance,
+      py::arg("jacobian") = "fd", py::arg("fd_relative_step") = fo.fd_relative_step,
+      py::arg("trajectory") = true, py::arg("sample_dt") = 0.005,
+      R"doc(
+The periodic gait: fixed point z* just after heel strike, figures, Floquet multipliers.
+
+As `gaitcont gait` (same defaults, same numbers as its --json to the last digit).
+params: None (Table I), a gaitcont.Params, a dict or a YAML file path; model: a model name;
+set: {name: value} overrides (as --set). rtol, atol, integrator ('dop853' | 'dopri5'),
+max_time: the stance integration. guess: initial fixed point (sequence of the section's
+dimension; default: walk warmup_steps steps from the model's start first). solver: 'newton' |
+'ceres'; floquet: 'fd' | 'exact' | 'both'; jacobian ('fd' | 'exact'), warmup_steps,
+warmup_tolerance, max_iterations, residual_tolerance, fd_relative_step: FixedPointOptions.
+trajectory: also sample one step of the gait every sample_dt s.
+
+Returns a gaitcont.Gait: converged, fixed_point (dim,), section (names), residual, iterations,
+period, step_length, speed, specific_resistance, alpha, thetaH_dot_min, impact_energy_loss,
+input_work, invariant_drift (None unless converged), multipliers (complex (dim,), largest
+modulus first; exact when computed, else fd), multipliers_abs (dim,), max_multiplier_abs,
+stable, multipliers_exact / multipliers_fd (complex (dim,) or None), multipliers_abs_exact /
+_fd, jacobian_exact / jacobian_fd ((dim, dim) DP(z*) or None), termination, message,
+map_evaluations, residual_history (iterations+1,), trajectory (gaitcont.Trajectory (n, 12):
+t, theta1, theta2, theta3, dtheta1, dtheta2, dtheta3, u1, u2, E, Xg, Zg for torso_biped; or
+None), params (dict), report (the command line's text), solver_report (the solver's
+FullReport). Bad input raises ValueError naming the field.
+)doc");
+}
+
+}  // namespace gaitcont::python

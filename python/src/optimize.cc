@@ -1,0 +1,236 @@
+// gaitcont.optimize: the fastest stable gait over named parameters at fixed tan(phi), as
+// `gaitcont optimize` (apps/gaitcont/optimize_cmd.cc).
+#include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "bindings.h"
+#include "gaitcont/optimize/gait_optimizer.h"
+#include "gaitcont/sim/interrupt.h"
+
+namespace gaitcont::python {
+
+namespace {
+
+// vars as "psi,R" or ["psi", "R"].
+std::vector<std::string> Names(const py::object& vars) {
+  if (py::isinstance<py::str>(vars)) return ParseNameList(vars.cast<std::string>(), "vars");
+  std::string text;
+  for (const py::handle h : vars) {
+    if (!py::isinstance<py::str>(h)) throw std::invalid_argument("vars: expected parameter names");
+    // (Two appends: g++ 12 misreads `(cond ? "" : ",") + string` here as an overlapping
+    // memcpy, -Wrestrict.)
+    if (!text.empty()) text += ',';
+    text += h.cast<std::string>();
+  }
+  return ParseNameList(text, "vars");  // none empty, none repeated
+}
+
+// bounds as "psi=-0.3:0.3,R=0:0.5" or {"psi": (-0.3, 0.3), "R": (0, 0.5)}.
+std::vector<OptimizationVariable> Bounds(const py::object& bounds) {
+  if (bounds.is_none()) return {};
+  if (py::isinstance<py::str>(bounds)) return ParseBounds(bounds.cast<std::string>(), "bounds");
+  if (!py::isinstance<py::dict>(bounds)) {
+    throw std::invalid_argument("bounds: expected {NAME: (LOWER, UPPER)} or 'NAME=LOWER:UPPER,...'");
+  }
+  std::vector<OptimizationVariable> out;
+  for (const auto& [k, v] : bounds.cast<py::dict>()) {
+    if (!py::isinstance<py::str>(k)) throw std::invalid_argument("bounds: names must be strings");
+    const std::string name = k.cast<std::string>();
+    const bool pair = !py::isinstance<py::str>(v) && py::hasattr(v, "__len__") && py::len(v) == 2;
+    std::vector<double> lu;
+    if (pair) {
+      for (const py::handle x : v) {
+        if (py::isinstance<py::str>(x) || py::isinstance<py::bool_>(x) || !py::hasattr(x, "__float__")) break;
+        lu.push_back(x.cast<double>());
+      }
+    }
+    if (lu.size() != 2) {
+      throw std::invalid_argument(
+          fmt::format("bounds: {} must be a pair of numbers (lower, upper)", name));
+    }
+    out.push_back({name, lu[0], lu[1]});
+  }
+  return out;
+}
+
+py::dict Point(const std::vector<OptimizationVariable>& vars, const std::vector<double>& x) {
+  py::dict d;
+  for (std::size_t i = 0; i < vars.size() && i < x.size(); ++i) d[py::str(vars[i].name)] = x[i];
+  return d;
+}
+
+bool HasMultipliers(const GaitResult& g) {
+  const FloquetResult* f = g.floquet();
+  return g.converged && f != nullptr && f->ok;
+}
+
+}  // namespace
+
+void BindOptimize(py::module_& m) {
+  const GaitOptimizationOptions go;
+  const OptimizerOptions& oo = go.optimizer;
+  const IntegratorOptions io;
+  m.def(
+      "optimize",
+      [](const py::object& params, const py::object& model, const py::object& set, double rtol,
+         double atol, const std::string& integrator, double max_time, const py::object& vars,
+         const py::object& bounds, const std::string& algorithm, double margin,
+         double min_thetaH_dot, int max_evaluations, int max_local_evaluations, double xtol,
+         unsigned long seed, double max_seconds, bool polish, double initial_step,
+         double polish_initial_step, int cache_size, bool cold_retry) {
+        Params p = ResolveParams(params, model, set);
+        ReturnMap& map = *p.map;
+        ApplyIntegrator(&map, rtol, atol, integrator, max_time);
+        GaitOptimizationOptions o;
+        const std::vector<std::string> names = Names(vars);
+        CheckParameterNames(map, names, "vars");
+        o.variables = ResolveVariables(names, Bounds(bounds), "bounds");
+        CheckVariables(map, o.variables, "bounds");
+        o.optimizer.algorithm = OptimizationAlgorithmFromString(algorithm);
+        o.optimizer.polish = polish;
+        o.margin = margin;
+        o.min_thetaH_dot = min_thetaH_dot;
+        o.optimizer.max_global_evaluations = max_evaluations;
+        o.optimizer.max_local_evaluations = max_local_evaluations;
+        o.optimizer.xtol = xtol;
+        o.optimizer.seed = seed;
+        o.optimizer.max_seconds = max_seconds;
+        o.optimizer.initial_step = initial_step;
+        o.optimizer.polish_initial_step = polish_initial_step;
+        o.cache_size = cache_size;
+        o.cold_retry = cold_retry;
+        std::string why;
+        if (!o.IsValid(&why)) throw std::invalid_argument(why);
+        // The optimiser does not watch the stop request itself: once it is set every gait
+        // solve fails at once, but NLopt would go on through the whole evaluation budget
+        // (seconds to minutes). Throwing from the progress callback (called after every
+        // evaluation, inside the NLopt callback) force-stops the run; the result is
+        // discarded by RunInterruptible anyway.
+        o.optimizer.progress = [](const OptimizerProgress&) {
+          if (InterruptRequested()) throw std::runtime_error("interrupted");
+        };
+        const GaitOptimizationSummary s = RunInterruptible<GaitOptimizationSummary>(
+            [&] { return OptimizeGait(map, o); });
+
+        const bool ok = s.feasible_found && s.gait.converged;
+        py::dict d;
+        d["model"] = s.model;
+        py::list var_names;
+        py::dict var_bounds;
+        for (const auto& v : s.variables) {
+          var_names.append(v.name);
+          var_bounds[py::str(v.name)] = py::make_tuple(v.lower, v.upper);
+        }
+        d["vars"] = var_names;
+        d["bounds"] = var_bounds;
+        d["algorithm"] = std::string(ToString(s.optimizer.algorithm));
+        d["seed"] = s.seed;
+        d["margin"] = s.margin;
+        d["min_thetaH_dot"] = Num(s.min_thetaH_dot);
+        d["usable"] = s.IsSolutionUsable();
+        d["termination"] = std::string(ToString(s.termination));
+        d["message"] = s.message;
+        d["optimum"] = ok ? py::object(Point(s.variables, s.optimum)) : py::object(py::none());
+        d["x"] = ok ? py::object(Array(s.optimum)) : py::object(py::none());
+        auto fig = [&](double v) { return ok ? Num(v) : py::object(py::none()); };
+        d["speed"] = fig(s.gait.figures.speed);
+        d["max_multiplier_abs"] =
+            ok && HasMultipliers(s.gait) ? Num(s.gait.max_multiplier_abs()) : py::object(py::none());
+        d["stable"] = ok && s.gait.stable();
+        std::vector<Multiplier> none;
+        const std::vector<Multiplier>& mus =
+            ok && HasMultipliers(s.gait) ? s.gait.floquet()->multipliers : none;
+        d["multipliers"] = ComplexArray(mus);
+        d["multipliers_abs"] = AbsArray(mus);
+        d["thetaH_dot_min"] = fig(s.gait.figures.thetaH_dot_min);
+        d["period"] = fig(s.gait.figures.period);
+        d["step_length"] = fig(s.gait.figures.step_length);
+        d["specific_resistance"] = fig(s.gait.figures.specific_resistance);
+        d["fixed_point"] = ok ? py::object(Array(s.gait.fixed_point.z)) : py::object(py::none());
+        d["start"] = Point(s.variables, s.start);
+        d["start_clamped"] = s.start_clamped;
+        d["start_converged"] = s.start_gait.converged;
+        d["start_feasible"] = s.start_feasible;
+        d["start_speed"] =
+            s.start_gait.converged ? Num(s.start_gait.figures.speed) : py::object(py::none());
+        d["start_max_multiplier_abs"] = HasMultipliers(s.start_gait)
+                                            ? Num(s.start_gait.max_multiplier_abs())
+                                            : py::object(py::none());
+        d["gain"] = ok && s.start_gait.converged ? Num(s.gain()) : py::object(py::none());
+        d["evaluations"] = s.optimizer.evaluations;
+        d["feasible_evaluations"] = s.optimizer.feasible_evaluations;
+        d["undefined_evaluations"] = s.optimizer.undefined_evaluations;
+        d["gait_solves"] = s.gait_solves;
+        d["warm_starts"] = s.warm_starts;
+        d["warm_start_failures"] = s.warm_start_failures;
+        d["cold_starts"] = s.cold_starts;
+        d["inadmissible_points"] = s.inadmissible_points;
+        d["map_evaluations"] = s.map_evaluations;
+        py::list phases;
+        for (const auto& ph : s.optimizer.phases) {
+          phases.append(py::dict(py::arg("name") = ph.name,
+                                 py::arg("nlopt_algorithm") = ph.nlopt_algorithm,
+                                 py::arg("nlopt_result") = ph.nlopt_result,
+                                 py::arg("evaluations") = ph.evaluations,
+                                 py::arg("seconds") = ph.seconds));
+        }
+        d["phases"] = phases;
+        d["seconds"] = s.seconds;
+        d["notes"] = s.notes;
+        d["params"] = ParamsDict(map);
+        // The optimum's gait as a gaitcont.Gait, reported with the optimum's parameters.
+        if (ok) {
+          auto at = map.Clone();
+          std::vector<std::pair<std::string, double>> values;
+          for (std::size_t i = 0; i < s.variables.size(); ++i)
+            values.emplace_back(s.variables[i].name, s.optimum[i]);
+          at->SetParameters(values, {});
+          d["gait"] = GaitObject(*at, s.gait, "newton", "exact", py::none());
+        } else {
+          d["gait"] = py::none();
+        }
+        d["start_gait"] = GaitObject(map, s.start_gait, "newton", "exact", py::none());
+        d["brief"] = s.BriefReport();
+        d["report"] = s.FullReport();
+        return MakeResult("Optimization", d);
+      },
+      py::arg("params") = py::none(), py::kw_only(), py::arg("model") = py::none(),
+      py::arg("set") = py::none(), py::arg("rtol") = io.rtol, py::arg("atol") = io.atol,
+      py::arg("integrator") = std::string(ToString(io.method)), py::arg("max_time") = io.max_time,
+      py::arg("vars") = "psi,R", py::arg("bounds") = py::none(),
+      py::arg("algorithm") = std::string(ToString(oo.algorithm)), py::arg("margin") = go.margin,
+      py::arg("min_thetaH_dot") = go.min_thetaH_dot,
+      py::arg("max_evaluations") = oo.max_global_evaluations,
+      py::arg("max_local_evaluations") = oo.max_local_evaluations, py::arg("xtol") = oo.xtol,
+      py::arg("seed") = oo.seed, py::arg("max_seconds") = oo.max_seconds,
+      py::arg("polish") = oo.polish, py::arg("initial_step") = oo.initial_step,
+      py::arg("polish_initial_step") = oo.polish_initial_step,
+      py::arg("cache_size") = go.cache_size, py::arg("cold_retry") = go.cold_retry,
+      R"doc(
+Maximises the walking speed of the period-1 gait over named parameters (default psi in
+[-0.3, 0.3] rad, R in [0, 0.5] m), stable with a margin and away from the controller
+singularity, as `gaitcont optimize` (same numbers as its --json to the last digit).
+
+params, model, set, rtol, atol, integrator, max_time: as for gaitcont.gait. vars: names
+("psi,R" or a list); bounds: {"psi": (-0.3, 0.3)} or "psi=-0.3:0.3,R=0:0.5" (other names need
+bounds); algorithm: 'cobyla' | 'direct-l' | 'mlsl' | 'isres'; margin, min_thetaH_dot (rad/s;
+-inf drops it), max_evaluations (global phase), max_local_evaluations, xtol, seed,
+max_seconds, polish (False: --no-polish), initial_step, polish_initial_step, cache_size,
+cold_retry: GaitOptimizationOptions / OptimizerOptions.
+
+Returns a gaitcont.Optimization with the keys of the command line's JSON: vars, bounds
+({name: (lower, upper)}), algorithm, seed, margin, min_thetaH_dot, usable, termination,
+message, optimum ({name: value} or None), x (optimum as an array (nvars,)), speed,
+max_multiplier_abs, stable, multipliers (complex (dim,)), multipliers_abs, thetaH_dot_min,
+period, step_length, specific_resistance, fixed_point (dim,), start, start_clamped,
+start_converged, start_feasible, start_speed, start_max_multiplier_abs, gain, evaluations,
+feasible_evaluations, undefined_evaluations, gait_solves, warm_starts, warm_start_failures,
+cold_starts, inadmissible_points, map_evaluations, phases (list of dicts), seconds, notes,
+params; plus gait / start_gait (gaitcont.Gait of the optimum / the start), brief and report
+(BriefReport / FullReport).
+)doc");
+}
+
+}  // namespace gaitcont::python

@@ -1,0 +1,129 @@
+// gaitcont.simulate: walk N steps with the dense trajectory, as `gaitcont simulate`
+// (apps/gaitcont/simulate.cc).
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "bindings.h"
+#include "gaitcont/io/report.h"
+#include "gaitcont/poincare/walk.h"
+
+namespace gaitcont::python {
+
+namespace {
+
+// Columns of Walk.steps, as the keys of `gaitcont simulate --json`'s step records.
+const std::vector<std::string>& StepColumns() {
+  static const std::vector<std::string> columns = {
+      "period",           "step_length",         "contact_step_length",
+      "speed",            "input_work",          "specific_resistance",
+      "energy_before_impact", "energy_after_impact", "alpha",
+      "impact_energy_loss",   "invariant_drift",     "thetaH_dot_min",
+      "rhs_evaluations"};
+  return columns;
+}
+
+}  // namespace
+
+void BindSimulate(py::module_& m) {
+  const WalkOptions wo;
+  const IntegratorOptions io;
+  m.def(
+      "simulate",
+      [](const py::object& params, const py::object& model, const py::object& set, double rtol,
+         double atol, const std::string& integrator, double max_time, int steps,
+         const py::object& initial, double sample_dt, bool trajectory) {
+        Params p = ResolveParams(params, model, set);
+        ReturnMap& map = *p.map;
+        ApplyIntegrator(&map, rtol, atol, integrator, max_time);
+        const SectionVector z0 =
+            initial.is_none() ? map.DefaultStart() : ToSection(initial, map, "initial");
+        WalkOptions o;
+        o.steps = steps;
+        o.sample_dt = sample_dt;
+        std::string why;
+        if (!o.IsValid(&why)) throw std::invalid_argument(why);
+        std::vector<double> rows;
+        const TrajectorySink sink = [&rows](double t, const std::vector<double>& row) {
+          rows.push_back(t);
+          rows.insert(rows.end(), row.begin(), row.end());
+        };
+        const WalkResult w = RunInterruptible<WalkResult>(
+            [&] { return Walk(map, z0, o, trajectory ? &sink : nullptr); });
+
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        const std::size_t n = w.steps.size();
+        const auto dim = static_cast<std::size_t>(map.dim());
+        std::vector<double> table, before, after;
+        py::list outcomes, messages;
+        for (const StepRecord& r : w.steps) {
+          const bool ok = r.ok();
+          const double values[] = {r.duration,
+                                   ok ? r.figures.step_length : nan,
+                                   ok ? r.figures.contact_step_length : nan,
+                                   ok ? r.speed() : nan,
+                                   ok ? r.input_work : nan,
+                                   ok ? r.specific_resistance() : nan,
+                                   ok ? r.figures.energy_minus : nan,
+                                   ok ? r.figures.energy_plus : nan,
+                                   ok ? r.figures.alpha : nan,
+                                   ok ? r.impact_energy_loss() : nan,
+                                   r.invariant_drift,
+                                   r.min_monitor,
+                                   static_cast<double>(r.rhs_evaluations)};
+          table.insert(table.end(), std::begin(values), std::end(values));
+          for (std::size_t i = 0; i < dim; ++i) {
+            before.push_back(r.z_start[static_cast<Eigen::Index>(i)]);
+            after.push_back(ok ? r.z_next[static_cast<Eigen::Index>(i)] : nan);
+          }
+          outcomes.append(std::string(ToString(r.outcome)));
+          messages.append(r.message);
+        }
+        py::dict d;
+        d["model"] = std::string(map.model_name());
+        d["params"] = ParamsDict(map);
+        d["section"] = map.section_names();
+        d["initial"] = Array(z0);
+        d["completed"] = w.completed;
+        d["total_time"] = w.total_time;
+        d["outcomes"] = outcomes;
+        d["messages"] = messages;
+        d["z_before"] = Array2(n, dim, before);
+        d["z_after"] = Array2(n, dim, after);
+        d["steps"] = MakeTable("Table", StepColumns(), table);
+        if (trajectory) {
+          std::vector<std::string> columns{"t"};
+          for (const auto& c : map.trajectory_columns()) columns.push_back(c);
+          d["trajectory"] = MakeTable("Trajectory", columns, rows);
+        } else {
+          d["trajectory"] = py::none();
+        }
+        d["report"] = WalkReportText(map, w);
+        return MakeResult("Walk", d);
+      },
+      py::arg("params") = py::none(), py::kw_only(), py::arg("model") = py::none(),
+      py::arg("set") = py::none(), py::arg("rtol") = io.rtol, py::arg("atol") = io.atol,
+      py::arg("integrator") = std::string(ToString(io.method)),
+      py::arg("max_time") = io.max_time, py::arg("steps") = wo.steps,
+      py::arg("initial") = py::none(), py::arg("sample_dt") = wo.sample_dt,
+      py::arg("trajectory") = true,
+      R"doc(
+Walks `steps` steps from the section state `initial` (default: the model's start), as
+`gaitcont simulate` (same numbers as its --json; with trajectory=True as when it writes --csv).
+
+params, model, set, rtol, atol, integrator, max_time: as for gaitcont.gait. sample_dt: the
+trajectory's sampling interval (s). trajectory=False skips the dense trajectory.
+
+Returns a gaitcont.Walk: completed (all steps ended in a heel strike), total_time, initial
+(dim,), outcomes / messages (one str per step record: the completed steps, then the failed one
+if any), z_before / z_after ((s, dim); NaN after a failed step), steps (gaitcont.Table (s, 13):
+period, step_length, contact_step_length, speed, input_work, specific_resistance,
+energy_before_impact, energy_after_impact, alpha, impact_energy_loss, invariant_drift,
+thetaH_dot_min, rhs_evaluations; NaN where a failed step has no value), trajectory
+(gaitcont.Trajectory (n, 12) for torso_biped: t, theta1, theta2, theta3, dtheta1, dtheta2,
+dtheta3, u1, u2, E, Xg, Zg, time continuous and Xg absolute across steps; or None), section,
+params, report (the command line's per-step table). A failing walker is not an error.
+)doc");
+}
+
+}  // namespace gaitcont::python

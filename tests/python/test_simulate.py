@@ -1,0 +1,84 @@
+"""gaitcont.simulate equals `gaitcont simulate --json --csv` to the last digit."""
+
+import csv
+import io
+import math
+
+import numpy as np
+import pytest
+
+import gaitcont
+from conftest import json_of, same
+
+STEP_KEYS = ["period", "step_length", "contact_step_length", "speed", "input_work",
+             "specific_resistance", "energy_before_impact", "energy_after_impact", "alpha",
+             "invariant_drift", "thetaH_dot_min", "rhs_evaluations"]
+
+
+def assert_walk_equals_json(w, j):
+    assert w.params == j["params"] and w.section == j["section"]
+    assert w.initial.tolist() == j["initial"]
+    assert w.completed == j["completed"] and w.total_time == j["total_time"]
+    assert len(w.steps) == len(j["steps"]) == len(w.outcomes) == w.z_before.shape[0]
+    for k, s in enumerate(j["steps"]):
+        assert w.outcomes[k] == s["outcome"]
+        assert w.z_before[k].tolist() == s["z_before"]
+        if s["z_after"] is None:
+            assert np.all(np.isnan(w.z_after[k]))
+        else:
+            assert w.z_after[k].tolist() == s["z_after"]
+        for key in STEP_KEYS:
+            assert same(float(w.steps[key][k]), s.get(key)), (k, key)
+        if "energy_before_impact" in s:
+            assert w.steps["impact_energy_loss"][k] == (s["energy_before_impact"]
+                                                       - s["energy_after_impact"])
+
+
+def test_walk_equals_the_command_line(run_cli, table1):
+    code, out = run_cli("simulate", "--params", table1, "--steps", "4", "--sample-dt", "0.02",
+                        outputs=("--json", "--csv"))
+    assert code == 0
+    w = gaitcont.simulate(table1, steps=4, sample_dt=0.02)
+    assert_walk_equals_json(w, json_of(out["--json"]))
+    rows = list(csv.reader(io.StringIO(out["--csv"])))
+    assert tuple(rows[0]) == w.trajectory.columns
+    expected = np.array([[float(x) for x in r] for r in rows[1:]])
+    assert np.array_equal(w.trajectory.data, expected)
+    # Shapes: (s, dim) section states, (s, 13) step table, (n, 12) trajectory.
+    assert w.z_before.shape == (4, 3) and w.z_after.shape == (4, 3)
+    assert w.steps.shape == (4, 13)
+    assert w.trajectory.shape[1] == 12 and len(w.trajectory) > 100
+    assert np.all(np.diff(w.trajectory["t"]) > 0)
+    assert "All 4 steps completed" in w.report
+
+
+def test_walk_without_trajectory_equals_the_command_line_without_csv(run_cli):
+    code, out = run_cli("simulate", "--steps", "3", "--set", "psi=0.02")
+    assert code == 0
+    w = gaitcont.simulate(steps=3, set={"psi": 0.02}, trajectory=False)
+    assert_walk_equals_json(w, json_of(out["--json"]))
+    assert w.trajectory is None
+
+
+def test_a_failing_walker_is_reported_not_raised(run_cli):
+    initial = [-0.2, 0.3, -0.5]
+    code, out = run_cli("simulate", "--initial", "-0.2,0.3,-0.5", "--steps", "3",
+                        outputs=("--json", "--csv"))
+    assert code == 3
+    w = gaitcont.simulate(initial=initial, steps=3)
+    assert_walk_equals_json(w, json_of(out["--json"]))
+    assert not w.completed and w.outcomes[-1] != "heel_strike" and w.messages[-1]
+    assert math.isnan(w.steps["speed"][-1]) and np.all(np.isnan(w.z_after[-1]))
+    assert "FAILED" in w.report
+
+
+@pytest.mark.parametrize("kwargs, field", [
+    ({"steps": 0}, "steps"),
+    ({"sample_dt": -1.0}, "sample_dt"),
+    ({"initial": [0.1, 0.2]}, "initial"),
+    ({"initial": "0.1,0.2,0.3"}, "initial"),
+    ({"atol": 0.0}, "atol"),
+])
+def test_bad_options_raise_value_error(kwargs, field):
+    with pytest.raises(ValueError, match=field):
+        gaitcont.simulate(**kwargs)
