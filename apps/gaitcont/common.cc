@@ -29,13 +29,37 @@ std::unique_ptr<ReturnMap> ModelOptions::Build() const {
   }
   auto map = MakeReturnMap(s.model);
   for (const auto& text : sets) ParseAssignment(text, &s);
-  ApplySettings(s, map.get());
+  try {
+    ApplySettings(s, map.get());
+  } catch (const std::invalid_argument& e) {
+    // A constraint between parameters (e.g. R < a + b): name where they came from.
+    const std::string source = params_file.empty() ? "--set"
+                               : sets.empty()      ? params_file
+                                                   : params_file + " with --set";
+    throw std::invalid_argument(fmt::format("{}: {}", source, e.what()));
+  }
   IntegratorOptions io;
   io.rtol = rtol;
   io.atol = atol;
-  io.method = IntegrationMethodFromString(method);
-  map->set_integrator(io);
+  io.method = WithFlag("--integrator", [&] { return IntegrationMethodFromString(method); });
+  try {
+    map->set_integrator(io);
+  } catch (const std::invalid_argument& e) {
+    // "integrator: rtol = 0 ..." -> "--rtol: rtol = 0 ..."
+    const std::string what = e.what();
+    const char* flag = what.find("atol") != std::string::npos ? "--atol" : "--rtol";
+    throw std::invalid_argument(fmt::format("{}: {}", flag, what));
+  }
   return map;
+}
+
+std::string NameFlag(const std::string& why,
+                     const std::vector<std::pair<std::string, std::string>>& fields) {
+  for (const auto& [field, flag] : fields) {
+    const std::string lead = why.substr(0, why.find_first_of(" :"));
+    if (lead == field) return flag + ": " + why;
+  }
+  return why;
 }
 
 SectionVector ParseSection(const std::string& text, const ReturnMap& map, const char* field) {

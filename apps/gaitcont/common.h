@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,23 @@ struct ModelOptions {
   std::unique_ptr<ReturnMap> Build() const;
 };
 
+// Runs parse() and prefixes the message of an invalid_argument it throws with the flag's name,
+// e.g. "--solver: solver 'x' is not allowed: one of newton, ceres".
+template <class F>
+auto WithFlag(const char* flag, F&& parse) -> decltype(parse()) {
+  try {
+    return parse();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string(flag) + ": " + e.what());
+  }
+}
+
+// An options check's reason ("max_step = -1 is out of range: ...") with the command-line flag
+// of its field in front ("--max-step: max_step = -1 ..."), from (field, flag) pairs; the
+// reason as it is when no field matches.
+std::string NameFlag(const std::string& why,
+                     const std::vector<std::pair<std::string, std::string>>& fields);
+
 // Parses a section state "A,B,C" of the map's dimension.
 SectionVector ParseSection(const std::string& text, const ReturnMap& map, const char* field);
 
@@ -57,5 +75,6 @@ Command AddPlotCommand(CLI::App& app);
 Command AddOptimizeCommand(CLI::App& app);
 Command AddContinueCommand(CLI::App& app);
 Command AddStudyCommand(CLI::App& app);
+Command AddScanCommand(CLI::App& app);
 
 }  // namespace gaitcont::cli

@@ -9,6 +9,7 @@
 #include "gaitcont/io/fig10_figure.h"
 #include "gaitcont/io/figures.h"
 #include "gaitcont/io/output_file.h"
+#include "gaitcont/io/scan_figures.h"
 #include "gaitcont/io/parameter_settings.h"
 #include "gaitcont/poincare/gait.h"
 
@@ -60,7 +61,7 @@ Command AddFiguresCommand(CLI::App& app) {
   struct Args {
     ModelOptions model;
     std::string which = "all";
-    std::string guess, study;
+    std::string guess, study, scan_csv;
     FigureOptions fig;
   };
   auto args = std::make_shared<Args>();
@@ -68,8 +69,9 @@ Command AddFiguresCommand(CLI::App& app) {
       "figures",
       "Render Fig. 8 (trajectories), Fig. 9 (stick diagram), Fig. 10 (parametric study) and an animated GIF");
   args->model.Add(sub);
-  sub->add_option("which", args->which, "fig8, fig9, fig10, animation or all (fig10: torso_biped only)")
-      ->check(CLI::IsMember({"fig8", "fig9", "fig10", "animation", "all"}))
+  sub->add_option("which", args->which,
+                  "fig8, fig9, fig10, animation, all (fig10: torso_biped only), or scan (heat maps of --csv)")
+      ->check(CLI::IsMember({"fig8", "fig9", "fig10", "animation", "all", "scan"}))
       ->capture_default_str();
   sub->add_option("--out", args->fig.out_dir, "Output directory")->capture_default_str();
   sub->add_option("--steps", args->fig.steps, "Steps shown in Fig. 8 and the animation (1..100)")
@@ -77,12 +79,24 @@ Command AddFiguresCommand(CLI::App& app) {
   sub->add_option("--guess", args->guess, "Initial guess of the fixed point (as for `gait`)");
   sub->add_option("--study", args->study,
                   "fig10: draw the CSVs of `study fig10 --out DIR` from DIR instead of running the study");
+  sub->add_option("--csv", args->scan_csv, "scan: the CSV of `gaitcont scan` to draw as heat maps");
   AddSizeOptions(sub, &args->fig);
   sub->footer("Needs gnuplot (Debian gnuplot-nox). Exit status: 0 figures written, 3 no gait, 2 bad input.");
   return {sub, [args]() {
             const Args& a = *args;
             std::string why;
             if (!a.fig.IsValid(&why)) throw std::invalid_argument("--" + why);
+            if (a.which == "scan" || !a.scan_csv.empty()) {
+              if (a.which != "scan") throw std::invalid_argument("--csv: only for `figures scan`");
+              if (a.scan_csv.empty()) throw std::invalid_argument("--csv: `figures scan` needs the scan's CSV");
+              ScanFigureOptions so;
+              so.out_dir = a.fig.out_dir;
+              so.width = a.fig.width;
+              so.height = a.fig.height;
+              so.model = a.model.model.empty() ? std::string(kDefaultModel) : a.model.model;
+              for (const auto& f : RenderScanFigures(a.scan_csv, so)) std::cout << "wrote " << f << "\n";
+              return kExitOk;
+            }
             auto map = a.model.Build();
             const bool seed = map->model_name() == kDefaultModel;
             if (a.which == "fig10" && !seed) {

@@ -3,12 +3,15 @@
 // Each subcommand lives in its own file and adds itself here.
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <exception>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "common.h"
+#include "gaitcont/io/output_file.h"
+#include "gaitcont/sim/interrupt.h"
 
 namespace {
 
@@ -27,6 +30,7 @@ int Main(int argc, char** argv) {
       AddOptimizeCommand(app),
       AddContinueCommand(app),
       AddStudyCommand(app),
+      AddScanCommand(app),
   };
   try {
     app.parse(argc, argv);
@@ -46,11 +50,37 @@ int Main(int argc, char** argv) {
   return kExitBadInput;
 }
 
+// Ctrl-C (SIGINT) and SIGTERM ask the computation to stop (sim/interrupt.h): it winds down
+// within a few map evaluations, and no result file is written (io/output_file.h). The
+// handler is reset by the first signal, so a second Ctrl-C ends the program at once.
+extern "C" void OnInterrupt(int) { gaitcont::RequestInterrupt(); }
+
+void InstallInterruptHandlers() {
+  struct sigaction sa {};
+  sa.sa_handler = OnInterrupt;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESETHAND;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+// 128 + SIGINT, as a shell reports a program ended by Ctrl-C.
+constexpr int kExitInterrupted = 130;
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  InstallInterruptHandlers();
   try {
-    return Main(argc, argv);
+    const int code = Main(argc, argv);
+    if (gaitcont::InterruptRequested()) {
+      std::cerr << "gaitcont: interrupted\n";
+      return kExitInterrupted;
+    }
+    return code;
+  } catch (const gaitcont::Interrupted& e) {
+    std::cerr << "gaitcont: " << e.what() << "\n";
+    return kExitInterrupted;
   } catch (const std::invalid_argument& e) {
     std::cerr << "gaitcont: error: " << e.what() << "\n";
     return kExitBadInput;

@@ -180,6 +180,20 @@ TEST(FiguresCliTest, FigureTenDataIsTheStudy) {
   EXPECT_EQ(RunCli("figures fig10 --model rimless_wheel --out " + dir + "/x").exit_code, 2);
 }
 
+// `figures scan` draws a scan CSV as heat maps of the stated size.
+TEST(FiguresCliTest, ScanHeatMaps) {
+  const std::string dir = TempDir("figures_scan");
+  ASSERT_EQ(RunCli("scan --quiet --grid psi=-0.1:0.05:4,R=0.2:0.4:3 --csv " + dir + "/m.csv").exit_code, 0);
+  const CliResult r = RunCli("figures scan --csv " + dir + "/m.csv --out " + dir + "/img --width 400 --height 300");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  for (const char* stem : {"m_speed", "m_max_multiplier"}) {
+    EXPECT_EQ(PngSize(dir + "/img/" + stem + ".png"), std::make_pair(400u, 300u)) << stem;
+    EXPECT_NE(ReadFile(dir + "/img/" + stem + ".svg").find("</svg>"), std::string::npos) << stem;
+  }
+  EXPECT_EQ(RunCli("figures scan --out " + dir + "/img").exit_code, 2);
+  EXPECT_EQ(RunCli("figures fig8 --csv " + dir + "/m.csv").exit_code, 2);
+}
+
 TEST(FiguresCliTest, PlotDrawsAnyCsvAndRefusesUnknownColumns) {
   const std::string dir = TempDir("plot");
   ASSERT_EQ(RunCli("simulate --steps 2 --csv " + dir + "/w.csv").exit_code, 0);

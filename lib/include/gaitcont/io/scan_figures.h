@@ -1,0 +1,43 @@
+// Heat maps of a scan CSV (scan/scan.h) rendered headless with gnuplot: for a gait scan the
+// speed and the largest |Floquet multiplier|, for a basin scan the steps to the gait; each
+// with the stability boundary marked (gait: between stable and unstable-or-failed neighbours,
+// i.e. where |mu|max crosses 1 or the gait ends; basin: the edge of the basin, between points
+// that reach the gait and points that do not). Points without a value (failed) are left white
+// and marked with a grey dot.
+//
+// The grid must have two axes of at least two values each: the first axis is drawn up (y),
+// the second, the grid's fastest, across (x). Axis labels carry the units of the model's
+// parameters (gait) or section coordinates (basin).
+//
+// Files, for CSV `DIR/NAME.csv` and out_dir OUT: OUT/NAME_speed.{svg,png},
+// OUT/NAME_max_multiplier.{svg,png} (gait) or OUT/NAME_steps.{svg,png} (basin), with the data
+// (.dat) and gnuplot scripts (.gp) beside them. Images are written under temporary names and
+// renamed once gnuplot succeeded.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace gaitcont {
+
+struct ScanFigureOptions {
+  std::string out_dir = "figures";
+  int width = 900;   // image width (px; the SVG's size too)
+  int height = 700;  // image height
+  // The model whose parameter (and section) units label the axes.
+  std::string model = "torso_biped";
+  // Colour range of the |mu|max map: [0, this] (larger values saturate). 2 shows the
+  // boundary at 1 in the middle of the scale.
+  double max_multiplier_range = 2.0;
+  std::string gnuplot = "gnuplot";
+
+  bool IsValid(std::string* why) const;
+};
+
+// Renders the heat maps of the scan CSV `csv_path`; returns the image files (svg, png).
+// Throws std::invalid_argument for a file that is not a two-axis scan CSV or bad options,
+// std::runtime_error when gnuplot fails.
+std::vector<std::string> RenderScanFigures(const std::string& csv_path,
+                                           const ScanFigureOptions& options);
+
+}  // namespace gaitcont

@@ -1,0 +1,259 @@
+#include "gaitcont/io/scan_figures.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "gaitcont/io/figures.h"
+#include "gaitcont/io/output_file.h"
+#include "gaitcont/models.h"
+#include "gnuplot_script.h"
+
+namespace gaitcont {
+
+namespace fs = std::filesystem;
+
+bool ScanFigureOptions::IsValid(std::string* why) const {
+  auto fail = [why](std::string m) {
+    if (why) *why = std::move(m);
+    return false;
+  };
+  if (width < 100 || width > 8000)
+    return fail(fmt::format("width = {} is out of range: allowed 100..8000", width));
+  if (height < 100 || height > 8000)
+    return fail(fmt::format("height = {} is out of range: allowed 100..8000", height));
+  if (!(max_multiplier_range > 1.0 && std::isfinite(max_multiplier_range))) {
+    return fail(fmt::format("max_multiplier_range = {} is out of range: allowed > 1",
+                            max_multiplier_range));
+  }
+  if (out_dir.empty()) return fail("out_dir is empty");
+  return true;
+}
+
+namespace {
+
+std::vector<std::string> SplitCsv(const std::string& line) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t p = line.find(',', start);
+    out.push_back(line.substr(start, p == std::string::npos ? std::string::npos : p - start));
+    if (p == std::string::npos) return out;
+    start = p + 1;
+  }
+}
+
+double Value(const std::string& s) {
+  if (s.empty()) return std::nan("");
+  try {
+    return std::stod(s);
+  } catch (const std::exception&) {
+    return std::nan("");
+  }
+}
+
+struct ScanTable {
+  std::vector<std::string> columns;
+  std::vector<std::vector<std::string>> rows;
+  int Column(const std::string& name) const {
+    const auto it = std::find(columns.begin(), columns.end(), name);
+    return it == columns.end() ? -1 : static_cast<int>(it - columns.begin());
+  }
+};
+
+ScanTable ReadScanCsv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument(fmt::format("scan figures: cannot read '{}'", path));
+  ScanTable t;
+  std::string line;
+  if (!std::getline(in, line))
+    throw std::invalid_argument(fmt::format("scan figures: '{}' is empty", path));
+  t.columns = SplitCsv(line);
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    t.rows.push_back(SplitCsv(line));
+    if (t.rows.back().size() != t.columns.size()) {
+      throw std::invalid_argument(
+          fmt::format("scan figures: '{}' row {} has {} fields, the header {}", path, t.rows.size(),
+                      t.rows.back().size(), t.columns.size()));
+    }
+  }
+  return t;
+}
+
+// The unit of a parameter, or of a section coordinate from the model's section description
+// ("... theta1 [rad], thetadot1 [rad/s] ..."); empty when unknown.
+std::string UnitOf(const ModelInfo* model, const std::string& name) {
+  if (model == nullptr) return {};
+  for (const auto& p : model->parameters) {
+    if (p.name == name) return p.unit == "-" ? std::string() : p.unit;
+  }
+  const std::string key = name + " [";
+  const std::size_t at = model->section.find(key);
+  if (at == std::string::npos) return {};
+  const std::size_t end = model->section.find(']', at + key.size());
+  if (end == std::string::npos) return {};
+  return model->section.substr(at + key.size(), end - at - key.size());
+}
+
+std::string Label(const ModelInfo* model, const std::string& name) {
+  const std::string u = UnitOf(model, name);
+  return internal::Quote(u.empty() ? name : fmt::format("{} [{}]", name, u));
+}
+
+}  // namespace
+
+std::vector<std::string> RenderScanFigures(const std::string& csv_path,
+                                           const ScanFigureOptions& options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("scan figure options: " + why);
+  const ScanTable t = ReadScanCsv(csv_path);
+  const int status = t.Column("status");
+  if (t.Column("index") != 0 || status < 2) {
+    throw std::invalid_argument(
+        fmt::format("scan figures: '{}' is not a scan CSV (index, <axes>, status, ...)", csv_path));
+  }
+  if (status != 3) {
+    throw std::invalid_argument(
+        fmt::format("scan figures: '{}' has {} grid axes: heat maps need 2", csv_path, status - 1));
+  }
+  const bool gait = t.Column("speed") >= 0;
+  if (!gait && t.Column("steps") < 0) {
+    throw std::invalid_argument(fmt::format(
+        "scan figures: '{}' has neither a speed (gait) nor a steps (basin) column", csv_path));
+  }
+  // Grid shape from the rows (first axis slow): nx values of the second axis per block.
+  const std::size_t n = t.rows.size();
+  std::size_t nx = 1;
+  while (nx < n && t.rows[nx][1] == t.rows[0][1]) ++nx;
+  if (n < 4 || nx < 2 || n % nx != 0 || n / nx < 2) {
+    throw std::invalid_argument(fmt::format(
+        "scan figures: '{}' is not a grid of at least 2 x 2 points ({} rows)", csv_path, n));
+  }
+  const std::size_t ny = n / nx;
+  std::vector<double> x(n), y(n);
+  std::vector<int> inside(n);  // stable gait / reaches the gait
+  for (std::size_t i = 0; i < n; ++i) {
+    y[i] = Value(t.rows[i][1]);
+    x[i] = Value(t.rows[i][2]);
+    const bool ok = t.rows[i][status] == "ok";
+    inside[i] = gait ? (ok && t.rows[i][t.Column("stable")] == "1") : ok;
+  }
+  const double dx = (x[nx - 1] - x[0]) / static_cast<double>(nx - 1);
+  const double dy = (y[n - 1] - y[0]) / static_cast<double>(ny - 1);
+
+  ModelInfo info;
+  const ModelInfo* model = nullptr;
+  try {
+    info = FindModel(options.model);
+    model = &info;
+  } catch (const std::invalid_argument&) {
+    model = nullptr;  // axes without units
+  }
+  std::error_code ec;
+  fs::create_directories(options.out_dir, ec);
+  if (ec) {
+    throw std::invalid_argument(
+        fmt::format("--figures: cannot create '{}' ({})", options.out_dir, ec.message()));
+  }
+  FigureOptions fo;
+  fo.out_dir = options.out_dir;
+  fo.width = options.width;
+  fo.height = options.height;
+  fo.gnuplot = options.gnuplot;
+  const std::string stem = fs::path(csv_path).stem().string();
+
+  // The boundary: a cell edge between neighbours on either side of it.
+  std::string boundary, failed;
+  for (std::size_t j = 0; j < ny; ++j) {
+    for (std::size_t i = 0; i < nx; ++i) {
+      const std::size_t k = j * nx + i;
+      if (i + 1 < nx && inside[k] != inside[k + 1]) {
+        boundary += fmt::format("{:.12g} {:.12g} 0 {:.12g}\n", x[k] + dx / 2, y[k] - dy / 2, dy);
+      }
+      if (j + 1 < ny && inside[k] != inside[k + nx]) {
+        boundary += fmt::format("{:.12g} {:.12g} {:.12g} 0\n", x[k] - dx / 2, y[k] + dy / 2, dx);
+      }
+      if (t.rows[k][status] != "ok") failed += fmt::format("{:.12g} {:.12g}\n", x[k], y[k]);
+    }
+  }
+  const std::string boundary_file = internal::Path(fo, stem + "_boundary.dat");
+  const std::string failed_file = internal::Path(fo, stem + "_failed.dat");
+  WriteFileAtomically(boundary_file, boundary);
+  WriteFileAtomically(failed_file, failed);
+
+  struct Map {
+    std::string name, column, cblabel, title;
+    std::string range;  // "set cbrange ..." or empty
+  };
+  std::vector<Map> maps;
+  if (gait) {
+    maps.push_back({"speed", "speed", "speed v [m/s] (Eq. 24)", "walking speed", ""});
+    maps.push_back({"max_multiplier", "max_multiplier_abs", "max |multiplier| [-]",
+                    "largest |Floquet multiplier|",
+                    fmt::format("set cbrange [0:{}]\n", options.max_multiplier_range)});
+  } else {
+    maps.push_back({"steps", "steps", "steps to the gait",
+                    "steps until within the tolerance of the gait", ""});
+  }
+  const std::string boundary_title =
+      gait ? "stability boundary (|{/Symbol m}|_{max} = 1 or end of the gait)"
+           : "edge of the basin";
+  std::vector<std::string> images;
+  for (const Map& m : maps) {
+    const int col = t.Column(m.column);
+    std::string data = fmt::format("# {} {} {}\n", t.columns[2], t.columns[1], m.column);
+    for (std::size_t j = 0; j < ny; ++j) {
+      for (std::size_t i = 0; i < nx; ++i) {
+        const std::size_t k = j * nx + i;
+        const double v = Value(t.rows[k][col]);
+        data += fmt::format("{:.12g} {:.12g} {}\n", x[k], y[k],
+                            std::isfinite(v) ? fmt::format("{:.12g}", v) : std::string("NaN"));
+      }
+      data += "\n";
+    }
+    const std::string dat = internal::Path(fo, fmt::format("{}_{}.dat", stem, m.name));
+    WriteFileAtomically(dat, data);
+    std::string body;
+    body += fmt::format("set title \"{} ({})\"\n", internal::Quote(m.title), internal::Quote(stem));
+    body += fmt::format("set xlabel \"{}\" offset 0,0.3\nset ylabel \"{}\"\nset cblabel \"{}\"\n",
+                        Label(model, t.columns[2]), Label(model, t.columns[1]),
+                        internal::Quote(m.cblabel));
+    body += fmt::format("set xrange [{:.12g}:{:.12g}]\nset yrange [{:.12g}:{:.12g}]\n",
+                        x[0] - dx / 2, x[n - 1] + dx / 2, y[0] - dy / 2, y[n - 1] + dy / 2);
+    body +=
+        "set datafile missing 'NaN'\nset palette rgbformulae 33,13,10\nset key below "
+        "horizontal\nset bmargin 6\n";
+    body += m.range;
+    // Each point a filled cell (boxxyerror) rather than `with image`: failed points have no
+    // value, and an image with holes is no longer a regular grid to gnuplot.
+    body += fmt::format(
+        "plot '{}' using 1:2:({:.12g}):({:.12g}):3 with boxxyerror fill solid 1.0 noborder "
+        "lc palette notitle",
+        dat, dx / 2, dy / 2);
+    if (!boundary.empty()) {
+      body +=
+          fmt::format(", '{}' using 1:2:3:4 with vectors nohead lw 2.5 lc rgb 'black' title \"{}\"",
+                      boundary_file, boundary_title);
+    }
+    if (!failed.empty()) {
+      body +=
+          fmt::format(", '{}' using 1:2 with points pt 7 ps 0.4 lc rgb '#808080' title \"no {}\"",
+                      failed_file, gait ? "gait (failed point)" : "arrival");
+    }
+    body += "\n";
+    const std::string fig = fmt::format("{}_{}", stem, m.name);
+    std::vector<std::string> files;
+    const std::string script = internal::Terminals(fo, fig, body, &files);
+    internal::Finish(fo, fig, script, files);
+    images.insert(images.end(), files.begin(), files.end());
+  }
+  return images;
+}
+
+}  // namespace gaitcont

@@ -1,0 +1,475 @@
+#include "gaitcont/scan/scan.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <stdexcept>
+#include <thread>
+
+#include "gaitcont/sim/interrupt.h"
+
+namespace gaitcont {
+
+std::string_view ToString(ScanKind kind) {
+  switch (kind) {
+    case ScanKind::kGait:
+      return "gait";
+    case ScanKind::kBasin:
+      return "basin";
+  }
+  return "unknown";
+}
+
+ScanKind ScanKindFromString(std::string_view text, std::string_view field) {
+  if (text == "gait") return ScanKind::kGait;
+  if (text == "basin") return ScanKind::kBasin;
+  throw std::invalid_argument(
+      fmt::format("{}: '{}' is not allowed: gait or basin", field, std::string(text)));
+}
+
+std::string ProgressLine(const ScanProgress& p) {
+  const double pct = p.points_total > 0 ? 100.0 * p.points_done / p.points_total : 100.0;
+  const double rate = p.seconds > 0 ? p.points_this_run / p.seconds : 0.0;
+  const long left = p.points_total - p.points_done;
+  std::string eta = rate > 0 ? fmt::format("{:.1f} s left", left / rate) : "time left unknown";
+  if (left == 0) eta = "done";
+  return fmt::format("scan: {}/{} points ({:.1f}%), {}/{} lines, {:.1f} points/s, {}",
+                     p.points_done, p.points_total, pct, p.lines_done, p.lines_total, rate, eta);
+}
+
+GaitOptions ScanOptions::DefaultGait() {
+  GaitOptions g;
+  g.fixed_point.jacobian = JacobianMethod::kExact;
+  g.floquet_fd = false;
+  g.floquet_exact = true;
+  return g;
+}
+
+bool ScanOptions::IsValid(std::string* why) const {
+  auto fail = [why](std::string m) {
+    if (why) *why = std::move(m);
+    return false;
+  };
+  if (grid.axes.empty()) return fail("--grid: the grid has no axes: allowed NAME=LO:HI:N[,...]");
+  if (max_steps < 1 || max_steps > 100000) {
+    return fail(fmt::format("--max-steps: {} is out of range: allowed 1..100000", max_steps));
+  }
+  if (!(std::isfinite(tolerance) && tolerance > 0)) {
+    return fail(fmt::format("--tol: {} is out of range: allowed a finite number > 0", tolerance));
+  }
+  if (threads < 0 || threads > 1024) {
+    return fail(fmt::format("--threads: {} is out of range: allowed 0 (all cores)..1024", threads));
+  }
+  if (stop_after_lines < 0) {
+    return fail(
+        fmt::format("--stop-after-lines: {} is out of range: allowed >= 0", stop_after_lines));
+  }
+  if (!(gait.floquet_exact || gait.floquet_fd)) {
+    return fail("gait options: the multipliers are needed (floquet_exact or floquet_fd)");
+  }
+  std::string w;
+  if (!gait.fixed_point.IsValid(&w)) return fail("gait options: " + w);
+  return true;
+}
+
+std::uint64_t Fnv1a64(std::string_view text) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+namespace {
+
+// Numbers round-trip (continuation/branch_output.cc's convention); no value, no text.
+std::string Num(double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string(); }
+
+std::vector<std::pair<std::string, double>> Settings(const Grid& grid,
+                                                     const std::vector<double>& x) {
+  std::vector<std::pair<std::string, double>> s;
+  for (std::size_t k = 0; k < grid.axes.size(); ++k) s.emplace_back(grid.axes[k].name, x[k]);
+  return s;
+}
+
+std::string GaitFailure(const GaitResult& g) {
+  const FixedPointSummary& f = g.fixed_point;
+  if (!g.converged) {
+    if ((f.termination == FixedPointTermination::kStepFailed ||
+         f.termination == FixedPointTermination::kWarmupFailed) &&
+        !f.record.ok()) {
+      return std::string(ToString(f.record.outcome));
+    }
+    return std::string(ToString(f.termination));
+  }
+  if (!g.record.ok()) return std::string(ToString(g.record.outcome));
+  const FloquetResult* fl = g.floquet();
+  if (fl == nullptr || !fl->ok) return "floquet_failed";
+  return "ok";
+}
+
+}  // namespace
+
+ScanSetup::ScanSetup(const ReturnMap& map, const ScanOptions& options)
+    : options_(options), map_(map.Clone()) {
+  options_.progress = nullptr;
+  std::string why;
+  if (!options_.IsValid(&why)) throw std::invalid_argument(why);
+  const Grid& g = options_.grid;
+  if (options_.kind == ScanKind::kGait) {
+    const auto info = map_->parameter_info();
+    for (const auto& a : g.axes) {
+      const auto it = std::find_if(info.begin(), info.end(),
+                                   [&](const ParameterInfo& p) { return p.name == a.name; });
+      if (it == info.end()) {
+        std::string names;
+        for (const auto& p : info) {
+          if (!names.empty()) names += ", ";
+          names += p.name;
+        }
+        throw std::invalid_argument(
+            fmt::format("--grid: '{}' is not a parameter of model {}: allowed {}", a.name,
+                        map_->model_name(), names));
+      }
+      // Each end of each axis on its own must be admitted (ranges such as R >= 0); whether
+      // a combination is (R < a + b) is the point's business: invalid_parameters.
+      for (double v : {a.lo, a.hi}) {
+        auto m = map_->Clone();
+        try {
+          m->SetParameter(a.name, v);
+        } catch (const std::invalid_argument& e) {
+          throw std::invalid_argument(fmt::format("--grid: axis {}: {}", a.name, e.what()));
+        }
+      }
+    }
+    return;
+  }
+  // Basin: the axes are section coordinates.
+  const auto names = map_->section_names();
+  std::string list;
+  for (const auto& n : names) {
+    if (!list.empty()) list += ", ";
+    list += n;
+  }
+  for (const auto& a : g.axes) {
+    const auto it = std::find(names.begin(), names.end(), a.name);
+    if (it == names.end()) {
+      throw std::invalid_argument(
+          fmt::format("--grid: '{}' is not a section coordinate of model {}: allowed {}", a.name,
+                      map_->model_name(), list));
+    }
+    section_axis_.push_back(static_cast<int>(it - names.begin()));
+  }
+  const GaitResult gr = SolveGait(*map_, options_.gait);
+  const std::string f = GaitFailure(gr);
+  if (f != "ok") {
+    failure_ = fmt::format("no gait at the model's parameters ({}): {}", f, gr.fixed_point.message);
+    return;
+  }
+  z_star_ = gr.fixed_point.z;
+}
+
+std::string ScanSetup::Header() const {
+  std::string h = "index";
+  for (const auto& a : grid().axes) {
+    h += ',';
+    h += a.name;
+  }
+  if (options_.kind == ScanKind::kGait) {
+    h += ",status,speed,period,step_length,max_multiplier_abs,stable";
+    for (const auto& n : map_->section_names()) {
+      h += ',';
+      h += n;
+    }
+    h += ",residual,iterations,warm_start";
+  } else {
+    h += ",status,steps,distance";
+  }
+  h += '\n';
+  return h;
+}
+
+std::string ScanSetup::Signature() const {
+  const ReturnMap& m = *map_;
+  std::string s = fmt::format("kind={}\nmodel={}\ngrid={}\n", ToString(options_.kind),
+                              m.model_name(), grid().Spec());
+  for (const auto& p : m.parameter_info())
+    s += fmt::format("{}={}\n", p.name, Num(m.GetParameter(p.name)));
+  for (const auto& c : m.choice_info()) s += fmt::format("{}={}\n", c.name, m.GetChoice(c.name));
+  const IntegratorOptions& io = m.integrator();
+  s += fmt::format("integrator={} rtol={} atol={} max_time={} event_tol={}\n", ToString(io.method),
+                   io.rtol, io.atol, io.max_time, io.event_time_tolerance);
+  const FixedPointOptions& f = options_.gait.fixed_point;
+  s += fmt::format(
+      "solver={} jacobian={} warmup={} warmup_tol={} max_iter={} residual_tol={} fd_step={} "
+      "floquet_exact={} floquet_fd={} warm_start={}\n",
+      ToString(f.solver), ToString(f.jacobian), f.warmup_steps, f.warmup_tolerance,
+      f.max_iterations, f.residual_tolerance, f.fd_relative_step, options_.gait.floquet_exact,
+      options_.gait.floquet_fd, options_.warm_start);
+  if (f.initial_guess) s += fmt::format("guess={}\n", fmt::join(*f.initial_guess, ","));
+  if (options_.kind == ScanKind::kBasin) {
+    s += fmt::format("max_steps={} tol={}\n", options_.max_steps, options_.tolerance);
+  }
+  return s;
+}
+
+std::uint64_t ScanSetup::SignatureHash() const { return Fnv1a64(Signature()); }
+
+ScanPoint ScanSetup::SolveGaitPoint(ReturnMap* work, long index,
+                                    const std::optional<SectionVector>& guess,
+                                    bool* interrupted) const {
+  ScanPoint p;
+  p.index = index;
+  p.coordinates = grid().Point(index);
+  try {
+    work->SetParameters(Settings(grid(), p.coordinates), {});
+  } catch (const std::invalid_argument&) {
+    p.status = "invalid_parameters";
+    return p;
+  }
+  GaitOptions go = options_.gait;
+  GaitResult g;
+  bool solved = false;
+  if (guess) {
+    go.fixed_point.initial_guess = *guess;
+    g = SolveGait(*work, go);
+    solved = GaitFailure(g) == "ok";
+    p.warm_start = solved;
+  }
+  if (!solved) {
+    // The cold start: the options' own (by default the warm-up walk from the default start).
+    go.fixed_point.initial_guess = options_.gait.fixed_point.initial_guess;
+    g = SolveGait(*work, go);
+  }
+  if (InterruptRequested()) {
+    *interrupted = true;
+    return p;
+  }
+  p.status = GaitFailure(g);
+  p.iterations = g.fixed_point.iterations;
+  if (!p.ok()) return p;
+  p.z = g.fixed_point.z;
+  p.residual = g.fixed_point.residual;
+  p.figures = g.figures;
+  p.max_multiplier_abs = g.max_multiplier_abs();
+  p.stable = g.stable();
+  return p;
+}
+
+ScanPoint ScanSetup::WalkBasinPoint(const ReturnMap& work, long index, bool* interrupted) const {
+  ScanPoint p;
+  p.index = index;
+  p.coordinates = grid().Point(index);
+  SectionVector z = z_star_;
+  for (std::size_t k = 0; k < section_axis_.size(); ++k) z[section_axis_[k]] = p.coordinates[k];
+  p.distance = (z - z_star_).lpNorm<Eigen::Infinity>();
+  if (p.distance < options_.tolerance) {
+    p.steps = 0;
+    return p;
+  }
+  // Step by step rather than poincare/walk.h's Walk: the walk ends as soon as it arrives,
+  // which Walk (a fixed number of steps) cannot tell.
+  for (int k = 1; k <= options_.max_steps; ++k) {
+    const StepRecord r = work.Evaluate(z);
+    if (r.outcome == StepOutcome::kInterrupted || InterruptRequested()) {
+      *interrupted = true;
+      return p;
+    }
+    if (!r.ok()) {
+      p.status = std::string(ToString(r.outcome));
+      p.steps = k;  // the step that failed (not reported: the row's steps field is empty)
+      return p;
+    }
+    z = r.z_next;
+    p.distance = (z - z_star_).lpNorm<Eigen::Infinity>();
+    if (!std::isfinite(p.distance)) {
+      p.status = "non_finite";
+      return p;
+    }
+    if (p.distance < options_.tolerance) {
+      p.steps = k;
+      return p;
+    }
+  }
+  p.status = "not_converged";
+  return p;
+}
+
+std::vector<ScanPoint> ScanSetup::SolveLine(ReturnMap* work, long line, bool* interrupted) const {
+  *interrupted = false;
+  std::vector<ScanPoint> out;
+  const int n = grid().line_length();
+  out.reserve(n);
+  std::optional<SectionVector> guess;
+  for (int i = 0; i < n; ++i) {
+    const long index = line * n + i;
+    if (options_.kind == ScanKind::kGait) {
+      out.push_back(SolveGaitPoint(work, index, guess, interrupted));
+      if (options_.warm_start && out.back().ok()) guess = out.back().z;
+    } else {
+      out.push_back(WalkBasinPoint(*work, index, interrupted));
+    }
+    if (*interrupted) return {};
+  }
+  return out;
+}
+
+std::string ScanSetup::LineCsv(const std::vector<ScanPoint>& points) const {
+  std::string s;
+  const int dim = map_->dim();
+  for (const auto& p : points) {
+    s += fmt::format("{}", p.index);
+    for (double c : p.coordinates) {
+      s += ',';
+      s += Num(c);
+    }
+    s += ',';
+    s += p.status;
+    if (options_.kind == ScanKind::kGait) {
+      if (p.ok()) {
+        s += fmt::format(",{},{},{},{},{}", Num(p.figures.speed), Num(p.figures.period),
+                         Num(p.figures.step_length), Num(p.max_multiplier_abs), p.stable ? 1 : 0);
+        for (int i = 0; i < dim; ++i) {
+          s += ',';
+          s += Num(p.z[i]);
+        }
+        s += fmt::format(",{},{},{}", Num(p.residual), p.iterations, p.warm_start ? 1 : 0);
+      } else {
+        s += ",,,,,";
+        for (int i = 0; i < dim; ++i) s += ",";
+        s += fmt::format(",,{},{}", p.iterations, p.warm_start ? 1 : 0);
+      }
+    } else {
+      s += fmt::format(",{},{}", p.ok() ? fmt::format("{}", p.steps) : std::string(),
+                       Num(p.distance));
+    }
+    s += "\n";
+  }
+  return s;
+}
+
+std::string ScanSetup::Csv(const std::map<long, std::string>& lines) const {
+  std::string s = Header();
+  const long n = grid().lines();
+  for (long k = 0; k < n; ++k) {
+    const auto it = lines.find(k);
+    if (it == lines.end()) throw std::logic_error(fmt::format("scan CSV: line {} is missing", k));
+    s += it->second;
+  }
+  return s;
+}
+
+LinesRun ComputeLines(const ScanSetup& setup, const std::vector<long>& lines, int threads,
+                      long stop_after,
+                      const std::function<void(long line, const std::string& text)>& sink) {
+  if (threads < 0 || threads > 1024) {
+    throw std::invalid_argument(
+        fmt::format("--threads: {} is out of range: allowed 0 (all cores)..1024", threads));
+  }
+  std::atomic<std::size_t> next{0};
+  std::atomic<long> computed{0};
+  std::atomic<bool> interrupted{false}, stopped{false}, failed{false};
+  std::mutex sink_mutex;
+  std::exception_ptr error;
+  auto worker = [&]() {
+    try {
+      auto work = setup.map().Clone();
+      for (;;) {
+        if (interrupted || stopped || failed || InterruptRequested()) return;
+        const std::size_t i = next.fetch_add(1);
+        if (i >= lines.size()) return;
+        bool stop = false;
+        const std::vector<ScanPoint> pts = setup.SolveLine(work.get(), lines[i], &stop);
+        if (stop) {
+          interrupted = true;
+          return;
+        }
+        const std::string text = setup.LineCsv(pts);
+        const std::lock_guard<std::mutex> lock(sink_mutex);
+        sink(lines[i], text);
+        const long c = ++computed;
+        if (stop_after > 0 && c >= stop_after) stopped = true;
+      }
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(sink_mutex);
+      if (!error) error = std::current_exception();
+      failed = true;
+    }
+  };
+  int n = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
+  n = std::clamp(n, 1, std::max(1, static_cast<int>(lines.size())));
+  if (n == 1) {
+    worker();
+  } else {
+    std::vector<std::jthread> pool;
+    pool.reserve(n);
+    for (int k = 0; k < n; ++k) pool.emplace_back(worker);
+  }
+  if (error) std::rethrow_exception(error);
+  LinesRun r;
+  r.computed = computed;
+  r.interrupted = interrupted || InterruptRequested();
+  r.stopped = stopped && !r.interrupted;
+  // Stopped with every line done is a complete run.
+  if (r.stopped && static_cast<std::size_t>(r.computed) == lines.size()) r.stopped = false;
+  return r;
+}
+
+ScanResult RunScan(const ReturnMap& map, const ScanOptions& options,
+                   std::function<void(const std::string&)> log) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  const ScanSetup setup(map, options);
+  ScanResult result;
+  const Grid& g = setup.grid();
+  result.lines_total = g.lines();
+  if (!setup.usable()) {
+    result.failure = setup.failure();
+    return result;
+  }
+  std::unique_ptr<ScanCheckpoint> checkpoint;
+  std::map<long, std::string> lines;
+  if (!options.checkpoint.empty()) {
+    checkpoint = std::make_unique<ScanCheckpoint>(options.checkpoint, setup, options.fresh);
+    lines = checkpoint->resumed();
+    result.lines_resumed = static_cast<long>(lines.size());
+    if (log) {
+      log(fmt::format("scan: resumed {} of {} lines from {}", result.lines_resumed,
+                      result.lines_total, checkpoint->path()));
+    }
+  }
+  std::vector<long> todo;
+  for (long k = 0; k < result.lines_total; ++k) {
+    if (!lines.count(k)) todo.push_back(k);
+  }
+  ScanProgress pr;
+  pr.lines_total = result.lines_total;
+  pr.points_total = g.size();
+  pr.lines_done = static_cast<long>(lines.size());
+  pr.points_done = pr.lines_done * g.line_length();
+  const LinesRun run = ComputeLines(setup, todo, options.threads, options.stop_after_lines,
+                                    [&](long line, const std::string& text) {
+                                      if (checkpoint) checkpoint->Append(line, text);
+                                      lines.emplace(line, text);
+                                      ++pr.lines_done;
+                                      pr.points_done += g.line_length();
+                                      pr.points_this_run += g.line_length();
+                                      pr.seconds =
+                                          std::chrono::duration<double>(Clock::now() - t0).count();
+                                      if (options.progress) options.progress(pr);
+                                    });
+  result.lines_computed = run.computed;
+  result.points_computed = run.computed * g.line_length();
+  result.interrupted = run.interrupted || run.stopped;
+  result.complete = static_cast<long>(lines.size()) == result.lines_total && !result.interrupted;
+  if (result.complete) result.csv = setup.Csv(lines);
+  result.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace gaitcont
