@@ -18,6 +18,7 @@
 #include "gaitcont/poincare/fixed_point.h"
 #include "gaitcont/poincare/floquet.h"
 #include "gaitcont/poincare/return_map.h"
+#include "gaitcont/poincare/ridders_jacobian.h"
 
 namespace gaitcont {
 namespace {
@@ -48,6 +49,10 @@ constexpr double kExactMultiplierTolerance = 1e-12;
 // the two slopes, 1.3e-11 at best (h = 1e-5). The FD multiplier does not reach 1e-12;
 // asserted at 5e-10, 3.5x the worst measured (docs/validation.md).
 constexpr double kFdMultiplierTolerance = 5e-10;
+// Ridders' extrapolation of the central differences (poincare/ridders_jacobian.h) from
+// h = 0.1 (relative): the brief's 1e-12 for the finite-difference method too (measured
+// 7e-14 and 1.9e-13 at the two slopes).
+constexpr double kRiddersMultiplierTolerance = 1e-12;
 
 IntegratorOptions Accurate() {
   IntegratorOptions o;
@@ -178,6 +183,17 @@ void CheckTedrakeExample(const std::string& name) {
   EXPECT_NEAR(exact.multipliers[0].re, cf.Multiplier(), kExactMultiplierTolerance);
   EXPECT_NEAR(exact.multipliers[0].re, v["multiplier"].as<double>(), kExactMultiplierTolerance);
   EXPECT_NEAR(fd.multipliers[0].re, cf.Multiplier(), kFdMultiplierTolerance);
+  // Finite differences extrapolated by Ridders' tableau reach the brief's 1e-12.
+  for (double h0 : {3e-3, 1e-2, 3e-2, 1e-1, 3e-1}) {
+    const FloquetResult f = ComputeFloquetRidders(map, s.z, h0);
+    std::printf("[ measured ] ridders h0 = %.0e: |mu_fd - cos^2 2a| = %.1e (%ld maps)\n", h0,
+                std::abs(f.multipliers[0].re - cf.Multiplier()), f.map_evaluations);
+  }
+  const FloquetResult ridders = ComputeFloquetRidders(map, s.z);
+  ASSERT_TRUE(ridders.ok) << ridders.message;
+  EXPECT_NEAR(ridders.multipliers[0].re, cf.Multiplier(), kRiddersMultiplierTolerance);
+  std::printf("[ measured ] ridders: |mu_fd - cos^2 2a| = %.1e with %ld maps\n",
+              std::abs(ridders.multipliers[0].re - cf.Multiplier()), ridders.map_evaluations);
   EXPECT_TRUE(exact.stable());
   std::printf("[ measured ] %s: |z* - closed form| = %.1e, |mu_exact - cos^2 2a| = %.1e, "
               "|mu_fd - cos^2 2a| = %.1e\n",

@@ -20,6 +20,7 @@
 #include "benchmarks.h"
 #include "gaitcont/poincare/fixed_point.h"
 #include "gaitcont/poincare/floquet.h"
+#include "gaitcont/poincare/ridders_jacobian.h"
 #include "gaitcont/poincare/return_map.h"
 
 namespace gaitcont {
@@ -54,6 +55,10 @@ constexpr double kFourDigits = 5e-4;
 // from h = 1e-3 down to 1e-6 (1.1e-6 at the default h); the multipliers err by 1.7e-7
 // (stable) and 8.3e-7 (unstable). Asserted at the DP truncation bound's 5e-6.
 constexpr double kFdMultiplierTolerance = 5e-6;
+// Ridders' extrapolated differences from h = 0.1: measured 1.8e-11 on the stable gait
+// (against 1.7e-7 for plain differences); asserted at 1e-10, the brief's bound for the
+// exact multipliers, a margin of 5.
+constexpr double kRiddersMultiplierTolerance = 1e-10;
 // The post-strike phidot is (1 - cos 2theta) thetadot exactly, so DP has rank 2 and its third
 // eigenvalue is 0 to round-off times |DP| (measured below 1e-15).
 constexpr double kStructuralZero = 1e-12;
@@ -226,6 +231,17 @@ TEST(SimplestWalker, StableGaitAtGamma0009MatchesBhounsuleAndGarcia) {
                 (f.jacobian - g.exact.jacobian).lpNorm<Eigen::Infinity>());
   }
   EXPECT_TRUE(g.fd.stable());
+  // Ridders' extrapolation of the differences (poincare/ridders_jacobian.h) removes the
+  // truncation error that limits the plain ones on this curved map.
+  for (double h0 : {1e-1, 3e-2, 1e-2, 3e-3}) {
+    const FloquetResult f = ComputeFloquetRidders(map, g.fp.z, h0);
+    std::printf("[ measured ] ridders h0 = %.0e: %s multiplier error %.1e, |DP - DP_exact| = %.1e (%ld maps)\n", h0,
+                f.ok ? "" : f.message.c_str(), f.ok ? MultiplierError({f.multipliers[0], f.multipliers[1]}, published) : -1.0,
+                f.ok ? (f.jacobian - g.exact.jacobian).lpNorm<Eigen::Infinity>() : -1.0, f.map_evaluations);
+  }
+  const FloquetResult ridders = ComputeFloquetRidders(map, g.fp.z);
+  ASSERT_TRUE(ridders.ok) << ridders.message;
+  EXPECT_LE(MultiplierError({ridders.multipliers[0], ridders.multipliers[1]}, published), kRiddersMultiplierTolerance);
 
   // Step period: 3.882 in Bhounsule's code (verified, 4 digits); 3.88246375285 reproduced for
   // the yaml (12 digits, RK4 at h = 5e-4 and 2.5e-4 agreeing to 3e-15 in the state).
