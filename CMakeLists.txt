@@ -15,6 +15,7 @@ option(GAITCONT_BUILD_TESTS "Build the test suites" ${PROJECT_IS_TOP_LEVEL})
 option(GAITCONT_BUILD_BENCH "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(GAITCONT_BUILD_PYTHON "Build the Python module (pybind11, /usr/bin/python3)" ${PROJECT_IS_TOP_LEVEL})
 option(GAITCONT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GAITCONT_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; make fuzz)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GaitcontWarnings)
@@ -23,6 +24,16 @@ include(GaitcontDependencies)
 if(GAITCONT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(GAITCONT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GAITCONT_FUZZ needs clang (CXX=clang++): libFuzzer is clang's")
+  endif()
+  # Coverage instrumentation and sanitizers for everything we compile; the fuzz programs
+  # link libFuzzer's main (tests/fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -8,7 +8,7 @@ JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
 WERROR  := $(if $(filter true 1,$(CI)),ON,OFF)
 GAITCONT = $(BUILD)/apps/gaitcont
 
-.PHONY: run test setup build asan bench clean docs-figures
+.PHONY: run test setup build asan fuzz bench clean docs-figures
 
 setup:
 	@bash scripts/setup.sh
@@ -28,18 +28,36 @@ test: build
 
 # The suite under AddressSanitizer + UndefinedBehaviorSanitizer (preset "asan" does the same).
 asan: setup
-	cmake -S . -B $(ASAN) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGAITCONT_SANITIZE=ON -DGAITCONT_BUILD_BENCH=OFF
+	cmake -S . -B $(ASAN) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGAITCONT_SANITIZE=ON -DGAITCONT_BUILD_BENCH=OFF -DGAITCONT_BUILD_PYTHON=OFF
 	cmake --build $(ASAN) -j $(JOBS)
 	ctest --test-dir $(ASAN) --output-on-failure -j $(JOBS) --timeout 1200
+
+# The parameter parsers under libFuzzer (clang, ASan, UBSan), each for FUZZ_SECONDS, from the
+# seed corpus in tests/fuzz/corpus (new inputs go to a scratch copy, not the repository).
+FUZZ         ?= build/fuzz
+FUZZ_SECONDS ?= 30
+fuzz: setup
+	CXX=clang++ cmake -S . -B $(FUZZ) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGAITCONT_FUZZ=ON \
+	  -DGAITCONT_BUILD_APPS=OFF -DGAITCONT_BUILD_BENCH=OFF -DGAITCONT_BUILD_PYTHON=OFF
+	cmake --build $(FUZZ) -j $(JOBS) --target parameter_file_fuzz set_fuzz
+	@for t in parameter_file set; do \
+	  rm -rf $(FUZZ)/corpus-$$t && cp -r tests/fuzz/corpus/$$t $(FUZZ)/corpus-$$t && \
+	  echo "== fuzz $$t for $(FUZZ_SECONDS) s" && \
+	  $(FUZZ)/tests/fuzz/$${t}_fuzz -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=4096 \
+	    -print_final_stats=1 $(FUZZ)/corpus-$$t || exit 1; \
+	done
 
 bench: build
 	@for b in $(BUILD)/bench/*_bench; do echo "== $$b"; $$b --benchmark_min_time=0.5; done
 
 clean:
-	rm -rf $(BUILD) $(ASAN)
+	rm -rf $(BUILD) $(ASAN) $(FUZZ)
 
-# The README's pictures (docs/img/): the Table I gait's Fig. 8 and stick diagram.
+# The README's pictures (docs/img/): the Table I gait's Fig. 8 and stick diagram, and the
+# Fig. 10 panels of the parametric study.
 docs-figures: build
 	$(GAITCONT) figures fig8 --params data/params/table1.yaml --out $(BUILD)/docs-figures --width 800 --height 540
 	$(GAITCONT) figures fig9 --params data/params/table1.yaml --out $(BUILD)/docs-figures --width 640 --height 420
-	mkdir -p docs/img && cp $(BUILD)/docs-figures/fig8.png $(BUILD)/docs-figures/fig9.png docs/img/
+	$(GAITCONT) figures fig10 --out $(BUILD)/docs-figures --width 480 --height 400
+	mkdir -p docs/img && cp $(BUILD)/docs-figures/fig8.png $(BUILD)/docs-figures/fig9.png \
+	  $(BUILD)/docs-figures/fig10.png docs/img/

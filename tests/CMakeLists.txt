@@ -15,7 +15,7 @@ function(gaitcont_add_test name)
     target_compile_definitions(${name} PRIVATE GAITCONT_CLI="$<TARGET_FILE:gaitcont_cli>")
   endif()
   gaitcont_set_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
 endfunction()
 
 add_subdirectory(model)

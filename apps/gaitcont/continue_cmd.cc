@@ -108,8 +108,12 @@ Command AddContinueCommand(CLI::App& app) {
             o.from = a.from;
             o.to = a.to;
             o.start = a.start;
-            o.method = ContinuationMethodFromString(a.method);
+            o.method = WithFlag("--method", [&] { return ContinuationMethodFromString(a.method); });
             o.initial_step = a.step;
+            if (!(a.max_step >= 0) || !std::isfinite(a.max_step)) {
+              throw std::invalid_argument(fmt::format(
+                  "--max-step: {} is out of range: allowed > 0 (0 or absent: --step's)", a.max_step));
+            }
             o.max_step = a.max_step > 0 ? a.max_step : a.step;
             if (a.max_step > 0 && a.step > a.max_step) o.initial_step = a.max_step;
             o.min_step = a.min_step;
@@ -120,7 +124,7 @@ Command AddContinueCommand(CLI::App& app) {
               std::string item;
               for (std::size_t i = 0; i <= a.stop_at.size(); ++i) {
                 if (i == a.stop_at.size() || a.stop_at[i] == ',') {
-                  const BranchEventType t = BranchEventTypeFromString(item);
+                  const BranchEventType t = WithFlag("--stop-at", [&] { return BranchEventTypeFromString(item); });
                   if (!IsBifurcation(t)) {
                     throw std::invalid_argument(fmt::format(
                         "--stop-at: '{}' is not allowed: one of fold, period_doubling, "
@@ -135,7 +139,12 @@ Command AddContinueCommand(CLI::App& app) {
               }
             }
             std::string why;
-            if (!o.IsValid(&why)) throw std::invalid_argument(why);
+            if (!o.IsValid(&why)) {
+              throw std::invalid_argument(NameFlag(
+                  why, {{"from", "--from"}, {"to", "--to"}, {"start", "--start"}, {"initial_step", "--step"},
+                        {"max_step", "--max-step"}, {"min_step", "--min-step"}, {"max_points", "--max-points"},
+                        {"threads", "--threads"}, {"parameter", "--param"}}));
+            }
             std::vector<BranchJob> jobs;
             if (!a.family.empty()) {
               std::string name;

@@ -42,7 +42,7 @@ Command AddGaitCommand(CLI::App& app) {
             }
             auto map = a.model.Build();
             GaitOptions go;
-            go.fixed_point.solver = FixedPointSolverTypeFromString(a.solver);
+            go.fixed_point.solver = WithFlag("--solver", [&] { return FixedPointSolverTypeFromString(a.solver); });
             if (!a.guess.empty()) go.fixed_point.initial_guess = ParseSection(a.guess, *map, "--guess");
             go.floquet_fd = a.floquet != "exact";
             go.floquet_exact = a.floquet != "fd";

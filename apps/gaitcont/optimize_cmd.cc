@@ -68,10 +68,17 @@ Command AddOptimizeCommand(CLI::App& app) {
                                                   : ParseBounds(a.bounds, "--bounds"),
                                  "--bounds");
             CheckVariables(*map, options.variables, "--bounds");
-            options.optimizer.algorithm = OptimizationAlgorithmFromString(a.algorithm);
+            options.optimizer.algorithm =
+                WithFlag("--algorithm", [&] { return OptimizationAlgorithmFromString(a.algorithm); });
             options.optimizer.polish = !a.no_polish;
             std::string why;
-            if (!options.IsValid(&why)) throw std::invalid_argument("optimize options: " + why);
+            if (!options.IsValid(&why)) {
+              throw std::invalid_argument(NameFlag(
+                  why, {{"optimizer.max_global_evaluations", "--max-evaluations"},
+                        {"optimizer.max_local_evaluations", "--max-local-evaluations"},
+                        {"optimizer.xtol", "--xtol"}, {"optimizer.max_seconds", "--max-seconds"},
+                        {"margin", "--margin"}, {"min_thetaH_dot", "--min-thetaH-dot"}, {"variables", "--vars"}}));
+            }
             if (!a.quiet) {
               // Progress every 100 evaluations and at each change of phase.
               auto last_phase = std::make_shared<std::string>();

@@ -145,6 +145,11 @@ ParameterSettings ParseParameterDocument(std::string_view text, std::string_view
         throw std::invalid_argument(
             fmt::format("{}key '{}' must be a number ({})", where, key, p->unit));
       }
+      // A quoted scalar is a string in YAML ("5.0"): a wrong type, not a number.
+      if (v.Tag() == "!") {
+        throw std::invalid_argument(fmt::format("{}key '{}' must be a number ({}), not the quoted string '{}'",
+                                                where, key, p->unit, v.as<std::string>()));
+      }
       const double x = ParseNumber(v.as<std::string>(), where + "key '" + key + "'");
       if (!p->Admits(x)) {
         throw std::invalid_argument(fmt::format("{}parameter {} = {} is out of range: allowed {}",
@@ -185,8 +190,18 @@ void ParseAssignment(std::string_view text, ParameterSettings* s) {
     throw std::invalid_argument(
         fmt::format("--set: '{}' is not KEY=VALUE", std::string(text)));
   }
-  const std::string key(text.substr(0, eq));
-  const std::string value(text.substr(eq + 1));
+  // Blanks around the key and the value are ignored ("m = 7").
+  auto trim = [](std::string_view t) {
+    const std::size_t b = t.find_first_not_of(" \t");
+    if (b == std::string_view::npos) return std::string();
+    const std::size_t e = t.find_last_not_of(" \t");
+    return std::string(t.substr(b, e - b + 1));
+  };
+  const std::string key = trim(text.substr(0, eq));
+  const std::string value = trim(text.substr(eq + 1));
+  if (key.empty()) {
+    throw std::invalid_argument(fmt::format("--set: '{}' is not KEY=VALUE", std::string(text)));
+  }
   const ModelInfo info = FindModel(s->model);
   if (const ParameterInfo* p = FindParameter(info, key)) {
     const double x = ParseNumber(value, "--set " + key);

@@ -1,0 +1,2 @@
+model: rimless_wheel
+gamma: 0.08

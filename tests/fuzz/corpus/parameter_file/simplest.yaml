@@ -1,0 +1,2 @@
+model: simplest_walker
+gamma: 0.009

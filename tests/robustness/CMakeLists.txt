@@ -1,0 +1,7 @@
+gaitcont_add_test(random_parameters_test random_parameters_test.cc)
+if(TARGET gaitcont_cli)
+  gaitcont_add_test(bad_input_test bad_input_test.cc)
+endif()
+if(TARGET gaitcont_cli)
+  gaitcont_add_test(interrupt_test interrupt_test.cc)
+endif()
