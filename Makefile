@@ -26,11 +26,14 @@ run: build
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) --timeout 600
 
-# The suite under AddressSanitizer + UndefinedBehaviorSanitizer (preset "asan" does the same).
+# The suite under AddressSanitizer + UndefinedBehaviorSanitizer (preset "asan" does the same;
+# the Python module is left out: an ASan library cannot be loaded into a plain python3).
 asan: setup
 	cmake -S . -B $(ASAN) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGAITCONT_SANITIZE=ON -DGAITCONT_BUILD_BENCH=OFF -DGAITCONT_BUILD_PYTHON=OFF
 	cmake --build $(ASAN) -j $(JOBS)
-	ctest --test-dir $(ASAN) --output-on-failure -j $(JOBS) --timeout 1200
+	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
+	UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --test-dir $(ASAN) --output-on-failure -j $(JOBS) --timeout 1200
 
 # The parameter parsers under libFuzzer (clang, ASan, UBSan), each for FUZZ_SECONDS, from the
 # seed corpus in tests/fuzz/corpus (new inputs go to a scratch copy, not the repository).

@@ -3,11 +3,13 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <sys/wait.h>
 
 namespace gaitcont::testing {
@@ -44,6 +46,18 @@ inline std::string TempDir(const std::string& name) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();
+}
+
+// Width and height from a PNG's IHDR chunk (big-endian at bytes 16..23); {0, 0} when the file
+// is not a PNG (so that a size comparison fails).
+inline std::pair<std::uint32_t, std::uint32_t> PngSize(const std::string& path) {
+  const std::string b = ReadFile(path);
+  if (b.size() < 24 || b.substr(1, 3) != "PNG" || b.substr(12, 4) != "IHDR") return {0, 0};
+  auto be = [&b](int i) {
+    return (std::uint32_t(std::uint8_t(b[i])) << 24) | (std::uint32_t(std::uint8_t(b[i + 1])) << 16) |
+           (std::uint32_t(std::uint8_t(b[i + 2])) << 8) | std::uint32_t(std::uint8_t(b[i + 3]));
+  };
+  return {be(16), be(20)};
 }
 
 inline std::string TableOneFile() { return std::string(GAITCONT_DATA_DIR) + "/params/table1.yaml"; }

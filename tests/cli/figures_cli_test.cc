@@ -15,23 +15,12 @@ namespace gaitcont {
 namespace {
 
 using testing::CliResult;
+using testing::PngSize;
 using testing::ReadFile;
 using testing::RunCli;
 using testing::TableOneFile;
 using testing::TempDir;
 
-// Width and height from a PNG's IHDR chunk (big-endian at bytes 16..23).
-std::pair<std::uint32_t, std::uint32_t> PngSize(const std::string& path) {
-  const std::string b = ReadFile(path);
-  EXPECT_GE(b.size(), 24u);
-  EXPECT_EQ(b.substr(1, 3), "PNG");
-  EXPECT_EQ(b.substr(12, 4), "IHDR");
-  auto be = [&b](int i) {
-    return (std::uint32_t(std::uint8_t(b[i])) << 24) | (std::uint32_t(std::uint8_t(b[i + 1])) << 16) |
-           (std::uint32_t(std::uint8_t(b[i + 2])) << 8) | std::uint32_t(std::uint8_t(b[i + 3]));
-  };
-  return {be(16), be(20)};
-}
 
 TEST(FiguresCliTest, AllFiguresAreValidImagesOfTheStatedSize) {
   const std::string dir = TempDir("figures");

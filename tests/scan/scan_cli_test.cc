@@ -53,7 +53,11 @@ TEST(ScanCliTest, MpirunWithTwoRanksWritesTheSameBytesAsOneThread) {
   const std::string dir = TempDir("scan_mpi");
   const CliResult one = RunCli(Scan(dir + "/one.csv", "--threads 1 --quiet"));
   ASSERT_EQ(one.exit_code, 0) << one.out;
-  const std::string cmd = std::string("mpirun --allow-run-as-root --oversubscribe -n 2 ") +
+  // Open MPI's plugins are loaded and unloaded at run time and keep allocations until exit;
+  // LeakSanitizer (make asan) cannot name their unloaded modules to suppress them, so the two
+  // ranks run without leak checking. Everything else of the scan is leak-checked in the
+  // threaded tests.
+  const std::string cmd = std::string("ASAN_OPTIONS=detect_leaks=0 mpirun --allow-run-as-root --oversubscribe -n 2 ") +
                           GAITCONT_CLI + " " + Scan(dir + "/mpi.csv") + " 2>&1";
   CliResult mpi;
   {
@@ -99,7 +103,7 @@ TEST(ScanCliTest, StoppedRunResumesToTheSameBytesWithoutRecomputing) {
       << other.out;
   const CliResult fresh =
       RunCli("scan --params " + TableOneFile() +
-             " --grid psi=-0.06:0.06:5,R=0.2:0.35:3 --fresh --quiet --csv " + csv);
+             " --grid psi=-0.06:0.06:5,R=0.2:0.35:3 --fresh --csv " + csv);
   EXPECT_EQ(fresh.exit_code, 0) << fresh.out;
   EXPECT_NE(fresh.out.find("resumed 0 of 5 lines"), std::string::npos) << fresh.out;
 }

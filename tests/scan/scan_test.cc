@@ -20,6 +20,7 @@
 namespace gaitcont {
 namespace {
 
+using testing::PngSize;
 using testing::ReadFile;
 using testing::TempDir;
 
@@ -284,20 +285,6 @@ TEST(ScanTest, BasinCountsStepsToTheGaitAndIsThreadIndependent) {
   }
 }
 
-// Width and height from a PNG's IHDR chunk (big-endian at bytes 16..23).
-std::pair<std::uint32_t, std::uint32_t> PngSize(const std::string& path) {
-  const std::string b = ReadFile(path);
-  EXPECT_GE(b.size(), 24u);
-  if (b.size() < 24) return {0, 0};
-  EXPECT_EQ(b.substr(1, 3), "PNG");
-  EXPECT_EQ(b.substr(12, 4), "IHDR");
-  auto be = [&b](int i) {
-    return (std::uint32_t(std::uint8_t(b[i])) << 24) |
-           (std::uint32_t(std::uint8_t(b[i + 1])) << 16) |
-           (std::uint32_t(std::uint8_t(b[i + 2])) << 8) | std::uint32_t(std::uint8_t(b[i + 3]));
-  };
-  return {be(16), be(20)};
-}
 
 // Well-formed enough: every element closed in order (a minimal XML tag-balance parser).
 bool SvgIsWellFormed(const std::string& s, std::string* why) {

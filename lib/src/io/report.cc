@@ -126,7 +126,7 @@ std::string GaitReportJson(const ReturnMap& map, const GaitResult& g, const Gait
   j["termination"] = std::string(ToString(g.fixed_point.termination));
   j["message"] = g.fixed_point.message;
   j["map_evaluations"] = g.fixed_point.map_evaluations;
-  j["solve_seconds"] = Num(g.fixed_point.seconds);
+  // No timings: the same input gives the same bytes (the text report has the time).
   j["residual_history"] = Json::array();
   for (double r : g.fixed_point.residual_history) j["residual_history"].push_back(Num(r));
   if (g.floquet_exact && g.floquet_exact->ok) j["multipliers_exact"] = MultipliersJson(*g.floquet_exact);

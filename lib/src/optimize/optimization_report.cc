@@ -96,11 +96,10 @@ std::string GaitOptimizationReportJson(const ReturnMap& map, const GaitOptimizat
     phases.push_back({{"name", p.name},
                       {"nlopt_algorithm", p.nlopt_algorithm},
                       {"nlopt_result", p.nlopt_result},
-                      {"evaluations", p.evaluations},
-                      {"seconds", Num(p.seconds)}});
+                      {"evaluations", p.evaluations}});
   }
   j["phases"] = phases;
-  j["seconds"] = Num(s.seconds);
+  // No timings (they are in the text report): the same input gives the same bytes.
   j["notes"] = s.notes;
 
   Json params = Json::object();
