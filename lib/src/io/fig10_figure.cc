@@ -176,7 +176,10 @@ PanelScript BuildPanel(const Fig10PanelData& panel, const std::string& dat_path)
 std::string PanelSettings(const Fig10PanelData& panel) {
   return fmt::format(
       "set title \"walking speed against {}\"\nset xlabel \"{}\"\nset ylabel \"walking speed v [m/s]\"\n"
-      "set grid\nset key below horizontal maxcols 3 font ',9' spacing 1.1\nset autoscale\n"
+      "set grid\nset key below horizontal maxcols 3 font ',9' spacing 1.1\n"
+      // Room for four rows of legend below every panel (gnuplot's own margin lets a
+      // four-row legend run into the x label in a multiplot).
+      "set bmargin 8\nset autoscale\n"
       "set offsets 0, 0, graph 0.05, graph 0.05\n",
       Symbol(panel.parameter), AxisLabel(panel.parameter));
 }
