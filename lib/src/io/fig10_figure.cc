@@ -12,6 +12,7 @@
 
 #include "gaitcont/model/parameter.h"
 #include "gaitcont/models.h"
+#include "csv_record.h"
 #include "gnuplot_script.h"
 
 namespace gaitcont {
@@ -23,31 +24,7 @@ using internal::Path;
 using internal::Quote;
 using internal::Terminals;
 
-// One CSV record; fields in double quotes may hold commas and "" (branch_output.cc's Quote).
-std::vector<std::string> SplitCsv(const std::string& line) {
-  std::vector<std::string> out(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        out.back() += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        out.back() += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      out.emplace_back();
-    } else if (c != '\r') {
-      out.back() += c;
-    }
-  }
-  return out;
-}
+using internal::SplitCsvRecord;
 
 double ToDouble(const std::string& text, const std::string& where) {
   std::size_t used = 0;
@@ -193,7 +170,7 @@ Fig10PanelData ReadFig10Csv(const std::string& csv_path) {
   if (!in) throw std::invalid_argument(fmt::format("{}: cannot open the study CSV", csv_path));
   std::string line;
   if (!std::getline(in, line)) throw std::invalid_argument(fmt::format("{}: the file is empty", csv_path));
-  const std::vector<std::string> header = SplitCsv(line);
+  const std::vector<std::string> header = SplitCsvRecord(line);
   auto column = [&](const char* name) {
     for (std::size_t i = 0; i < header.size(); ++i) {
       if (header[i] == name) return i;
@@ -209,7 +186,7 @@ Fig10PanelData ReadFig10Csv(const std::string& csv_path) {
   while (std::getline(in, line)) {
     ++line_no;
     if (line.empty()) continue;
-    const std::vector<std::string> f = SplitCsv(line);
+    const std::vector<std::string> f = SplitCsvRecord(line);
     if (f.size() != header.size()) {
       throw std::invalid_argument(fmt::format("{}:{}: {} fields, the header has {}", csv_path, line_no, f.size(),
                                               header.size()));

@@ -12,6 +12,7 @@
 #include "gaitcont/io/figures.h"
 #include "gaitcont/io/output_file.h"
 #include "gaitcont/models.h"
+#include "csv_record.h"
 #include "gnuplot_script.h"
 
 namespace gaitcont {
@@ -36,17 +37,6 @@ bool ScanFigureOptions::IsValid(std::string* why) const {
 }
 
 namespace {
-
-std::vector<std::string> SplitCsv(const std::string& line) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t p = line.find(',', start);
-    out.push_back(line.substr(start, p == std::string::npos ? std::string::npos : p - start));
-    if (p == std::string::npos) return out;
-    start = p + 1;
-  }
-}
 
 double Value(const std::string& s) {
   if (s.empty()) return std::nan("");
@@ -73,10 +63,10 @@ ScanTable ReadScanCsv(const std::string& path) {
   std::string line;
   if (!std::getline(in, line))
     throw std::invalid_argument(fmt::format("scan figures: '{}' is empty", path));
-  t.columns = SplitCsv(line);
+  t.columns = internal::SplitCsvRecord(line);
   while (std::getline(in, line)) {
     if (line.empty()) continue;
-    t.rows.push_back(SplitCsv(line));
+    t.rows.push_back(internal::SplitCsvRecord(line));
     if (t.rows.back().size() != t.columns.size()) {
       throw std::invalid_argument(
           fmt::format("scan figures: '{}' row {} has {} fields, the header {}", path, t.rows.size(),
