@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "gaitcont/continuation/gait_finder.h"
 #include "gaitcont/io/parameter_settings.h"
 #include "gaitcont/models.h"
 
@@ -78,6 +79,38 @@ TrajectorySink CsvTrajectory::Sink(const ReturnMap& map) {
     for (double v : row) text += fmt::format(",{:.17g}", v);
     text += "\n";
   };
+}
+
+}  // namespace gaitcont::cli
+
+namespace gaitcont::cli {
+
+void SetStrategies(const std::string& text, GaitFinderOptions* o) {
+  o->homotopy = o->warmup = o->multistart = false;
+  bool guess = false, any = false;
+  std::size_t begin = 0;
+  while (begin <= text.size()) {
+    const std::size_t end = std::min(text.find(',', begin), text.size());
+    const std::string name = text.substr(begin, end - begin);
+    if (name == "guess") {
+      guess = true;
+    } else if (name == "homotopy") {
+      o->homotopy = true;
+    } else if (name == "warmup") {
+      o->warmup = true;
+    } else if (name == "multistart") {
+      o->multistart = true;
+    } else {
+      throw std::invalid_argument(fmt::format(
+          "--strategies: '{}' is not allowed: a comma-separated subset of guess, homotopy, "
+          "warmup, multistart",
+          name));
+    }
+    any = true;
+    begin = end + 1;
+  }
+  if (!any) throw std::invalid_argument("--strategies: the list is empty");
+  if (!guess) o->gait.fixed_point.initial_guess.reset();
 }
 
 }  // namespace gaitcont::cli

@@ -12,6 +12,10 @@
 #include "gaitcont/poincare/return_map.h"
 #include "gaitcont/sim/integrator_options.h"
 
+namespace gaitcont {
+struct GaitFinderOptions;
+}
+
 namespace gaitcont::cli {
 
 // Exit codes: 0 success, 2 bad input (the message names the field), 3 a numerical outcome
@@ -56,6 +60,10 @@ auto WithFlag(const char* flag, F&& parse) -> decltype(parse()) {
 // reason as it is when no field matches.
 std::string NameFlag(const std::string& why,
                      const std::vector<std::pair<std::string, std::string>>& fields);
+
+// Parses --strategies "guess,homotopy,warmup,multistart" (any subset, any order of the
+// names; the finder's order is fixed) into the finder's switches.
+void SetStrategies(const std::string& text, GaitFinderOptions* options);
 
 // Parses a section state "A,B,C" of the map's dimension.
 SectionVector ParseSection(const std::string& text, const ReturnMap& map, const char* field);

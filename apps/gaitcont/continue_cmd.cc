@@ -1,6 +1,7 @@
 // gaitcont continue: branches of gaits in one parameter, one branch per value of --for.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -8,6 +9,7 @@
 
 #include "common.h"
 #include "gaitcont/continuation/branch_output.h"
+#include "gaitcont/continuation/gait_finder.h"
 #include "gaitcont/io/output_file.h"
 #include "gaitcont/io/parameter_settings.h"
 
@@ -66,7 +68,8 @@ Command AddContinueCommand(CLI::App& app) {
   sub->add_option("--from", args->from, "Start of the parameter interval")->required();
   sub->add_option("--to", args->to, "End of the parameter interval")->required();
   sub->add_option("--start", args->start,
-                  "Where the first gait is solved (default --from); inside the interval the "
+                  "Where the first gait is solved (default: the parameter set's own value when "
+                  "it lies in [--from, --to], else the nearer end); inside the interval the "
                   "branch is continued both ways");
   sub->add_option("--for", args->family,
                   "One branch per value of another parameter, NAME=V1,V2,... (e.g. R=0.1,0.2)");
@@ -79,8 +82,8 @@ Command AddContinueCommand(CLI::App& app) {
                   "arclength (pseudo-arclength, passes folds) or natural (parameter steps)")
       ->capture_default_str();
   sub->add_option("--guess", args->guess,
-                  "Initial guess of the first gait (section coordinates); default: walk from the "
-                  "model's default start");
+                  "Initial guess of the first gait (section coordinates), tried before the gait "
+                  "finder's other strategies");
   sub->add_option("--stop-at", args->stop_at,
                   "Events that end a branch, comma-separated: fold, period_doubling, "
                   "neimark_sacker");
@@ -119,7 +122,15 @@ Command AddContinueCommand(CLI::App& app) {
             o.min_step = a.min_step;
             o.max_points = a.max_points;
             o.refine_figures = a.refine;
-            if (!a.guess.empty()) o.start_solver.initial_guess = ParseSection(a.guess, *map, "--guess");
+            std::optional<SectionVector> guess;
+            if (!a.guess.empty()) guess = ParseSection(a.guess, *map, "--guess");
+            // The branch starts at the parameter set's own value when it lies in the interval,
+            // else at the nearer end (reached from the parameter set's gait by homotopy).
+            if (std::isnan(a.start) && std::isfinite(a.from) && std::isfinite(a.to) && !a.param.empty()) {
+              const double own = WithFlag("--param", [&] { return map->GetParameter(a.param); });
+              const double lo = std::min(a.from, a.to), hi = std::max(a.from, a.to);
+              o.start = std::clamp(own, lo, hi);
+            }
             if (!a.stop_at.empty()) {
               std::string item;
               for (std::size_t i = 0; i <= a.stop_at.size(); ++i) {
@@ -157,6 +168,37 @@ Command AddContinueCommand(CLI::App& app) {
               job.options = o;
               job.switch_period_doubling = a.period2;
               jobs.push_back(std::move(job));
+            }
+            // The first gait of every branch by the gait finder: the base gait (the parameter
+            // set's, at the start value) is found once and each branch's start is followed from
+            // it by homotopy, before the model's references and the other strategies.
+            auto base = map->Clone();
+            base->SetParameter(a.param, o.start);
+            GaitFinderOptions fo;
+            fo.gait.fixed_point = o.start_solver;
+            fo.gait.fixed_point.initial_guess = guess;
+            fo.gait.floquet_exact = fo.gait.floquet_fd = false;
+            const GaitResult base_gait = FindGait(*base, fo);
+            std::optional<HomotopySource> source;
+            if (base_gait.converged) {
+              HomotopySource src;
+              src.name = fmt::format("the parameter set's gait at {} = {}", a.param, FormatDouble(o.start));
+              for (const auto& info : base->parameter_info()) {
+                src.values.emplace_back(info.name, base->GetParameter(info.name));
+              }
+              src.z = base_gait.fixed_point.z;
+              source = std::move(src);
+            }
+            for (auto& job : jobs) {
+              job.find_start = [fo, source](const ReturnMap& m, std::string* failure)
+                  -> std::optional<SectionVector> {
+                GaitFinderOptions f = fo;
+                f.source = source;
+                const GaitResult g = FindGait(m, f);
+                if (g.converged) return g.fixed_point.z;
+                *failure = g.fixed_point.message;
+                return std::nullopt;
+              };
             }
             Progress progress(a.quiet);
             const auto branches = RunBranches(

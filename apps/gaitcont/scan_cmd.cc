@@ -53,13 +53,13 @@ class ProgressPrinter {
 Command AddScanCommand(CLI::App& app) {
   struct Args {
     ModelOptions model;
-    std::string grid, what = "gait", csv, solver = "newton", figures;
+    std::string grid, what = "gait", csv, solver = "newton", figures, guess;
     int threads = -1;
     int max_steps = ScanOptions{}.max_steps;
     double tol = ScanOptions{}.tolerance;
     double max_step_time = 3.0;
     long stop_after_lines = 0;
-    bool fresh = false, quiet = false, no_warm_start = false;
+    bool fresh = false, quiet = false, no_warm_start = false, all_gaits = false;
   };
   auto args = std::make_shared<Args>();
   auto* sub = app.add_subcommand(
@@ -81,6 +81,12 @@ Command AddScanCommand(CLI::App& app) {
   sub->add_option("--max-step-time", args->max_step_time,
                   "A step that has not struck the ground after this long fails (s)")
       ->capture_default_str();
+  sub->add_option("--guess", args->guess,
+                  "Gait: an initial guess of the fixed point (section coordinates), tried first "
+                  "at a cell without a solved neighbour");
+  sub->add_flag("--all-gaits", args->all_gaits,
+                "Gait: also run every gait-finder strategy at each cell and report every "
+                "distinct gait (columns gaits, other_gaits; slower)");
   sub->add_flag("--no-warm-start", args->no_warm_start,
                 "Solve every gait from the cold start instead of the line's previous gait");
   sub->add_option("--max-steps", args->max_steps, "Basin: steps walked at most from each state")
@@ -140,7 +146,9 @@ Command AddScanCommand(CLI::App& app) {
           o.kind = ScanKindFromString(a.what, "--what");
           o.grid = ParseGrid(a.grid, "--grid");
           o.gait.fixed_point.solver = FixedPointSolverTypeFromString(a.solver);
+          if (!a.guess.empty()) o.gait.fixed_point.initial_guess = ParseSection(a.guess, *map, "--guess");
           o.warm_start = !a.no_warm_start;
+          o.all_gaits = a.all_gaits;
           o.max_steps = a.max_steps;
           o.tolerance = a.tol;
           o.threads = a.threads >= 0 ? a.threads : (world.active ? 1 : 0);

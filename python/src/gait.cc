@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "bindings.h"
+#include "gaitcont/continuation/gait_finder.h"
 #include "gaitcont/io/report.h"
 #include "gaitcont/poincare/walk.h"
 
@@ -33,8 +34,9 @@ py::object GaitObject(const ReturnMap& map, const GaitResult& g, const std::stri
   d["params"] = ParamsDict(map);
   d["section"] = map.section_names();
   d["converged"] = ok;
-  d["fixed_point"] = Array(g.fixed_point.z);
-  d["residual"] = Num(g.fixed_point.residual);
+  // A failure has no fixed point or residual (None), only the reasons in `attempts`.
+  d["fixed_point"] = ok ? py::object(Array(g.fixed_point.z)) : py::object(py::none());
+  d["residual"] = ok ? Num(g.fixed_point.residual) : py::object(py::none());
   d["iterations"] = g.fixed_point.iterations;
   auto fig = [&](double v) { return ok ? Num(v) : py::object(py::none()); };
   d["period"] = fig(f.period);
@@ -61,7 +63,19 @@ py::object GaitObject(const ReturnMap& map, const GaitResult& g, const std::stri
   d["message"] = g.fixed_point.message;
   d["map_evaluations"] = g.fixed_point.map_evaluations;
   d["solve_seconds"] = g.fixed_point.seconds;
-  d["residual_history"] = Array(g.fixed_point.residual_history);
+  d["residual_history"] = Array(ok ? g.fixed_point.residual_history : std::vector<double>{});
+  d["period_steps"] = g.period;
+  d["found_by"] = g.found_by() != nullptr
+                      ? py::object(py::str(std::string(ToString(g.found_by()->strategy))))
+                      : py::object(py::none());
+  py::list attempts;
+  for (const auto& t : g.attempts) {
+    attempts.append(py::dict(py::arg("strategy") = std::string(ToString(t.strategy)),
+                             py::arg("detail") = t.detail, py::arg("found") = t.found,
+                             py::arg("message") = t.message, py::arg("end") = t.end,
+                             py::arg("map_evaluations") = t.map_evaluations));
+  }
+  d["attempts"] = attempts;
   d["trajectory"] = std::move(trajectory);
   d["integrator"] = py::dict(py::arg("method") = std::string(ToString(map.integrator().method)),
                              py::arg("rtol") = map.integrator().rtol,
@@ -83,7 +97,7 @@ void BindGait(py::module_& m) {
          const std::string& solver, const std::string& floquet, int warmup_steps,
          double warmup_tolerance, int max_iterations, double residual_tolerance,
          const std::string& jacobian, double fd_relative_step, bool trajectory,
-         double sample_dt) {
+         double sample_dt, int period, const py::object& strategies) {
         if (floquet != "fd" && floquet != "exact" && floquet != "both") {
           throw std::invalid_argument(
               fmt::format("floquet: '{}' is not allowed: one of fd, exact, both", floquet));
@@ -95,7 +109,13 @@ void BindGait(py::module_& m) {
         Params p = ResolveParams(params, model, set);
         ReturnMap& map = *p.map;
         ApplyIntegrator(&map, rtol, atol, integrator, max_time);
-        GaitOptions o;
+        GaitFinderOptions fo;
+        GaitOptions& o = fo.gait;
+        if (period < 1 || period > 8) {
+          throw std::invalid_argument(
+              fmt::format("period: {} is out of range: allowed 1..8", period));
+        }
+        fo.period = period;
         o.fixed_point.solver = FixedPointSolverTypeFromString(solver);
         if (!guess.is_none()) o.fixed_point.initial_guess = ToSection(guess, map, "guess");
         o.fixed_point.warmup_steps = warmup_steps;
@@ -119,9 +139,32 @@ void BindGait(py::module_& m) {
           return c;
         }();
         std::vector<double> rows;
+        if (!strategies.is_none()) {
+          bool guess_listed = false;
+          fo.homotopy = fo.warmup = fo.multistart = false;
+          int n = 0;
+          for (const auto& item : py::iterable(strategies)) {
+            if (!py::isinstance<py::str>(item)) {
+              throw std::invalid_argument("strategies: a sequence of strategy names");
+            }
+            const std::string name = py::str(item);
+            ++n;
+            if (name == "guess") guess_listed = true;
+            else if (name == "homotopy") fo.homotopy = true;
+            else if (name == "warmup") fo.warmup = true;
+            else if (name == "multistart") fo.multistart = true;
+            else {
+              throw std::invalid_argument(fmt::format(
+                  "strategies: '{}' is not allowed: guess, homotopy, warmup, multistart", name));
+            }
+          }
+          if (n == 0) throw std::invalid_argument("strategies: the list is empty");
+          if (!guess_listed) o.fixed_point.initial_guess.reset();
+        }
         const GaitResult g = RunInterruptible<GaitResult>([&] {
-          GaitResult r = SolveGait(map, o);
+          GaitResult r = FindGait(map, fo);
           if (trajectory && r.converged) {
+            wo.steps = r.period;
             const TrajectorySink sink = [&rows](double t, const std::vector<double>& row) {
               rows.push_back(t);
               rows.insert(rows.end(), row.begin(), row.end());
@@ -143,7 +186,8 @@ void BindGait(py::module_& m) {
       py::arg("max_iterations") = fo.max_iterations,
       py::arg("residual_tolerance") = fo.residual_tolerance,
       py::arg("jacobian") = "fd", py::arg("fd_relative_step") = fo.fd_relative_step,
-      py::arg("trajectory") = true, py::arg("sample_dt") = 0.005,
+      py::arg("trajectory") = true, py::arg("sample_dt") = 0.005, py::arg("period") = 1,
+      py::arg("strategies") = py::none(),
       R"doc(
 The periodic gait: fixed point z* just after heel strike, figures, Floquet multipliers.
 
@@ -154,9 +198,14 @@ max_time: the stance integration. guess: initial fixed point (sequence of the se
 dimension; default: walk warmup_steps steps from the model's start first). solver: 'newton' |
 'ceres'; floquet: 'fd' | 'exact' | 'both'; jacobian ('fd' | 'exact'), warmup_steps,
 warmup_tolerance, max_iterations, residual_tolerance, fd_relative_step: FixedPointOptions.
-trajectory: also sample one step of the gait every sample_dt s.
+trajectory: also sample one step of the gait every sample_dt s (a period-k gait: k steps).
+period: k for period-k gaits (fixed points of the k-th iterate). strategies: the gait
+finder's strategies to use (a subset of 'guess', 'homotopy', 'warmup', 'multistart'; default
+all, tried in that order).
 
-Returns a gaitcont.Gait: converged, fixed_point (dim,), section (names), residual, iterations,
+Returns a gaitcont.Gait: converged, fixed_point (dim,) or None, section (names), residual
+(None unless converged), iterations, found_by (the strategy, or None), attempts (list of dicts:
+strategy, detail, found, message, end, map_evaluations), period_steps,
 period, step_length, speed, specific_resistance, alpha, thetaH_dot_min, impact_energy_loss,
 input_work, invariant_drift (None unless converged), multipliers (complex (dim,), largest
 modulus first; exact when computed, else fd), multipliers_abs (dim,), max_multiplier_abs,

@@ -1,2 +1,3 @@
 gaitcont_add_test(gait_cli_test gait_cli_test.cc)
 gaitcont_add_test(figures_cli_test figures_cli_test.cc)
+gaitcont_add_test(gait_finder_cli_test gait_finder_cli_test.cc)

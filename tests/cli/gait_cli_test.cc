@@ -6,6 +6,7 @@
 
 #include "cli/cli_test_util.h"
 #include "gaitcont/models.h"
+#include "gaitcont/continuation/gait_finder.h"
 #include "gaitcont/poincare/gait.h"
 
 namespace gaitcont {
@@ -41,9 +42,9 @@ TEST(GaitCliTest, TableOneJsonHasTheDocumentedKeysAndMatchesTheLibrary) {
   EXPECT_NEAR(j["specific_resistance"].get<double>(), std::tan(0.01), 1e-9);
   // Same numbers as the library, to the last digit (same code path, same options).
   auto map = MakeReturnMap("torso_biped");
-  GaitOptions o;
-  o.floquet_fd = true;
-  const GaitResult g = SolveGait(*map, o);
+  GaitFinderOptions o;
+  o.gait.floquet_fd = true;
+  const GaitResult g = FindGait(*map, o);
   ASSERT_TRUE(g.converged);
   for (int i = 0; i < 3; ++i) EXPECT_EQ(j["fixed_point"][i].get<double>(), g.fixed_point.z[i]);
   EXPECT_EQ(j["speed"].get<double>(), g.figures.speed);

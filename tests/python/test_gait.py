@@ -108,6 +108,24 @@ def test_no_gait_is_a_result_not_an_error():
     assert not g.converged
     assert g.speed is None and g.period is None and g.multipliers.shape == (0,)
     assert g.trajectory is None and "NO GAIT FOUND" in g.report
+    # No number that could be read as a gait: no fixed point, no residual.
+    assert g.fixed_point is None and g.residual is None and g.found_by is None
+    assert len(g.attempts) >= 2 and not any(a["found"] for a in g.attempts)
+    assert all(a["message"] for a in g.attempts)
+
+
+def test_finder_reaches_gaits_the_warmup_walk_misses():
+    # l_T = 0.7 (Table I otherwise): walking from the default start fails, the homotopy from
+    # Table I finds the gait; period-2 requests are validated.
+    walk = gaitcont.gait(set={"l_T": 0.7}, strategies=["warmup"], trajectory=False)
+    g = gaitcont.gait(set={"l_T": 0.7}, trajectory=False)
+    assert g.converged and g.found_by == "homotopy" and g.residual <= 1e-12
+    assert g.attempts[-1]["detail"] == "from Table I"
+    assert not walk.converged or np.allclose(walk.fixed_point, g.fixed_point, atol=1e-9)
+    with pytest.raises(ValueError, match="period"):
+        gaitcont.gait(period=0)
+    with pytest.raises(ValueError, match="strategies"):
+        gaitcont.gait(strategies=["guess", "luck"])
 
 
 @pytest.mark.parametrize("kwargs, field", [

@@ -1,6 +1,7 @@
 # scan tests: the library (grid, scan, checkpoint, heat maps) and the command line (threads,
 # MPI, resume, bad input).
 gaitcont_add_test(scan_test scan_test.cc)
+gaitcont_add_test(scan_finder_test scan_finder_test.cc)
 if(TARGET gaitcont_cli)
   gaitcont_add_test(scan_cli_test scan_cli_test.cc)
 endif()

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "gaitcont/continuation/gait_finder.h"
+
 #include "cli/cli_test_util.h"
 #include "gaitcont/io/output_file.h"
 #include "gaitcont/io/scan_figures.h"
@@ -156,10 +158,12 @@ TEST(ScanTest, GaitMapIsTheSameBytesOnOneAndTwoThreadsAndMatchesIndependentSolve
     EXPECT_EQ(one.csv.find("nan"), std::string::npos);
     if (row[Col(h, "status")] != "ok") continue;
     ++ok;
-    // Each converged point against SolveGait from the cold start at the same parameters.
+    // Each converged point against the gait finder's cold solve at the same parameters.
     auto m = map->Clone();
     m->SetParameters({{"psi", std::stod(row[1])}, {"R", std::stod(row[2])}}, {});
-    const GaitResult g = SolveGait(*m, ScanOptions::DefaultGait());
+    GaitFinderOptions cold;
+    cold.gait = ScanOptions::DefaultGait();
+    const GaitResult g = FindGait(*m, cold);
     ASSERT_TRUE(g.converged) << "point " << row[0];
     const bool warm = row[Col(h, "warm_start")] == "1";
     const double speed = std::stod(row[Col(h, "speed")]);
@@ -178,7 +182,9 @@ TEST(ScanTest, GaitMapIsTheSameBytesOnOneAndTwoThreadsAndMatchesIndependentSolve
   }
   EXPECT_GE(ok, 9) << one.csv;  // the map's centre walks
   // The warm start is used along the lines: a line's later points start from its neighbour.
-  EXPECT_NE(one.csv.find(",1\n"), std::string::npos);
+  int warm = 0;
+  for (std::size_t r = 1; r < rows.size(); ++r) warm += rows[r][Col(h, "warm_start")] == "1";
+  EXPECT_GT(warm, 0) << one.csv;
 }
 
 TEST(ScanTest, FailedPointsAreNamedRowsWithEmptyNumbers) {
@@ -252,7 +258,9 @@ TEST(ScanTest, ResumedRunEqualsAnUninterruptedOneAndDoesNotRecompute) {
 
 TEST(ScanTest, BasinCountsStepsToTheGaitAndIsThreadIndependent) {
   auto map = SeedMap();
-  const GaitResult g = SolveGait(*map, ScanOptions::DefaultGait());
+  GaitFinderOptions cold;
+  cold.gait = ScanOptions::DefaultGait();
+  const GaitResult g = FindGait(*map, cold);
   ASSERT_TRUE(g.stable());
   const double t1 = g.fixed_point.z[0], d1 = g.fixed_point.z[1];
   ScanOptions o;

@@ -1161,6 +1161,33 @@ BranchSummary ContinuePeriodDoubled(const ReturnMap& map, const BranchEvent& eve
   return s;
 }
 
+namespace {
+
+// The summary of a branch whose first gait was not found.
+BranchSummary NoStart(const ContinuationOptions& o, const std::string& why) {
+  BranchSummary s;
+  s.label = o.label;
+  s.parameter = o.parameter;
+  s.from = o.from;
+  s.to = o.to;
+  s.start = std::isnan(o.start) ? o.from : o.start;
+  s.method = o.method;
+  s.start_solve.termination = FixedPointTermination::kNoProgress;
+  s.start_solve.message = why;
+  s.start_solve.residual = std::numeric_limits<double>::quiet_NaN();
+  s.termination = BranchTermination::kStartFailed;
+  s.message = fmt::format("no gait at {} = {}: {}", o.parameter, FormatDouble(s.start), why);
+  BranchEvent e;
+  e.type = BranchEventType::kEnd;
+  e.parameter = s.start;
+  e.termination = BranchTermination::kStartFailed;
+  e.message = s.message;
+  s.events.push_back(std::move(e));
+  return s;
+}
+
+}  // namespace
+
 std::vector<BranchSummary> RunBranches(
     const ReturnMap& map, const std::vector<BranchJob>& jobs, int threads,
     const std::function<void(const ContinuationProgress&)>& progress) {
@@ -1196,7 +1223,19 @@ std::vector<BranchSummary> RunBranches(
         if (progress) progress(p);
       };
     }
-    BranchSummary b = ContinueBranch(*m, o);
+    std::string start_failure;
+    bool start_found = true;
+    if (job.find_start) {
+      auto at = m->Clone();
+      at->SetParameter(o.parameter, std::isnan(o.start) ? o.from : o.start);
+      const std::optional<SectionVector> z = job.find_start(*at, &start_failure);
+      if (z) {
+        o.start_solver.initial_guess = *z;
+      } else {
+        start_found = false;
+      }
+    }
+    BranchSummary b = start_found ? ContinueBranch(*m, o) : NoStart(o, start_failure);
     b.settings = job.settings;
     results[i].push_back(std::move(b));
     if (!job.switch_period_doubling) return;

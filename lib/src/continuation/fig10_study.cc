@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "gaitcont/continuation/branch_output.h"
+#include "gaitcont/continuation/gait_finder.h"
 #include "gaitcont/models.h"
 
 namespace gaitcont {
@@ -196,6 +197,19 @@ Fig10Study RunFig10Study(const Fig10Options& options) {
         if (sb.termination == BranchTermination::kReachedTo) {
           o.start_solver.initial_guess = sb.points.back().z;
         }
+      }
+      if (!o.start_solver.initial_guess) {
+        // No start from Table I's R branch: the gait finder (homotopy from the references,
+        // walking, multi-start).
+        job.find_start = [](const ReturnMap& m, std::string* why) -> std::optional<SectionVector> {
+          GaitFinderOptions fo;
+          fo.gait.fixed_point = ContinuationOptions::DefaultStartSolver();
+          fo.gait.floquet_exact = fo.gait.floquet_fd = false;
+          const GaitResult g = FindGait(m, fo);
+          if (g.converged) return g.fixed_point.z;
+          *why = g.fixed_point.message;
+          return std::nullopt;
+        };
       }
       jobs.push_back(std::move(job));
     }

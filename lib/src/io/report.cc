@@ -42,6 +42,29 @@ std::string MultipliersText(const FloquetResult& f) {
   return out;
 }
 
+// The gait finder's strategies, one line each.
+std::string SearchText(const GaitResult& g) {
+  if (g.attempts.empty()) return "";
+  std::string out = "Gait search (strategies in order)\n";
+  for (const auto& a : g.attempts) {
+    out += fmt::format("  {:<10} {:<5} {}{}{}\n", ToString(a.strategy), a.found ? "FOUND" : "no",
+                       a.detail, a.detail.empty() ? "" : ": ", a.message);
+  }
+  return out + "\n";
+}
+
+Json AttemptsJson(const GaitResult& g) {
+  Json a = Json::array();
+  for (const auto& t : g.attempts) {
+    a.push_back({{"strategy", std::string(ToString(t.strategy))},
+                 {"detail", t.detail},
+                 {"found", t.found},
+                 {"message", t.message},
+                 {"map_evaluations", t.map_evaluations}});
+  }
+  return a;
+}
+
 }  // namespace
 
 std::string ParametersText(const ReturnMap& map) {
@@ -61,9 +84,12 @@ std::string GaitReportText(const ReturnMap& map, const GaitResult& g, const Gait
                                 GAITCONT_VERSION, map.model_name(), ParametersText(map));
   const auto names = map.section_names();
   if (!g.converged) {
-    out += fmt::format("NO GAIT FOUND: {}\n  {}\n\n", ToString(g.fixed_point.termination),
-                       g.fixed_point.message);
-    out += g.fixed_point.FullReport();
+    out += g.period > 1 ? fmt::format("NO PERIOD-{} GAIT FOUND\n", g.period) : "NO GAIT FOUND\n";
+    out += SearchText(g);
+    if (g.attempts.empty()) {
+      out += fmt::format("  {}: {}\n\n", ToString(g.fixed_point.termination), g.fixed_point.message);
+      out += g.fixed_point.FullReport();
+    }
     return out;
   }
   out += fmt::format("Fixed point (section: {})\n", map.section_description());
@@ -92,6 +118,20 @@ std::string GaitReportText(const ReturnMap& map, const GaitResult& g, const Gait
                      fl == nullptr ? "stability not computed"
                                    : (g.stable() ? "STABLE periodic gait" : "UNSTABLE periodic gait"),
                      g.max_multiplier_abs());
+  out += SearchText(g);
+  if (!g.other_gaits.empty()) {
+    out += fmt::format("Other gaits at these parameters ({})\n", g.other_gaits.size());
+    for (const auto& o : g.other_gaits) {
+      std::string z;
+      for (int i = 0; i < o.fixed_point.z.size(); ++i) {
+        z += fmt::format("{}{:+.9f}", i ? ", " : "", o.fixed_point.z[i]);
+      }
+      out += fmt::format("  z* = ({}): speed {:.9f}, period {:.9f}, max |mu| = {:.9f} ({})\n", z,
+                         o.figures.speed, o.figures.period, o.max_multiplier_abs(),
+                         o.stable() ? "stable" : "unstable");
+    }
+    out += "\n";
+  }
   out += g.fixed_point.FullReport();
   (void)info;
   return out;
@@ -102,10 +142,11 @@ std::string GaitReportJson(const ReturnMap& map, const GaitResult& g, const Gait
   j["model"] = std::string(map.model_name());
   j["params"] = ParamsJson(map);
   j["converged"] = g.converged;
-  j["fixed_point"] = VectorJson(g.fixed_point.z);
-  j["residual"] = Num(g.fixed_point.residual);
-  j["iterations"] = g.fixed_point.iterations;
   const bool ok = g.converged;
+  // A failure carries no point, residual or figures that could be read as a gait.
+  j["fixed_point"] = ok ? VectorJson(g.fixed_point.z) : Json(nullptr);
+  j["residual"] = ok ? Num(g.fixed_point.residual) : Json(nullptr);
+  j["iterations"] = g.fixed_point.iterations;
   const GaitFigures& f = g.figures;
   j["period"] = ok ? Num(f.period) : Json(nullptr);
   j["step_length"] = ok ? Num(f.step_length) : Json(nullptr);
@@ -128,7 +169,28 @@ std::string GaitReportJson(const ReturnMap& map, const GaitResult& g, const Gait
   j["map_evaluations"] = g.fixed_point.map_evaluations;
   // No timings: the same input gives the same bytes (the text report has the time).
   j["residual_history"] = Json::array();
-  for (double r : g.fixed_point.residual_history) j["residual_history"].push_back(Num(r));
+  if (ok) {
+    for (double r : g.fixed_point.residual_history) j["residual_history"].push_back(Num(r));
+  }
+  j["period_steps"] = g.period;
+  j["found_by"] = g.found_by() != nullptr ? Json(std::string(ToString(g.found_by()->strategy)))
+                                          : Json(nullptr);
+  j["attempts"] = AttemptsJson(g);
+  if (!g.other_gaits.empty()) {
+    Json others = Json::array();
+    for (const auto& o : g.other_gaits) {
+      const FloquetResult* of = o.floquet();
+      others.push_back({{"fixed_point", VectorJson(o.fixed_point.z)},
+                        {"residual", Num(o.fixed_point.residual)},
+                        {"period", Num(o.figures.period)},
+                        {"speed", Num(o.figures.speed)},
+                        {"step_length", Num(o.figures.step_length)},
+                        {"multipliers", (of != nullptr && of->ok) ? MultipliersJson(*of) : Json::array()},
+                        {"max_multiplier_abs", (of != nullptr && of->ok) ? Num(of->max_abs) : Json(nullptr)},
+                        {"stable", o.stable()}});
+    }
+    j["other_gaits"] = others;
+  }
   if (g.floquet_exact && g.floquet_exact->ok) j["multipliers_exact"] = MultipliersJson(*g.floquet_exact);
   if (g.floquet_fd && g.floquet_fd->ok) j["multipliers_fd"] = MultipliersJson(*g.floquet_fd);
   if (ok) {

@@ -1,5 +1,7 @@
 #include "gaitcont/optimize/gait_optimizer.h"
 
+#include "gaitcont/continuation/gait_finder.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -170,7 +172,16 @@ class GaitEvaluator {
     go.floquet_fd = false;
     go.floquet_exact = true;
     Candidate c;
-    c.gait = SolveGait(*map_, go);
+    if (guess) {
+      c.gait = SolveGait(*map_, go);
+    } else {
+      // Cold: the gait finder (homotopy from the model's references, then walking), so that
+      // the optimiser sees the gaits `gaitcont gait` finds.
+      GaitFinderOptions fo;
+      fo.gait = go;
+      fo.multistart = false;
+      c.gait = FindGait(*map_, fo);
+    }
     ++summary_->gait_solves;
     summary_->map_evaluations += c.gait.fixed_point.map_evaluations;
     if (c.gait.converged) ++summary_->map_evaluations;  // the figures' step

@@ -58,6 +58,7 @@ bool FixedPointOptions::IsValid(std::string* why) const {
                             fd_relative_step));
   if (initial_guess && !initial_guess->allFinite())
     return fail("initial_guess must be finite");
+  if (warmup_start && !warmup_start->allFinite()) return fail("warmup_start must be finite");
   return true;
 }
 
@@ -99,13 +100,14 @@ double Residual(const StepRecord& r) { return (r.z_next - r.z_start).lpNorm<Eige
 // Walks from the default start; returns false (with a message) when a step fails.
 bool WarmUp(const ReturnMap& map, const FixedPointOptions& o, FixedPointSummary* s,
             SectionVector* z) {
-  *z = map.DefaultStart();
+  *z = o.warmup_start ? *o.warmup_start : map.DefaultStart();
   for (int k = 0; k < o.warmup_steps; ++k) {
     const StepRecord r = map.Evaluate(*z);
     ++s->map_evaluations;
     if (!r.ok()) {
       s->termination = FixedPointTermination::kWarmupFailed;
-      s->message = fmt::format("walking from the default start failed at step {}: {}", k + 1,
+      s->message = fmt::format("walking from the {} failed at step {}: {}",
+                               o.warmup_start ? "given start" : "default start", k + 1,
                                r.message);
       s->record = r;
       return false;
@@ -208,6 +210,11 @@ FixedPointSummary FindFixedPoint(const ReturnMap& map, const FixedPointOptions& 
   if (options.initial_guess && options.initial_guess->size() != map.dim()) {
     throw std::invalid_argument(fmt::format("initial guess has {} entries; model {} needs {}",
                                             options.initial_guess->size(), map.model_name(),
+                                            map.dim()));
+  }
+  if (options.warmup_start && options.warmup_start->size() != map.dim()) {
+    throw std::invalid_argument(fmt::format("warm-up start has {} entries; model {} needs {}",
+                                            options.warmup_start->size(), map.model_name(),
                                             map.dim()));
   }
   const auto t0 = Clock::now();

@@ -8,6 +8,14 @@ const FloquetResult* GaitResult::floquet() const {
   return nullptr;
 }
 
+const GaitAttempt* GaitResult::found_by() const {
+  if (!converged) return nullptr;
+  for (const auto& a : attempts) {
+    if (a.found) return &a;
+  }
+  return nullptr;
+}
+
 bool GaitResult::stable() const {
   const FloquetResult* f = floquet();
   return converged && f != nullptr && f->stable();
@@ -32,9 +40,25 @@ GaitFigures FiguresOf(const StepRecord& r) {
   return f;
 }
 
+std::string_view ToString(GaitStrategy strategy) {
+  switch (strategy) {
+    case GaitStrategy::kGuess: return "guess";
+    case GaitStrategy::kHomotopy: return "homotopy";
+    case GaitStrategy::kWarmup: return "warmup";
+    case GaitStrategy::kMultiStart: return "multistart";
+    case GaitStrategy::kWarmStart: return "warm_start";
+  }
+  return "unknown";
+}
+
 GaitResult SolveGait(const ReturnMap& map, const GaitOptions& options) {
+  return CompleteGait(map, FindFixedPoint(map, options.fixed_point), options);
+}
+
+GaitResult CompleteGait(const ReturnMap& map, FixedPointSummary fixed_point,
+                        const GaitOptions& options) {
   GaitResult g;
-  g.fixed_point = FindFixedPoint(map, options.fixed_point);
+  g.fixed_point = std::move(fixed_point);
   g.converged = g.fixed_point.IsSolutionUsable();
   if (!g.converged) return g;
   StepExtras extras;

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "gaitcont/continuation/gait_finder.h"
 #include "gaitcont/sim/interrupt.h"
 
 namespace gaitcont {
@@ -99,6 +100,15 @@ std::vector<std::pair<std::string, double>> Settings(const Grid& grid,
 
 std::string GaitFailure(const GaitResult& g) {
   const FixedPointSummary& f = g.fixed_point;
+  if (!g.converged && !g.attempts.empty()) {
+    // The gait finder: what ended the first homotopy that located an end (the branch of the
+    // neighbour or the reference stops before this cell: a fold, or a physical end), else
+    // no gait found by any strategy.
+    for (const auto& a : g.attempts) {
+      if (!a.end.empty()) return a.end == "fold" ? "beyond_fold" : a.end;
+    }
+    return "no_gait_found";
+  }
   if (!g.converged) {
     if ((f.termination == FixedPointTermination::kStepFailed ||
          f.termination == FixedPointTermination::kWarmupFailed) &&
@@ -165,7 +175,9 @@ ScanSetup::ScanSetup(const ReturnMap& map, const ScanOptions& options)
     }
     section_axis_.push_back(static_cast<int>(it - names.begin()));
   }
-  const GaitResult gr = SolveGait(*map_, options_.gait);
+  GaitFinderOptions fo;
+  fo.gait = options_.gait;
+  const GaitResult gr = FindGait(*map_, fo);
   const std::string f = GaitFailure(gr);
   if (f != "ok") {
     failure_ = fmt::format("no gait at the model's parameters ({}): {}", f, gr.fixed_point.message);
@@ -186,7 +198,8 @@ std::string ScanSetup::Header() const {
       h += ',';
       h += n;
     }
-    h += ",residual,iterations,warm_start";
+    h += ",residual,iterations,warm_start,found_by,branch_switch";
+    if (options_.all_gaits) h += ",gaits,other_gaits";
   } else {
     h += ",status,steps,distance";
   }
@@ -207,10 +220,10 @@ std::string ScanSetup::Signature() const {
   const FixedPointOptions& f = options_.gait.fixed_point;
   s += fmt::format(
       "solver={} jacobian={} warmup={} warmup_tol={} max_iter={} residual_tol={} fd_step={} "
-      "floquet_exact={} floquet_fd={} warm_start={}\n",
+      "floquet_exact={} floquet_fd={} warm_start={} all_gaits={}\n",
       ToString(f.solver), ToString(f.jacobian), f.warmup_steps, f.warmup_tolerance,
       f.max_iterations, f.residual_tolerance, f.fd_relative_step, options_.gait.floquet_exact,
-      options_.gait.floquet_fd, options_.warm_start);
+      options_.gait.floquet_fd, options_.warm_start, options_.all_gaits);
   if (f.initial_guess) s += fmt::format("guess={}\n", fmt::join(*f.initial_guess, ","));
   if (options_.kind == ScanKind::kBasin) {
     s += fmt::format("max_steps={} tol={}\n", options_.max_steps, options_.tolerance);
@@ -220,8 +233,7 @@ std::string ScanSetup::Signature() const {
 
 std::uint64_t ScanSetup::SignatureHash() const { return Fnv1a64(Signature()); }
 
-ScanPoint ScanSetup::SolveGaitPoint(ReturnMap* work, long index,
-                                    const std::optional<SectionVector>& guess,
+ScanPoint ScanSetup::SolveGaitPoint(ReturnMap* work, long index, const ScanPoint* previous,
                                     bool* interrupted) const {
   ScanPoint p;
   p.index = index;
@@ -232,19 +244,77 @@ ScanPoint ScanSetup::SolveGaitPoint(ReturnMap* work, long index,
     p.status = "invalid_parameters";
     return p;
   }
-  GaitOptions go = options_.gait;
+  const bool have_previous = previous != nullptr && previous->ok() && options_.warm_start;
   GaitResult g;
   bool solved = false;
-  if (guess) {
-    go.fixed_point.initial_guess = *guess;
+  if (have_previous) {
+    // Warm: Newton from the previous cell's gait.
+    GaitOptions go = options_.gait;
+    go.fixed_point.initial_guess = previous->z;
     g = SolveGait(*work, go);
     solved = GaitFailure(g) == "ok";
+    // Newton from a neighbour can land on another gait where two coexist (near a fold): a
+    // change of stability, or a jump of z* much larger than the previous cell's, is checked
+    // by following the neighbour's gait to this cell (homotopy), which stays on its branch.
+    if (solved) {
+      const double jump = (g.fixed_point.z - previous->z).lpNorm<Eigen::Infinity>();
+      const bool suspicious = g.stable() != previous->stable ||
+                              (previous->step_change > 0 && jump > 4.0 * previous->step_change);
+      if (suspicious) {
+        GaitFinderOptions fo;
+        fo.gait = options_.gait;
+        fo.gait.fixed_point.initial_guess.reset();
+        fo.warmup = fo.multistart = false;
+        fo.source = Source(*work, *previous);
+        fo.references = false;  // only the neighbour's branch
+        fo.max_homotopy_points = 60;
+        GaitResult h = FindGait(*work, fo);
+        if (h.converged) {
+          if ((h.fixed_point.z - g.fixed_point.z).lpNorm<Eigen::Infinity>() > 1e-6) g = std::move(h);
+          p.found_by = "homotopy";
+        } else {
+          p.branch_switch = true;  // the neighbour's branch does not reach this cell
+        }
+      }
+      if (p.found_by.empty()) p.found_by = "warm_start";
+    }
     p.warm_start = solved;
   }
   if (!solved) {
-    // The cold start: the options' own (by default the warm-up walk from the default start).
-    go.fixed_point.initial_guess = options_.gait.fixed_point.initial_guess;
-    g = SolveGait(*work, go);
+    // Cold: the gait finder, first following the previous cell's gait (when there is one)
+    // to this cell, then from the model's references, then walking.
+    GaitFinderOptions fo;
+    fo.gait = options_.gait;
+    if (have_previous) fo.source = Source(*work, *previous);
+    g = FindGait(*work, fo);
+    if (const GaitAttempt* by = g.found_by()) {
+      p.found_by = std::string(ToString(by->strategy));
+      // Found, but not by following the previous cell's branch: another branch.
+      if (have_previous && by->detail != "from " + fo.source->name) {
+        p.branch_switch = true;
+      }
+    }
+  }
+  if (options_.all_gaits && !InterruptRequested()) {
+    // Every strategy, and the cell's gait (found above) counted with the ones they find.
+    GaitFinderOptions fo;
+    fo.gait = options_.gait;
+    fo.all_gaits = true;
+    if (have_previous) fo.source = Source(*work, *previous);
+    const GaitResult all = FindGait(*work, fo);
+    std::vector<const GaitResult*> found;
+    if (all.converged) found.push_back(&all);
+    for (const auto& o : all.other_gaits) found.push_back(&o);
+    const bool have = GaitFailure(g) == "ok";
+    p.gaits = have ? 1 : 0;
+    for (const GaitResult* f : found) {
+      if (have && (f->fixed_point.z - g.fixed_point.z).lpNorm<Eigen::Infinity>() < 1e-7) continue;
+      ++p.gaits;
+      p.other_gaits += fmt::format("{}{}/{}/{}", p.other_gaits.empty() ? "" : ";",
+                                   Num(f->figures.speed), Num(f->max_multiplier_abs()),
+                                   f->stable() ? 1 : 0);
+    }
+    if (!have && all.converged) g = all;  // the finder's first gait is the cell's
   }
   if (InterruptRequested()) {
     *interrupted = true;
@@ -258,7 +328,25 @@ ScanPoint ScanSetup::SolveGaitPoint(ReturnMap* work, long index,
   p.figures = g.figures;
   p.max_multiplier_abs = g.max_multiplier_abs();
   p.stable = g.stable();
+  if (have_previous) p.step_change = (p.z - previous->z).lpNorm<Eigen::Infinity>();
   return p;
+}
+
+HomotopySource ScanSetup::Source(const ReturnMap& work, const ScanPoint& point) const {
+  HomotopySource src;
+  auto at = work.Clone();
+  at->SetParameters(Settings(grid(), point.coordinates), {});
+  for (const auto& info : at->parameter_info()) {
+    src.values.emplace_back(info.name, at->GetParameter(info.name));
+  }
+  std::string name;
+  for (std::size_t k = 0; k < grid().axes.size(); ++k) {
+    name += fmt::format("{}{} = {}", k ? ", " : "", grid().axes[k].name,
+                        FormatDouble(point.coordinates[k]));
+  }
+  src.name = "the neighbouring cell " + name;
+  src.z = point.z;
+  return src;
 }
 
 ScanPoint ScanSetup::WalkBasinPoint(const ReturnMap& work, long index, bool* interrupted) const {
@@ -305,12 +393,12 @@ std::vector<ScanPoint> ScanSetup::SolveLine(ReturnMap* work, long line, bool* in
   std::vector<ScanPoint> out;
   const int n = grid().line_length();
   out.reserve(n);
-  std::optional<SectionVector> guess;
+  std::optional<ScanPoint> previous;  // the line's last solved cell
   for (int i = 0; i < n; ++i) {
     const long index = line * n + i;
     if (options_.kind == ScanKind::kGait) {
-      out.push_back(SolveGaitPoint(work, index, guess, interrupted));
-      if (options_.warm_start && out.back().ok()) guess = out.back().z;
+      out.push_back(SolveGaitPoint(work, index, previous ? &*previous : nullptr, interrupted));
+      if (out.back().ok()) previous = out.back();
     } else {
       out.push_back(WalkBasinPoint(*work, index, interrupted));
     }
@@ -338,11 +426,15 @@ std::string ScanSetup::LineCsv(const std::vector<ScanPoint>& points) const {
           s += ',';
           s += Num(p.z[i]);
         }
-        s += fmt::format(",{},{},{}", Num(p.residual), p.iterations, p.warm_start ? 1 : 0);
+        s += fmt::format(",{},{},{},{},{}", Num(p.residual), p.iterations, p.warm_start ? 1 : 0,
+                         p.found_by, p.branch_switch ? 1 : 0);
+        if (options_.all_gaits) s += fmt::format(",{},{}", p.gaits, p.other_gaits);
       } else {
         s += ",,,,,";
         for (int i = 0; i < dim; ++i) s += ",";
-        s += fmt::format(",,{},{}", p.iterations, p.warm_start ? 1 : 0);
+        s += fmt::format(",,{},{},,{}", p.iterations, p.warm_start ? 1 : 0,
+                         p.branch_switch ? 1 : 0);
+        if (options_.all_gaits) s += fmt::format(",{},{}", p.gaits, p.other_gaits);
       }
     } else {
       s += fmt::format(",{},{}", p.ok() ? fmt::format("{}", p.steps) : std::string(),

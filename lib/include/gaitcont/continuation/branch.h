@@ -28,6 +28,7 @@
 
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -220,6 +221,10 @@ struct BranchJob {
   ContinuationOptions options;
   // Also continue the period-2 branch from every period doubling the branch locates.
   bool switch_period_doubling = false;
+  // Finds the first gait on the job's map (settings applied, the continued parameter at the
+  // start): its fixed point becomes the start solver's guess, or, when it finds none, the
+  // branch has no start and `why` says why. Empty: the start solver's own start.
+  std::function<std::optional<SectionVector>(const ReturnMap& map, std::string* why)> find_start;
 };
 
 // Runs the jobs on `threads` threads (0: the machine's cores), each on its own clone of

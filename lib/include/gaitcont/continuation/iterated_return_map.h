@@ -71,6 +71,7 @@ class IteratedReturnMap final : public ReturnMap {
     base_->SetChoice(name, value);
   }
 
+  std::vector<ReferenceGait> ReferenceGaits() const override { return base_->ReferenceGaits(); }
   std::unique_ptr<ReturnMap> Clone() const override;
 
  private:

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -159,7 +160,32 @@ class TorsoBiped {
 
   // A start from which the Table I walker settles onto its gait (found by simulation;
   // used when no guess is given).
-  Section DefaultStart() const { return Section(-0.2, 1.0, -0.9); }
+  // Rates in the walker's own time unit sqrt(l / g) (so that the start suits any g and leg
+  // length): at Table I (l = 1 m, g = 9.81 m/s^2) exactly (-0.2, 1.0, -0.9).
+  Section DefaultStart() const {
+    const double s = std::sqrt((p_.g / 9.81) / p_.l());
+    return Section(-0.2, 1.0 * s, -0.9 * s);
+  }
+
+  // The reference gaits the gait finder starts from (poincare/reference_gait.h): Table I under
+  // each hip-torque law, and the passive walker on a slope of phi (the virtual slope of the
+  // UVPDW law made real). Each is found by walking from DefaultStart().
+  struct Reference {
+    const char* name;
+    Params params;
+    std::optional<Section> guess;
+  };
+  static std::vector<Reference> References() {
+    Params table1;
+    Params u2 = table1;
+    u2.control = Control::kUvpdwU2;
+    Params passive = table1;
+    passive.control = Control::kPassive;
+    passive.gamma = table1.phi;
+    return {{"Table I", table1, std::nullopt},
+            {"Table I, uvpdw_u2", u2, std::nullopt},
+            {"Table I, passive on a slope of phi", passive, std::nullopt}};
+  }
 
   StepFigures Figures(const State& x_start, const State& x_minus, const State& x_plus) const {
     StepFigures f;

@@ -30,6 +30,8 @@ struct FixedPointOptions {
   // from the last section state (finds stable gaits); with a guess unstable gaits are found too.
   std::optional<SectionVector> initial_guess;
   int warmup_steps = 40;
+  // Where the warm-up walk starts; empty: the model's DefaultStart().
+  std::optional<SectionVector> warmup_start;
   // Walking stops early once successive section states differ by less than this (inf-norm).
   double warmup_tolerance = 1e-7;
   int max_iterations = 25;

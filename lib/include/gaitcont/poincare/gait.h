@@ -3,6 +3,8 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "gaitcont/poincare/fixed_point.h"
 #include "gaitcont/poincare/floquet.h"
@@ -28,13 +30,46 @@ struct GaitFigures {
   double invariant_drift = 0.0;      // relative drift of the stance invariant (Eq. 41)
 };
 
+// How a gait was looked for: one strategy of the gait finder (continuation/gait_finder.h).
+enum class GaitStrategy {
+  kGuess,       // Newton (or Ceres) from the user's guess
+  kHomotopy,    // the fixed point followed from a reference gait to the requested parameters
+  kWarmup,      // walking from the model's default start, then the solver
+  kMultiStart,  // walking from scaled default starts, then the solver
+  kWarmStart,   // from a neighbour's gait (scans, optimisation): the solver from its z
+};
+std::string_view ToString(GaitStrategy strategy);
+
+struct GaitAttempt {
+  GaitStrategy strategy = GaitStrategy::kGuess;
+  bool found = false;
+  std::string detail;   // e.g. "from Table I", "start 2 of 6"
+  std::string message;  // why it failed, or what it found
+  // For a homotopy that did not arrive: what ended its branch before the target, "fold" or
+  // the failing step's outcome at a located physical end ("singularity", "fall", ...);
+  // empty otherwise.
+  std::string end;
+  long map_evaluations = 0;
+  double seconds = 0.0;
+};
+
 struct [[nodiscard]] GaitResult {
   FixedPointSummary fixed_point;
   bool converged = false;
+  // Steps of the walker per iteration of the map whose fixed point this is (2: period-2 gait).
+  int period = 1;
+  // The strategies tried, in order (empty for a plain SolveGait); the last found the gait
+  // when converged.
+  std::vector<GaitAttempt> attempts;
+  // Further distinct gaits at the same parameters (the gait finder with all_gaits).
+  std::vector<GaitResult> other_gaits;
   GaitFigures figures;  // valid when converged
   StepRecord record;    // the step from z*, with the invariant tracked
   std::optional<FloquetResult> floquet_fd;
   std::optional<FloquetResult> floquet_exact;
+
+  // The attempt that found the gait (the first that found one), or null.
+  const GaitAttempt* found_by() const;
 
   // The multipliers reported: the exact ones when computed, else the finite-difference ones.
   const FloquetResult* floquet() const;
@@ -44,6 +79,12 @@ struct [[nodiscard]] GaitResult {
 
 GaitFigures FiguresOf(const StepRecord& record);
 
+// The fixed point by FindFixedPoint (from options.fixed_point's guess, else by walking from the
+// default start), then CompleteGait.
 GaitResult SolveGait(const ReturnMap& map, const GaitOptions& options);
+
+// A gait from a solved fixed point: its figures and multipliers (none unless converged).
+GaitResult CompleteGait(const ReturnMap& map, FixedPointSummary fixed_point,
+                        const GaitOptions& options);
 
 }  // namespace gaitcont

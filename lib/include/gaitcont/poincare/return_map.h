@@ -9,6 +9,7 @@
 #include <cmath>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -19,6 +20,7 @@
 
 #include "gaitcont/model/drawing.h"
 #include "gaitcont/model/parameter.h"
+#include "gaitcont/poincare/reference_gait.h"
 #include "gaitcont/sim/hybrid_step.h"
 #include "gaitcont/sim/integrator_options.h"
 #include "gaitcont/sim/step_record.h"
@@ -83,6 +85,11 @@ class ReturnMap {
                              const std::vector<std::pair<std::string, std::string>>& choices) = 0;
   virtual std::string GetChoice(std::string_view name) const = 0;
   virtual void SetChoice(std::string_view name, std::string_view value) = 0;
+
+  // The model's reference gaits: parameter sets whose gait is found from the reference's
+  // start, from which the gait finder follows the fixed point to other parameters. Every
+  // model map has at least one; a map without any (a test's toy map) is not followed.
+  virtual std::vector<ReferenceGait> ReferenceGaits() const { return {}; }
 
   virtual std::unique_ptr<ReturnMap> Clone() const = 0;
 
@@ -216,6 +223,29 @@ class ModelReturnMap final : public ReturnMap {
     Params p = model_.params();
     p.SetChoice(name, value);
     model_ = M(p);
+  }
+  // From M::References() (name and Params of each, optionally a start guess) when the model
+  // has them, else its default parameters.
+  std::vector<ReferenceGait> ReferenceGaits() const override {
+    std::vector<ReferenceGait> out;
+    auto add = [&out](std::string name, const Params& p, std::optional<SectionVector> guess) {
+      ReferenceGait r;
+      r.name = std::move(name);
+      for (const auto& info : Params::Info()) r.values.emplace_back(info.name, p.Get(info.name));
+      for (const auto& c : Params::Choices()) r.choices.emplace_back(c.name, p.GetChoice(c.name));
+      r.guess = std::move(guess);
+      out.push_back(std::move(r));
+    };
+    if constexpr (requires { M::References(); }) {
+      for (const auto& ref : M::References()) {
+        std::optional<SectionVector> guess;
+        if (ref.guess) guess = SectionVector(*ref.guess);
+        add(ref.name, ref.params, std::move(guess));
+      }
+    } else {
+      add("defaults", Params{}, std::nullopt);
+    }
+    return out;
   }
   std::unique_ptr<ReturnMap> Clone() const override {
     return std::make_unique<ModelReturnMap>(*this);

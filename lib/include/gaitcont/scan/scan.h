@@ -41,6 +41,7 @@
 #include <string_view>
 #include <vector>
 
+#include "gaitcont/continuation/gait_finder.h"
 #include "gaitcont/poincare/gait.h"
 #include "gaitcont/scan/grid.h"
 
@@ -72,6 +73,10 @@ struct ScanOptions {
   // Warm starts along a line: the previous converged point's z* is the next initial guess; a
   // warm solve that fails is retried from the cold start (walking from the default start).
   bool warm_start = true;
+  // Gait: at every cell also run every strategy of the gait finder and report how many
+  // distinct gaits were found and the others' speed, max |multiplier| and stability (columns
+  // gaits, other_gaits: "speed/max_mu/stable;..."). Slower.
+  bool all_gaits = false;
   // Basin: steps walked at most from each initial state, and the distance to z* that counts
   // as arrived (inf-norm in section coordinates).
   int max_steps = 100;
@@ -106,6 +111,13 @@ struct ScanPoint {
   double residual = 0.0;
   int iterations = 0;
   bool warm_start = false;  // started from the previous point's z*
+  std::string found_by;     // the strategy that found the gait (GaitStrategy's name)
+  // The gait is not on the branch of the previous cell's gait: following that gait to this
+  // cell failed (a fold between them), and the gait here was found otherwise.
+  bool branch_switch = false;
+  double step_change = 0.0;  // ||z* - z* of the previous cell||_inf (0: no previous cell)
+  int gaits = 0;                    // all_gaits: distinct gaits found
+  std::string other_gaits;          // all_gaits: the others, "speed/max_mu/stable;..."
   // basin
   int steps = -1;         // steps to arrive (ok only)
   double distance = 0.0;  // ||z_k - z*||_inf at the last state reached
@@ -144,8 +156,10 @@ class ScanSetup {
   std::string Csv(const std::map<long, std::string>& lines) const;
 
  private:
-  ScanPoint SolveGaitPoint(ReturnMap* work, long index, const std::optional<SectionVector>& guess,
+  ScanPoint SolveGaitPoint(ReturnMap* work, long index, const ScanPoint* previous,
                            bool* interrupted) const;
+  // The solved cell `point` as a starting gait for the gait finder's homotopy.
+  HomotopySource Source(const ReturnMap& work, const ScanPoint& point) const;
   ScanPoint WalkBasinPoint(const ReturnMap& work, long index, bool* interrupted) const;
 
   ScanOptions options_;

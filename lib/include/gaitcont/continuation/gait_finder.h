@@ -1,0 +1,74 @@
+// The gait finder: a periodic gait from the parameters alone, wherever one exists, and where
+// none is found a reason from every strategy tried.
+//
+// Strategies, in order, each reported in GaitResult::attempts:
+//   1. guess       the solver from the user's guess, when given;
+//   2. homotopy    from each of the model's reference gaits (ReturnMap::ReferenceGaits) whose
+//                  choices (e.g. the control law) are the target's: the reference is solved,
+//                  then its fixed point is followed along the straight line from the
+//                  reference's parameters to the target's by pseudo-arclength continuation in
+//                  the homotopy parameter lambda (HomotopyReturnMap), so that a fold on the way
+//                  is passed and reported. When the straight line fails, the parameters are
+//                  changed one at a time, in the order of their relative change (largest
+//                  last), as a second path. The gait found is the one on the branch connected
+//                  to the reference;
+//   3. warmup      walking from the model's default start, then the solver (stable gaits);
+//   4. multistart  walking from default starts scaled by a few factors, then the solver.
+// The first gait found ends the search (unless all_gaits); it is polished at the target by the requested solver
+// (Newton or Ceres) so that its residual and multipliers are those of the requested method.
+//
+// Model-agnostic: it sees only the ReturnMap interface.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "gaitcont/poincare/gait.h"
+#include "gaitcont/poincare/return_map.h"
+
+namespace gaitcont {
+
+// A solved gait to follow by homotopy instead of the model's references (e.g. a neighbouring
+// cell of a scan, the base gait of a continuation family).
+struct HomotopySource {
+  std::string name;                                       // e.g. "psi = -0.05, R = 0.1"
+  std::vector<std::pair<std::string, double>> values;     // its numeric parameters (all)
+  SectionVector z;                                        // its fixed point
+};
+
+struct GaitFinderOptions {
+  // Solver, tolerances and Floquet multipliers of the final gait; gait.fixed_point.initial_guess
+  // is the user's guess (strategy 1).
+  GaitOptions gait;
+  bool homotopy = true;
+  bool references = true;  // homotopy from the model's references (else from `source` only)
+  bool warmup = true;
+  bool multistart = true;
+  // Followed before the model's references when given.
+  std::optional<HomotopySource> source;
+  // The period-k gait (1..8): fixed points of the k-th iterate of the map. For k > 1 the
+  // homotopy follows the period-1 gait and switches to the period-k branch at a period
+  // doubling on the way (k = 2); the other strategies solve P^k directly.
+  int period = 1;
+  // Try every strategy even after a gait was found, and report every distinct gait in
+  // GaitResult::other_gaits (the first found stays the result).
+  bool all_gaits = false;
+  // Bounds the points of one homotopy (a guard against a path that winds on and on).
+  int max_homotopy_points = 400;
+
+  bool IsValid(std::string* why) const;
+};
+
+// Finds the gait of `map` at its current parameters. Bad options throw std::invalid_argument;
+// every numerical outcome is in the result: converged with the strategy that found it last in
+// `attempts`, or not converged (no fixed point, residual or figures) with each attempt's
+// reason. The map is not changed.
+GaitResult FindGait(const ReturnMap& map, const GaitFinderOptions& options);
+
+// One line on how the gait was found, or why none was ("homotopy from Table I: ...; warmup:
+// ...").
+std::string GaitSearchSummary(const GaitResult& result);
+
+}  // namespace gaitcont

@@ -1,0 +1,572 @@
+#include "gaitcont/continuation/gait_finder.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <tuple>
+
+#include "gaitcont/continuation/branch.h"
+#include "gaitcont/continuation/homotopy_map.h"
+#include "gaitcont/continuation/iterated_return_map.h"
+#include "gaitcont/sim/interrupt.h"
+
+namespace gaitcont {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using Values = std::vector<std::pair<std::string, double>>;
+using Choices = std::vector<std::pair<std::string, std::string>>;
+
+double Since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+Values NumericValues(const ReturnMap& map) {
+  Values v;
+  for (const auto& info : map.parameter_info()) v.emplace_back(info.name, map.GetParameter(info.name));
+  return v;
+}
+
+Choices ChoiceValues(const ReturnMap& map) {
+  Choices c;
+  for (const auto& info : map.choice_info()) c.emplace_back(info.name, map.GetChoice(info.name));
+  return c;
+}
+
+// The values of `values` for the names of `like` (a reference lists every parameter of the
+// model; the target's map may have more, e.g. a decorator's own).
+Values Restrict(const Values& values, const Values& like) {
+  Values out;
+  for (const auto& [name, _] : like) {
+    for (const auto& [n, v] : values) {
+      if (n == name) out.emplace_back(n, v);
+    }
+  }
+  return out;
+}
+
+std::string Describe(const Values& changing) {
+  std::string out;
+  for (const auto& [name, value] : changing) {
+    out += fmt::format("{}{} = {}", out.empty() ? "" : ", ", name, fmt::format("{:.7g}", value));
+  }
+  return out;
+}
+
+// A period-1 gait of `map` (||P(z) - z|| small) is not a period-k gait for k > 1.
+bool IsLowerPeriod(const ReturnMap& base, const SectionVector& z) {
+  const StepRecord r = base.Evaluate(z);
+  if (!r.ok()) return false;
+  // A period-2 orbit's two points differ by far more than the fixed-point tolerance; 1e-7
+  // (in the section's units) leaves five decades to the 1e-12 tolerance of the solve.
+  return (r.z_next - z).lpNorm<Eigen::Infinity>() < 1e-7;
+}
+
+// The map whose fixed points are the period-k gaits.
+std::unique_ptr<ReturnMap> PeriodMap(const ReturnMap& map, int period) {
+  if (period == 1) return map.Clone();
+  return std::make_unique<IteratedReturnMap>(map.Clone(), period);
+}
+
+FixedPointOptions ExactSolver(const FixedPointOptions& user) {
+  FixedPointOptions o = ContinuationOptions::DefaultStartSolver();
+  o.residual_tolerance = user.residual_tolerance;
+  o.max_iterations = user.max_iterations;
+  return o;
+}
+
+// Reference fixed points, solved once per process for each model, reference, integrator and
+// tolerance (a scan or a study asks for them thousands of times).
+struct ReferenceKey {
+  std::string model, reference;
+  int method;
+  double rtol, atol, max_time, tolerance;
+  auto Tie() const { return std::tie(model, reference, method, rtol, atol, max_time, tolerance); }
+  bool operator<(const ReferenceKey& o) const { return Tie() < o.Tie(); }
+};
+
+struct ReferenceSolve {
+  bool ok = false;
+  SectionVector z;
+  std::string message;
+  long map_evaluations = 0;
+};
+
+ReferenceSolve SolveReference(const ReturnMap& target, const ReferenceGait& ref,
+                              const FixedPointOptions& user) {
+  static std::mutex mutex;
+  static std::map<ReferenceKey, ReferenceSolve> cache;
+  const IntegratorOptions& io = target.integrator();
+  const ReferenceKey key{std::string(target.model_name()), ref.name,
+                         static_cast<int>(io.method),  io.rtol, io.atol, io.max_time,
+                         user.residual_tolerance};
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    const auto it = cache.find(key);
+    if (it != cache.end()) {
+      ReferenceSolve cached = it->second;
+      cached.map_evaluations = 0;
+      return cached;
+    }
+  }
+  ReferenceSolve out;
+  auto map = target.Clone();
+  try {
+    map->SetParameters(ref.values, ref.choices);
+  } catch (const std::invalid_argument& e) {
+    out.message = fmt::format("the reference {} is not admitted: {}", ref.name, e.what());
+    return out;
+  }
+  FixedPointOptions o = ExactSolver(user);
+  o.initial_guess = ref.guess;
+  const FixedPointSummary s = FindFixedPoint(*map, o);
+  out.map_evaluations = s.map_evaluations;
+  out.ok = s.IsSolutionUsable();
+  out.z = s.z;
+  if (!out.ok) out.message = fmt::format("no gait at the reference {}: {}", ref.name, s.message);
+  if (!InterruptRequested()) {
+    const std::lock_guard<std::mutex> lock(mutex);
+    cache.emplace(key, out);
+  }
+  return out;
+}
+
+struct Followed {
+  bool ok = false;
+  SectionVector z;
+  std::string message;  // why not, or the folds passed
+  std::string end;      // GaitAttempt::end
+  long map_evaluations = 0;
+};
+
+ContinuationOptions HomotopyOptions(const SectionVector& z0, const GaitFinderOptions& options) {
+  ContinuationOptions o;
+  o.parameter = std::string(HomotopyReturnMap::kParameter);
+  o.from = 0.0;
+  o.to = 1.0;
+  o.start = 0.0;
+  o.start_solver = ExactSolver(options.gait.fixed_point);
+  o.start_solver.initial_guess = z0;
+  o.max_points = options.max_homotopy_points;
+  o.residual_tolerance = options.gait.fixed_point.residual_tolerance;
+  // Steps of up to a tenth of the path: a smooth path is crossed in about a dozen points.
+  o.max_step = 0.1;
+  o.initial_step = 0.05;
+  // Located to 1e-6 in lambda: enough to name a fold or an end to the digits reported.
+  o.event_tolerance = 1e-6;
+  o.end_tolerance = 1e-6;
+  o.label = "homotopy";
+  return o;
+}
+
+// What ended a homotopy leg before lambda = 1 (GaitAttempt::end): a fold passed on the way
+// (after which the branch turned back: whatever ends it later lies behind the fold), else
+// the outcome at a located physical end.
+std::string LegEnd(const BranchSummary& b) {
+  if (!b.EventsOf(BranchEventType::kFold).empty()) return "fold";
+  if (b.termination == BranchTermination::kPhysicalEnd && !b.events.empty()) {
+    return std::string(ToString(b.events.back().outcome));
+  }
+  return "";
+}
+
+// Why a homotopy leg did not reach lambda = 1, in the target's parameters.
+std::string LegFailure(const HomotopyReturnMap& h, const BranchSummary& b,
+                       const std::string& target) {
+  if (b.termination == BranchTermination::kStartFailed) return b.message;
+  std::string folds;
+  for (const BranchEvent* e : b.EventsOf(BranchEventType::kFold)) {
+    folds += fmt::format("{}{}", folds.empty() ? "" : "; ", h.DescribeAt(e->parameter));
+  }
+  const BranchEvent* end = b.events.empty() ? nullptr : &b.events.back();
+  std::string then;
+  if (end != nullptr && b.termination == BranchTermination::kPhysicalEnd) {
+    then = fmt::format("ends at {}: {}", h.DescribeAt(end->parameter), end->message);
+  } else if (b.termination == BranchTermination::kReachedFrom) {
+    then = "returns to the start";
+  } else {
+    then = fmt::format("stops ({}): {}", ToString(b.termination), b.message);
+  }
+  if (!folds.empty()) {
+    return fmt::format(
+        "reached a fold at {} before {}: no gait on this branch beyond it (the branch then "
+        "turns back and {})",
+        folds, target, then);
+  }
+  return fmt::format("the branch {} before {}", then, target);
+}
+
+// Follows the gait z0 at the parameters `from` (the target's choices) to the target's
+// parameters along `waypoints` (each a full parameter set; the last is the target's).
+Followed FollowPath(const ReturnMap& target, const Values& from, const SectionVector& z0,
+                    const std::vector<Values>& waypoints, const GaitFinderOptions& options) {
+  Followed out;
+  Values at = from;
+  SectionVector z = z0;
+  const std::string target_text =
+      Describe(HomotopyReturnMap(target.Clone(), from, waypoints.back()).ChangingAt(1.0));
+  std::string folds_passed;
+  for (const Values& next : waypoints) {
+    HomotopyReturnMap h(target.Clone(), at, next);
+    const BranchSummary b = ContinueBranch(h, HomotopyOptions(z, options));
+    out.map_evaluations += b.map_evaluations + b.jacobian_evaluations;
+    if (b.termination != BranchTermination::kReachedTo || b.points.empty() ||
+        b.points.back().parameter != 1.0) {
+      out.message = LegFailure(h, b, target_text);
+      out.end = LegEnd(b);
+      return out;
+    }
+    for (const BranchEvent* e : b.EventsOf(BranchEventType::kFold)) {
+      folds_passed += fmt::format("{}{}", folds_passed.empty() ? "" : "; ", h.DescribeAt(e->parameter));
+    }
+    z = b.points.back().z;
+    at = next;
+  }
+  out.ok = true;
+  out.z = z;
+  out.message = folds_passed.empty() ? "no fold on the way"
+                                     : fmt::format("passed folds at {}", folds_passed);
+  return out;
+}
+
+// The paths tried from `from` to `to`: the straight line, then one parameter at a time, the
+// smallest relative change first.
+std::vector<std::vector<Values>> Paths(const Values& from, const Values& to) {
+  std::vector<std::vector<Values>> paths{{to}};
+  std::vector<std::pair<double, std::size_t>> changed;
+  for (std::size_t i = 0; i < from.size(); ++i) {
+    const double a = from[i].second, b = to[i].second;
+    if (a == b) continue;
+    const double scale = std::max({std::abs(a), std::abs(b), 1e-300});
+    changed.emplace_back(std::abs(b - a) / scale, i);
+  }
+  if (changed.size() < 2) return paths;
+  std::stable_sort(changed.begin(), changed.end());
+  std::vector<Values> staged;
+  Values at = from;
+  for (const auto& [_, i] : changed) {
+    at[i].second = to[i].second;
+    staged.push_back(at);
+  }
+  paths.push_back(std::move(staged));
+  return paths;
+}
+
+class Finder {
+ public:
+  Finder(const ReturnMap& map, const GaitFinderOptions& options)
+      : map_(map), o_(options), work_(PeriodMap(map, options.period)) {}
+
+  GaitResult Run() {
+    const FixedPointOptions& user = o_.gait.fixed_point;
+    if (user.initial_guess) {
+      Attempt(GaitStrategy::kGuess, "from the given guess", [&](std::string* why, std::string*) {
+        return Solve(*user.initial_guess, false, why);
+      });
+      if (Done()) return Finish();
+    }
+    if (o_.homotopy) {
+      if (o_.source) {
+        const HomotopySource& src = *o_.source;
+        Attempt(GaitStrategy::kHomotopy, "from " + src.name,
+                [&](std::string* why, std::string* end) {
+                  return Homotopy(Restrict(NumericValues(map_), src.values), src.values, src.z,
+                                  why, end);
+                });
+        if (Done()) return Finish();
+      }
+      const Choices choices = ChoiceValues(map_);
+      std::vector<ReferenceGait> refs;
+      for (const auto& ref : o_.references ? map_.ReferenceGaits() : std::vector<ReferenceGait>{}) {
+        if (ref.choices == choices || choices.empty()) refs.push_back(ref);
+      }
+      if (refs.empty() && o_.references && !map_.ReferenceGaits().empty()) {
+        GaitAttempt a;
+        a.strategy = GaitStrategy::kHomotopy;
+        a.message = fmt::format("no reference gait of model {} has {}", map_.model_name(),
+                                DescribeChoices(choices));
+        result_.attempts.push_back(a);
+      }
+      for (const auto& ref : refs) {
+        Attempt(GaitStrategy::kHomotopy, "from " + ref.name,
+                [&](std::string* why, std::string* end) {
+                  const ReferenceSolve rs = SolveReference(map_, ref, user);
+                  evaluations_ += rs.map_evaluations;
+                  if (!rs.ok) {
+                    *why = rs.message;
+                    return false;
+                  }
+                  return Homotopy(Restrict(NumericValues(map_), ref.values), ref.values, rs.z,
+                                  why, end);
+                });
+        if (Done()) return Finish();
+      }
+    }
+    if (o_.warmup) {
+      Attempt(GaitStrategy::kWarmup, "walking from the default start",
+              [&](std::string* why, std::string*) {
+        return Walk(std::nullopt, why);
+      });
+      if (Done()) return Finish();
+    }
+    if (o_.multistart) {
+      const SectionVector start = work_->DefaultStart();
+      // Scaled default starts: slower and faster, shorter and longer steps.
+      constexpr double kFactors[] = {0.8, 1.25, 0.6, 1.6};
+      int k = 0;
+      for (double f : kFactors) {
+        ++k;
+        Attempt(GaitStrategy::kMultiStart,
+                fmt::format("start {} of {} (default start x {})", k, std::size(kFactors), f),
+                [&](std::string* why, std::string*) {
+                  return Walk(SectionVector(f * start), why);
+                });
+        if (Done()) return Finish();
+      }
+    }
+    return Finish();
+  }
+
+ private:
+  static std::string DescribeChoices(const Choices& c) {
+    std::string out;
+    for (const auto& [n, v] : c) out += fmt::format("{}{} = {}", out.empty() ? "" : ", ", n, v);
+    return out;
+  }
+
+  bool Done() const { return found_ && !o_.all_gaits; }
+
+  template <class F>
+  void Attempt(GaitStrategy strategy, std::string detail, F&& run) {
+    if (InterruptRequested()) return;
+    GaitAttempt a;
+    a.strategy = strategy;
+    a.detail = std::move(detail);
+    const auto t0 = Clock::now();
+    const long before = evaluations_;
+    std::string why, end;
+    try {
+      a.found = run(&why, &end);
+    } catch (const std::invalid_argument& e) {
+      a.found = false;
+      why = e.what();
+    }
+    a.message = std::move(why);
+    if (!a.found) a.end = std::move(end);
+    a.map_evaluations = evaluations_ - before;
+    a.seconds = Since(t0);
+    if (a.found) {
+      // Distinct gaits only: 1e-7 in the section's units is five decades above the solver's
+      // 1e-12 and far below the distance between coexisting gaits.
+      bool known = false;
+      for (const auto& s : solutions_) {
+        known = known || (s.z - solved_.z).lpNorm<Eigen::Infinity>() < 1e-7;
+      }
+      if (known) {
+        a.message += " (a gait found already)";
+      } else {
+        solutions_.push_back(solved_);
+      }
+    }
+    found_ = found_ || a.found;
+    result_.attempts.push_back(std::move(a));
+  }
+
+  // The requested solver at the target from z (a guess, or a homotopy's end point).
+  bool Solve(const SectionVector& z, bool polish, std::string* why) {
+    FixedPointOptions o = o_.gait.fixed_point;
+    o.initial_guess = z;
+    o.warmup_start.reset();
+    return Accept(FindFixedPoint(*work_, o), polish ? "polishing at the target" : "", why);
+  }
+
+  bool Walk(const std::optional<SectionVector>& start, std::string* why) {
+    FixedPointOptions o = o_.gait.fixed_point;
+    o.initial_guess.reset();
+    o.warmup_start = start;
+    return Accept(FindFixedPoint(*work_, o), "", why);
+  }
+
+  bool Accept(FixedPointSummary s, const char* what, std::string* why) {
+    evaluations_ += s.map_evaluations;
+    if (!s.IsSolutionUsable()) {
+      *why = fmt::format("{}{}{}", what, *what ? ": " : "", s.message);
+      last_ = std::move(s);
+      return false;
+    }
+    if (o_.period > 1 && IsLowerPeriod(map_, s.z)) {
+      *why = fmt::format("converged to a period-1 gait, not a period-{} one", o_.period);
+      return false;
+    }
+    *why = s.message;
+    solved_ = std::move(s);
+    return true;
+  }
+
+  bool Homotopy(const Values& to, const Values& from, const SectionVector& z0, std::string* why,
+                std::string* end) {
+    if (from == to && o_.period == 1) {
+      if (!Solve(z0, true, why)) return false;
+      *why = "the parameters are the reference's; " + *why;
+      return true;
+    }
+    std::string failures;
+    for (const auto& path : Paths(from, to)) {
+      const Followed f = o_.period == 1 ? FollowPath(map_, from, z0, path, o_)
+                                        : FollowPeriodDoubled(from, z0, path);
+      evaluations_ += f.map_evaluations;
+      if (f.ok) {
+        if (!Solve(f.z, true, why)) return false;
+        *why = fmt::format("{}; {}", f.message, *why);
+        return true;
+      }
+      failures += fmt::format("{}{}{}", failures.empty() ? "" : "; ",
+                              path.size() > 1 ? "one parameter at a time: " : "", f.message);
+      // The straight path's end names what lies between the start and the target.
+      if (end->empty()) *end = f.end;
+      if (InterruptRequested()) break;
+    }
+    *why = failures;
+    return false;
+  }
+
+  // Period 2: the period-1 gait followed along the path until a period doubling, then the
+  // period-2 branch born there followed to the end of the path (straight paths only).
+  Followed FollowPeriodDoubled(const Values& from, const SectionVector& z0,
+                               const std::vector<Values>& path) {
+    Followed out;
+    if (o_.period != 2 || path.size() != 1) {
+      out.message = o_.period != 2 ? "homotopy to period-k gaits needs k = 2"
+                                   : "not tried for period 2";
+      return out;
+    }
+    HomotopyReturnMap h(map_.Clone(), from, path.back());
+    const ContinuationOptions co = HomotopyOptions(z0, o_);
+    const BranchSummary b = ContinueBranch(h, co);
+    out.map_evaluations += b.map_evaluations + b.jacobian_evaluations;
+    const auto doublings = b.EventsOf(BranchEventType::kPeriodDoubling);
+    if (doublings.empty()) {
+      out.message = "no period doubling on the period-1 branch from the reference";
+      return out;
+    }
+    std::string failures;
+    for (const BranchEvent* e : doublings) {
+      if (!e->located) continue;
+      const BranchSummary b2 = ContinuePeriodDoubled(h, *e, co);
+      out.map_evaluations += b2.map_evaluations + b2.jacobian_evaluations;
+      if (!b2.points.empty() && b2.points.back().parameter == 1.0) {
+        out.ok = true;
+        out.z = b2.points.back().z;
+        out.message = fmt::format("switched to the period-2 branch at the period doubling at {}",
+                                  h.DescribeAt(e->parameter));
+        return out;
+      }
+      failures += fmt::format("{}the period-2 branch from {} ends ({}): {}",
+                              failures.empty() ? "" : "; ", h.DescribeAt(e->parameter),
+                              ToString(b2.termination), b2.message);
+    }
+    out.message = failures.empty() ? "no located period doubling on the way" : failures;
+    return out;
+  }
+
+  GaitResult Finish() {
+    GaitResult g;
+    if (found_) {
+      g = CompleteGait(*work_, solutions_.front(), o_.gait);
+      for (std::size_t i = 1; i < solutions_.size(); ++i) {
+        g.other_gaits.push_back(CompleteGait(*work_, solutions_[i], o_.gait));
+        g.other_gaits.back().period = o_.period;
+      }
+    } else {
+      // No gait: the summary keeps the reason but no point that could be read as one.
+      const FixedPointTermination termination = last_termination();
+      g.fixed_point = std::move(last_);
+      g.fixed_point.termination = termination;
+      g.fixed_point.message = "no gait found";
+      g.fixed_point.z = SectionVector();
+      g.fixed_point.initial = SectionVector();
+      g.fixed_point.residual = std::numeric_limits<double>::quiet_NaN();
+      g.fixed_point.residual_history.clear();
+      g.fixed_point.record = StepRecord{};
+      g.converged = false;
+    }
+    g.fixed_point.map_evaluations = evaluations_;
+    g.period = o_.period;
+    g.attempts = std::move(result_.attempts);
+    if (!found_) g.fixed_point.message = GaitSearchSummary(g);
+    return g;
+  }
+
+  FixedPointTermination last_termination() const {
+    return last_.termination == FixedPointTermination::kConverged
+               ? FixedPointTermination::kNoProgress
+               : last_.termination;
+  }
+
+  const ReturnMap& map_;
+  const GaitFinderOptions& o_;
+  std::unique_ptr<ReturnMap> work_;
+  GaitResult result_;
+  FixedPointSummary solved_, last_;
+  std::vector<FixedPointSummary> solutions_;  // distinct gaits found, in order
+  bool found_ = false;
+  long evaluations_ = 0;
+};
+
+}  // namespace
+
+bool GaitFinderOptions::IsValid(std::string* why) const {
+  auto fail = [why](std::string m) {
+    if (why) *why = std::move(m);
+    return false;
+  };
+  if (period < 1 || period > 8)
+    return fail(fmt::format("period = {} is out of range: allowed 1..8", period));
+  if (max_homotopy_points < 2 || max_homotopy_points > 100000)
+    return fail(fmt::format("max_homotopy_points = {} is out of range: allowed 2..100000",
+                            max_homotopy_points));
+  std::string inner;
+  if (!gait.fixed_point.IsValid(&inner)) return fail("fixed_point: " + inner);
+  if (source && source->z.size() == 0) return fail("source: the fixed point is empty");
+  return true;
+}
+
+GaitResult FindGait(const ReturnMap& map, const GaitFinderOptions& options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("gait finder options: " + why);
+  const auto& guess = options.gait.fixed_point.initial_guess;
+  if (guess && guess->size() != map.dim()) {
+    throw std::invalid_argument(fmt::format("initial guess has {} entries; model {} needs {}",
+                                            guess->size(), map.model_name(), map.dim()));
+  }
+  if (options.source && options.source->z.size() != map.dim()) {
+    throw std::invalid_argument(fmt::format("homotopy source has {} entries; model {} needs {}",
+                                            options.source->z.size(), map.model_name(),
+                                            map.dim()));
+  }
+  const auto t0 = Clock::now();
+  Finder finder(map, options);
+  GaitResult g = finder.Run();
+  g.fixed_point.seconds = Since(t0);
+  return g;
+}
+
+std::string GaitSearchSummary(const GaitResult& g) {
+  std::string out;
+  for (const auto& a : g.attempts) {
+    out += fmt::format("{}{}{}{}: {}", out.empty() ? "" : "; ", ToString(a.strategy),
+                       a.detail.empty() ? "" : " ", a.detail,
+                       a.found ? "found (" + a.message + ")" : a.message);
+  }
+  return out;
+}
+
+}  // namespace gaitcont

@@ -1,0 +1,106 @@
+// Design maps find the gaits that exist: every cell on the Fig. 10 psi branches (R = 0.1 ...
+// 0.4, computed by continuation) is a gait in the scan, the same one, and cells beyond the
+// branches' ends are named for what ends them, not "no gait" of a failed cold start.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "gaitcont/continuation/fig10_study.h"
+#include "gaitcont/models.h"
+#include "gaitcont/scan/scan.h"
+
+namespace gaitcont {
+namespace {
+
+std::vector<std::vector<std::string>> Rows(const std::string& csv) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(csv);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ls(line);
+    std::string cell;
+    while (std::getline(ls, cell, ',')) cells.push_back(cell);
+    if (!line.empty() && line.back() == ',') cells.emplace_back();
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+int Col(const std::vector<std::string>& h, const std::string& name) {
+  const auto it = std::find(h.begin(), h.end(), name);
+  return it == h.end() ? -1 : static_cast<int>(it - h.begin());
+}
+
+// The speed of a branch (points sorted by parameter, one gait per parameter: the study stops
+// at folds) at psi, by linear interpolation between its neighbouring points.
+double SpeedOn(const BranchSummary& b, double psi) {
+  std::vector<std::pair<double, double>> pts;
+  for (const auto& p : b.points) pts.emplace_back(p.parameter, p.figures.speed);
+  std::sort(pts.begin(), pts.end());
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    if (psi <= pts[i].first) {
+      const double t = (psi - pts[i - 1].first) / (pts[i].first - pts[i - 1].first);
+      return pts[i - 1].second + t * (pts[i].second - pts[i - 1].second);
+    }
+  }
+  return pts.back().second;
+}
+
+TEST(ScanFinder, EveryCellOnTheFig10PsiBranchesIsFound) {
+  Fig10Options fo;
+  fo.sweeps = {Fig10Options::DefaultSweeps()[2]};  // psi in [-0.4, 0.4]
+  ASSERT_EQ(fo.sweeps[0].parameter, "psi");
+  const Fig10Study study = RunFig10Study(fo);
+
+  auto map = MakeReturnMap("torso_biped");
+  IntegratorOptions io = map->integrator();
+  io.max_time = fo.max_step_time;  // as the study
+  map->set_integrator(io);
+  ScanOptions o;
+  // R is the fastest axis: every line of four radii starts cold at R = 0.1.
+  o.grid = ParseGrid("psi=-0.4:0.4:33,R=0.1:0.4:4");
+  o.threads = 2;
+  const ScanResult scan = RunScan(*map, o);
+  ASSERT_TRUE(scan.IsSolutionUsable());
+  const auto rows = Rows(scan.csv);
+  const auto& h = rows[0];
+  int on_branch = 0;
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    const auto& row = rows[r];
+    const double psi = std::stod(row[Col(h, "psi")]), R = std::stod(row[Col(h, "R")]);
+    const std::size_t k = static_cast<std::size_t>(std::lround((R - 0.1) / 0.1));
+    const BranchSummary& b = study.branch(0, k);
+    double lo = 1e9, hi = -1e9;
+    for (const auto& p : b.points) {
+      lo = std::min(lo, p.parameter);
+      hi = std::max(hi, p.parameter);
+    }
+    SCOPED_TRACE(row[0] + ": psi = " + row[1] + ", R = " + row[2]);
+    const std::string status = row[Col(h, "status")];
+    if (psi >= lo && psi <= hi) {
+      ++on_branch;
+      ASSERT_EQ(status, "ok") << "a gait of the Fig. 10 branch is missing";
+      // The branch's points are 0.003 apart in psi: linear interpolation errs by
+      // (0.003)^2 / 8 |v''| < 1e-5 where the speed curve is smooth; next to an end, where
+      // v changes fast, by more: 1e-3 tells the branch's gait from the other gait near a fold
+      // (0.1 m/s slower).
+      EXPECT_NEAR(std::stod(row[Col(h, "speed")]), SpeedOn(b, psi), 1e-3);
+    } else {
+      // Off the branch: not a gait of the branch; the status says why none was found.
+      if (status != "ok") {
+        EXPECT_TRUE(status == "beyond_fold" || status == "singularity" ||
+                    status == "no_heel_strike" || status == "fall" || status == "no_gait_found")
+            << status;
+      }
+    }
+  }
+  EXPECT_GT(on_branch, 40);
+}
+
+}  // namespace
+}  // namespace gaitcont
