@@ -20,8 +20,12 @@ option(GAITCONT_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; make fuz
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GaitcontWarnings)
 include(GaitcontDependencies)
+include(GaitcontPch)
 
-if(GAITCONT_SANITIZE)
+# The sanitizer tree (make asan, make fuzz): ASan + UBSan for everything we compile. With
+# GAITCONT_FUZZ as well (clang), the same tree also builds the libFuzzer programs of
+# tests/fuzz, so the fuzzers reuse the sanitized library instead of a third build of it.
+if(GAITCONT_SANITIZE OR GAITCONT_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -31,10 +35,11 @@ if(GAITCONT_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "GAITCONT_FUZZ needs clang (CXX=clang++): libFuzzer is clang's")
   endif()
-  # Coverage instrumentation and sanitizers for everything we compile; the fuzz programs
-  # link libFuzzer's main (tests/fuzz/CMakeLists.txt).
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # Coverage instrumentation for the library and the fuzz targets (lib/CMakeLists.txt,
+  # tests/fuzz/CMakeLists.txt); the fuzz programs link libFuzzer's main. The test programs
+  # and the command line are not instrumented: the library's coverage callbacks resolve to
+  # the sanitizer runtime's no-op defaults there.
+  set(GAITCONT_FUZZ_COVERAGE -fsanitize=fuzzer-no-link)
 endif()
 
 add_subdirectory(lib)

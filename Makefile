@@ -8,7 +8,7 @@ JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
 WERROR  := $(if $(filter true 1,$(CI)),ON,OFF)
 GAITCONT = $(BUILD)/apps/gaitcont
 
-.PHONY: run test setup build asan fuzz bench clean docs-figures
+.PHONY: run test setup build asan-configure asan fuzz bench clean docs-figures
 
 setup:
 	@bash scripts/setup.sh
@@ -26,10 +26,20 @@ run: build
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) --timeout 600
 
-# The suite under AddressSanitizer + UndefinedBehaviorSanitizer (preset "asan" does the same;
-# the Python module is left out: an ASan library cannot be loaded into a plain python3).
-asan: setup
-	cmake -S . -B $(ASAN) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGAITCONT_SANITIZE=ON -DGAITCONT_BUILD_BENCH=OFF -DGAITCONT_BUILD_PYTHON=OFF
+# The sanitizer tree (clang, ASan + UBSan), shared by `make asan` and `make fuzz`: the suite
+# runs there, and the libFuzzer programs are built in the same tree from the same sanitized
+# library (one sanitizer build in CI, not two). The Python module is left out: an ASan library
+# cannot be loaded into a plain python3. The benchmarks are built in the Release tree only.
+# Line tables only: what ASan reports need (file:line stacks), cheaper to compile and link
+# than full debug information.
+ASAN_FLAGS ?= -O2 -gline-tables-only -DNDEBUG
+asan-configure: setup
+	cmake -S . -B $(ASAN) -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$(ASAN_FLAGS)" -DGAITCONT_SANITIZE=ON -DGAITCONT_FUZZ=ON \
+	  -DGAITCONT_BUILD_BENCH=OFF -DGAITCONT_BUILD_PYTHON=OFF > /dev/null
+
+# The suite under AddressSanitizer + UndefinedBehaviorSanitizer (preset "asan" does the same).
+asan: asan-configure
 	cmake --build $(ASAN) -j $(JOBS)
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
 	UBSAN_OPTIONS=print_stacktrace=1 \
@@ -37,24 +47,23 @@ asan: setup
 
 # The parameter parsers under libFuzzer (clang, ASan, UBSan), each for FUZZ_SECONDS, from the
 # seed corpus in tests/fuzz/corpus (new inputs go to a scratch copy, not the repository).
-FUZZ         ?= build/fuzz
+# Built in the sanitizer tree of `make asan`: after `make asan` only the two programs remain
+# to link (nothing at all when `make asan` already built them).
 FUZZ_SECONDS ?= 30
-fuzz: setup
-	CXX=clang++ cmake -S . -B $(FUZZ) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGAITCONT_FUZZ=ON \
-	  -DGAITCONT_BUILD_APPS=OFF -DGAITCONT_BUILD_BENCH=OFF -DGAITCONT_BUILD_PYTHON=OFF
-	cmake --build $(FUZZ) -j $(JOBS) --target parameter_file_fuzz set_fuzz
+fuzz: asan-configure
+	cmake --build $(ASAN) -j $(JOBS) --target parameter_file_fuzz set_fuzz
 	@for t in parameter_file set; do \
-	  rm -rf $(FUZZ)/corpus-$$t && cp -r tests/fuzz/corpus/$$t $(FUZZ)/corpus-$$t && \
+	  rm -rf $(ASAN)/corpus-$$t && cp -r tests/fuzz/corpus/$$t $(ASAN)/corpus-$$t && \
 	  echo "== fuzz $$t for $(FUZZ_SECONDS) s" && \
-	  $(FUZZ)/tests/fuzz/$${t}_fuzz -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=4096 \
-	    -print_final_stats=1 $(FUZZ)/corpus-$$t || exit 1; \
+	  $(ASAN)/tests/fuzz/$${t}_fuzz -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=4096 \
+	    -print_final_stats=1 $(ASAN)/corpus-$$t || exit 1; \
 	done
 
 bench: build
 	@for b in $(BUILD)/bench/*_bench; do echo "== $$b"; $$b --benchmark_min_time=0.5; done
 
 clean:
-	rm -rf $(BUILD) $(ASAN) $(FUZZ)
+	rm -rf $(BUILD) $(ASAN) build/fuzz
 
 # The README's pictures (docs/img/): the Table I gait's Fig. 8 and stick diagram, and the
 # Fig. 10 panels of the parametric study.

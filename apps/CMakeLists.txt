@@ -4,6 +4,7 @@ add_executable(gaitcont_cli ${GAITCONT_CLI_SOURCES})
 set_target_properties(gaitcont_cli PROPERTIES OUTPUT_NAME gaitcont)
 target_link_libraries(gaitcont_cli PRIVATE gaitcont::gaitcont CLI11::CLI11 fmt::fmt)
 gaitcont_set_warnings(gaitcont_cli)
+gaitcont_pch(gaitcont_cli cli ${GAITCONT_PCH_COMMON} <CLI/CLI.hpp>)
 
 # MPI for `gaitcont scan` under mpirun (optional; cmake/GaitcontMPI.cmake).
 include(${PROJECT_SOURCE_DIR}/cmake/GaitcontMPI.cmake)

@@ -2,6 +2,7 @@ function(gaitcont_add_bench name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE gaitcont::gaitcont benchmark::benchmark)
   gaitcont_set_warnings(${name})
+  gaitcont_pch(${name} bench ${GAITCONT_PCH_COMMON} <benchmark/benchmark.h>)
 endfunction()
 
 gaitcont_add_bench(dop853_bench dop853_bench.cc)

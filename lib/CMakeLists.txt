@@ -23,3 +23,7 @@ target_link_libraries(gaitcont
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json NLopt::nlopt_cxx)
 target_compile_definitions(gaitcont PUBLIC GAITCONT_VERSION="${PROJECT_VERSION}")
 gaitcont_set_warnings(gaitcont)
+gaitcont_pch(gaitcont lib ${GAITCONT_PCH_COMMON} <nlohmann/json.hpp>)
+if(GAITCONT_FUZZ)
+  target_compile_options(gaitcont PRIVATE ${GAITCONT_FUZZ_COVERAGE})
+endif()

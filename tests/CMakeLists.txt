@@ -15,6 +15,8 @@ function(gaitcont_add_test name)
     target_compile_definitions(${name} PRIVATE GAITCONT_CLI="$<TARGET_FILE:gaitcont_cli>")
   endif()
   gaitcont_set_warnings(${name})
+  gaitcont_pch(${name} tests ${GAITCONT_PCH_COMMON} <filesystem> <gtest/gtest.h> <gmock/gmock.h>
+               <nlohmann/json.hpp>)
   gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
 endfunction()
 
