@@ -1,7 +1,15 @@
 #include "common.h"
 
 #include <fmt/format.h>
+#include <sys/stat.h>
 
+#include <charconv>
+#include <filesystem>
+
+#include "gaitcont/io/output_file.h"
+#include "gaitcont/io/printable.h"
+
+#include "gaitcont/io/input_file.h"
 #include "gaitcont/io/parameter_settings.h"
 #include "gaitcont/models.h"
 
@@ -23,7 +31,8 @@ void ModelOptions::Add(CLI::App* app) {
 std::unique_ptr<ReturnMap> ModelOptions::Build() const {
   ParameterSettings s;
   if (!params_file.empty()) {
-    s = ReadParameterFile(params_file, model);
+    s = ParseParameterDocument(
+        ReadInputFile(params_file, "--params", "the parameter file", kMaxParameterFileBytes), params_file, model);
   } else {
     s.model = model.empty() ? std::string(kDefaultModel) : model;
   }
@@ -60,6 +69,63 @@ std::string NameFlag(const std::string& why,
     if (lead == field) return flag + ": " + why;
   }
   return why;
+}
+
+CLI::Validator IntegerIn(long lo, long hi, std::string note) {
+  return CLI::Validator(
+      [lo, hi, note](std::string& text) -> std::string {
+        long v = 0;
+        const char* end = text.data() + text.size();
+        const auto r = std::from_chars(text.data(), end, v);
+        if (text.empty() || r.ec != std::errc() || r.ptr != end || v < lo || v > hi) {
+          return fmt::format("'{}' is not allowed: an integer {}..{}{}", Printable(text), lo, hi, note);
+        }
+        return {};
+      },
+      fmt::format("INT in {}..{}", lo, hi));
+}
+
+namespace {
+
+// What identifies the file at `path`: device and inode when it exists, else the canonical
+// path; empty for a character device (writing one twice is harmless).
+std::string FileIdentity(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0) {
+    if (S_ISCHR(st.st_mode)) return {};
+    return fmt::format("inode {}:{}", static_cast<unsigned long long>(st.st_dev),
+                       static_cast<unsigned long long>(st.st_ino));
+  }
+  std::error_code ec;
+  const std::filesystem::path p = std::filesystem::weakly_canonical(std::filesystem::absolute(path), ec);
+  return ec ? path : p.string();
+}
+
+}  // namespace
+
+void CheckFiles(const CLI::App& sub, const std::vector<FileFlag>& files) {
+  for (const auto& f : files) {
+    const CLI::Option* opt = sub.get_option_no_throw(f.flag);
+    if (f.path.empty() && opt != nullptr && opt->count() > 0) {
+      throw std::invalid_argument(fmt::format("{}: the path is empty", f.flag));
+    }
+  }
+  std::vector<std::pair<const FileFlag*, std::string>> seen;
+  for (const auto& f : files) {
+    if (f.path.empty()) continue;
+    if (f.use == FileUse::kOutput) CheckOutputPath(f.path, f.flag);
+    const std::string id = FileIdentity(f.path);
+    if (id.empty()) continue;
+    for (const auto& [other, other_id] : seen) {
+      if (other_id != id || (f.use == FileUse::kInput && other->use == FileUse::kInput)) continue;
+      const bool both_out = f.use == FileUse::kOutput && other->use == FileUse::kOutput;
+      throw std::invalid_argument(fmt::format(
+          "{}: '{}' is the same file as {} '{}'{}: allowed a file of its own for each output", f.flag,
+          Printable(f.path), other->flag, Printable(other->path),
+          both_out ? "" : (f.use == FileUse::kInput ? " (an output)" : " (an input)")));
+    }
+    seen.emplace_back(&f, id);
+  }
 }
 
 SectionVector ParseSection(const std::string& text, const ReturnMap& map, const char* field) {

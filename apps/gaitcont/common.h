@@ -57,6 +57,26 @@ auto WithFlag(const char* flag, F&& parse) -> decltype(parse()) {
 std::string NameFlag(const std::string& why,
                      const std::vector<std::pair<std::string, std::string>>& fields);
 
+// Checks an integer flag's text before CLI11 converts it, so that a bad value ("1.5", "x",
+// "-1") is refused with the range: "--steps: '1.5' is not allowed: an integer 1..100000".
+// `note` follows the range, e.g. " (0: all cores)".
+CLI::Validator IntegerIn(long lo, long hi, std::string note = "");
+
+// A file named on the command line, read or written by the command.
+enum class FileUse { kInput, kOutput };
+struct FileFlag {
+  const char* flag;         // "--json"
+  const std::string& path;  // its value (empty: not given)
+  FileUse use;
+};
+
+// Checks the files of a subcommand before any work, throwing std::invalid_argument naming
+// the flag: a flag given with an empty value ("--json: the path is empty"); an output that
+// cannot be written (CheckOutputPath); two outputs on one file; an output on an input file
+// (the same file by device and inode when it exists, by canonical path when it does not).
+// Character devices (/dev/null, /dev/stdout) may be named more than once.
+void CheckFiles(const CLI::App& sub, const std::vector<FileFlag>& files);
+
 // Parses a section state "A,B,C" of the map's dimension.
 SectionVector ParseSection(const std::string& text, const ReturnMap& map, const char* field);
 

@@ -98,10 +98,11 @@ Command AddContinueCommand(CLI::App& app) {
   sub->footer(
       "Exit status: 0 every branch started, 3 a branch found no gait at its start, 2 bad "
       "input.\nThe output does not depend on --threads.");
-  return {sub, [args]() {
+  return {sub, [args, sub]() {
             const Args& a = *args;
-            if (!a.csv.empty()) CheckOutputPath(a.csv, "--csv");
-            if (!a.json.empty()) CheckOutputPath(a.json, "--json");
+            CheckFiles(*sub, {{"--csv", a.csv, FileUse::kOutput},
+                              {"--json", a.json, FileUse::kOutput},
+                              {"--params", a.model.params_file, FileUse::kInput}});
             auto map = a.model.Build();
             ContinuationOptions o;
             o.parameter = a.param;
@@ -143,7 +144,8 @@ Command AddContinueCommand(CLI::App& app) {
               throw std::invalid_argument(NameFlag(
                   why, {{"from", "--from"}, {"to", "--to"}, {"start", "--start"}, {"initial_step", "--step"},
                         {"max_step", "--max-step"}, {"min_step", "--min-step"}, {"max_points", "--max-points"},
-                        {"threads", "--threads"}, {"parameter", "--param"}}));
+                        {"threads", "--threads"}, {"parameter", "--param"},
+                        {"steps", "--min-step <= --step <= --max-step"}}));
             }
             std::vector<BranchJob> jobs;
             if (!a.family.empty()) {

@@ -18,8 +18,12 @@ namespace gaitcont::cli {
 namespace {
 
 void AddSizeOptions(CLI::App* sub, FigureOptions* o) {
-  sub->add_option("--width", o->width, "Image width in pixels (100..8000)")->capture_default_str();
-  sub->add_option("--height", o->height, "Image height in pixels (100..8000)")->capture_default_str();
+  sub->add_option("--width", o->width, "Image width in pixels (100..8000)")
+      ->check(IntegerIn(100, 8000))
+      ->capture_default_str();
+  sub->add_option("--height", o->height, "Image height in pixels (100..8000)")
+      ->check(IntegerIn(100, 8000))
+      ->capture_default_str();
 }
 
 // Fig. 10: the study's CSVs from `dir` (written by `study fig10`), or a fresh study whose
@@ -75,6 +79,7 @@ Command AddFiguresCommand(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--out", args->fig.out_dir, "Output directory")->capture_default_str();
   sub->add_option("--steps", args->fig.steps, "Steps shown in Fig. 8 and the animation (1..100)")
+      ->check(IntegerIn(1, 100))
       ->capture_default_str();
   sub->add_option("--guess", args->guess, "Initial guess of the fixed point (as for `gait`)");
   sub->add_option("--study", args->study,
@@ -82,10 +87,13 @@ Command AddFiguresCommand(CLI::App& app) {
   sub->add_option("--csv", args->scan_csv, "scan: the CSV of `gaitcont scan` to draw as heat maps");
   AddSizeOptions(sub, &args->fig);
   sub->footer("Needs gnuplot (Debian gnuplot-nox). Exit status: 0 figures written, 3 no gait, 2 bad input.");
-  return {sub, [args]() {
+  return {sub, [args, sub]() {
             const Args& a = *args;
             std::string why;
             if (!a.fig.IsValid(&why)) throw std::invalid_argument("--" + why);
+            CheckFiles(*sub, {{"--csv", a.scan_csv, FileUse::kInput},
+                              {"--study", a.study, FileUse::kInput},
+                              {"--params", a.model.params_file, FileUse::kInput}});
             if (a.which == "scan" || !a.scan_csv.empty()) {
               if (a.which != "scan") throw std::invalid_argument("--csv: only for `figures scan`");
               if (a.scan_csv.empty()) throw std::invalid_argument("--csv: `figures scan` needs the scan's CSV");
@@ -144,10 +152,11 @@ Command AddPlotCommand(CLI::App& app) {
   sub->add_option("--title", args->title, "Title (default: the file name)");
   AddSizeOptions(sub, &args->fig);
   sub->footer("A `stable` column draws stable points solid and unstable ones dashed. Needs gnuplot.");
-  return {sub, [args]() {
+  return {sub, [args, sub]() {
             const Args& a = *args;
             std::string why;
             if (!a.fig.IsValid(&why)) throw std::invalid_argument("--" + why);
+            CheckFiles(*sub, {{"csv", a.csv, FileUse::kInput}, {"--out", a.out, FileUse::kOutput}});
             std::vector<std::string> ys;
             std::size_t start = 0;
             for (;;) {

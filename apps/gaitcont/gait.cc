@@ -32,10 +32,11 @@ Command AddGaitCommand(CLI::App& app) {
   sub->add_option("--sample-dt", args->sample_dt, "Sampling interval of --trajectory (s)")
       ->capture_default_str();
   sub->footer("Exit status: 0 a gait was found, 3 none (the reason printed), 2 bad input.");
-  return {sub, [args]() {
+  return {sub, [args, sub]() {
             const Args& a = *args;
-            if (!a.json.empty()) CheckOutputPath(a.json, "--json");
-            if (!a.trajectory.empty()) CheckOutputPath(a.trajectory, "--trajectory");
+            CheckFiles(*sub, {{"--json", a.json, FileUse::kOutput},
+                              {"--trajectory", a.trajectory, FileUse::kOutput},
+                              {"--params", a.model.params_file, FileUse::kInput}});
             if (a.floquet != "fd" && a.floquet != "exact" && a.floquet != "both") {
               throw std::invalid_argument(
                   fmt::format("--floquet: '{}' is not allowed: one of fd, exact, both", a.floquet));

@@ -3,13 +3,19 @@
 // Each subcommand lives in its own file and adds itself here.
 #include <CLI/CLI.hpp>
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <csignal>
+#include <cstring>
 #include <exception>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "common.h"
+#include "stdout_buffer.h"
 #include "gaitcont/io/output_file.h"
 #include "gaitcont/sim/interrupt.h"
 
@@ -67,10 +73,40 @@ void InstallInterruptHandlers() {
 // 128 + SIGINT, as a shell reports a program ended by Ctrl-C.
 constexpr int kExitInterrupted = 130;
 
-}  // namespace
+// 74 (EX_IOERR of sysexits.h): the report could not be written to stdout.
+constexpr int kExitOutputError = 74;
 
-int main(int argc, char** argv) {
-  InstallInterruptHandlers();
+// A closed stdin, stdout or stderr would be reused by the next file opened (a result file
+// would receive the report). Each gets a stand-in: /dev/null for stdin and stderr, and for
+// stdout /dev/full, so that writing to a closed stdout fails as it should. True when stdout
+// was closed.
+bool OpenStandardDescriptors() {
+  bool stdout_closed = false;
+  for (int fd = 0; fd <= 2; ++fd) {
+    if (::fcntl(fd, F_GETFD) != -1 || errno != EBADF) continue;
+    if (fd == 1) stdout_closed = true;
+    const int opened = ::open(fd == 1 ? "/dev/full" : "/dev/null", fd == 0 ? O_RDONLY : O_WRONLY);
+    if (opened >= 0 && opened != fd) {
+      ::dup2(opened, fd);
+      ::close(opened);
+    }
+  }
+  return stdout_closed;
+}
+
+// Whether everything written to stdout reached it (a full disk, a closed stdout, a reader
+// gone); says why on stderr when not.
+bool StdoutWritten(gaitcont::cli::StdoutBuffer* out, bool stdout_closed) {
+  std::cout.flush();
+  if (out->Flush() && std::cout.good()) return true;
+  const int err = out->error();
+  const std::string why = stdout_closed ? std::string("it is closed") : err != 0 ? std::strerror(err) : "";
+  std::cerr << "gaitcont: error: cannot write the report to stdout" << (why.empty() ? "" : " (" + why + ")")
+            << "\n";
+  return false;
+}
+
+int Run(int argc, char** argv) {
   try {
     const int code = Main(argc, argv);
     if (gaitcont::InterruptRequested()) {
@@ -91,4 +127,18 @@ int main(int argc, char** argv) {
     std::cerr << "gaitcont: failed with an unknown error\n";
     return 1;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const bool stdout_closed = OpenStandardDescriptors();
+  gaitcont::cli::StdoutBuffer out;
+  std::streambuf* const old = std::cout.rdbuf(&out);
+  InstallInterruptHandlers();
+  const int code = Run(argc, argv);
+  const bool written = StdoutWritten(&out, stdout_closed);
+  std::cout.rdbuf(old);
+  if (!written && code == kExitOk) return kExitOutputError;
+  return code;
 }

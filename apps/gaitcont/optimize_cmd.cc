@@ -55,9 +55,10 @@ Command AddOptimizeCommand(CLI::App& app) {
   sub->add_option("--json", args->json, "Write the result as JSON");
   sub->footer(
       "Exit status: 0 a feasible optimum was found, 3 none (the reason printed), 2 bad input.");
-  return {sub, [args]() {
+  return {sub, [args, sub]() {
             Args& a = *args;
-            if (!a.json.empty()) CheckOutputPath(a.json, "--json");
+            CheckFiles(*sub, {{"--json", a.json, FileUse::kOutput},
+                              {"--params", a.model.params_file, FileUse::kInput}});
             auto map = a.model.Build();
             GaitOptimizationOptions options = a.options;
             const std::vector<std::string> names = ParseNameList(a.vars, "--vars");

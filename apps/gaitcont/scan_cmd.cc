@@ -75,7 +75,8 @@ Command AddScanCommand(CLI::App& app) {
                   "Write the CSV here (default: stdout); FILE.partial is the checkpoint a rerun "
                   "resumes from");
   sub->add_option("--threads", args->threads,
-                  "Threads per process (default: all cores; 1 per rank under mpirun)");
+                  "Threads per process (default: all cores; 1 per rank under mpirun)")
+      ->check(IntegerIn(0, 1024, " (0: all cores)"));
   sub->add_option("--solver", args->solver, "Fixed-point solver: newton or ceres")
       ->capture_default_str();
   sub->add_option("--max-step-time", args->max_step_time,
@@ -99,7 +100,7 @@ Command AddScanCommand(CLI::App& app) {
       "Under `mpirun -n N gaitcont scan ...` the lines are divided among the ranks by blocks and\n"
       "rank 0 writes the CSV, byte-identical to a one-thread run.");
   return {
-      sub, [args]() {
+      sub, [args, sub]() {
         const Args& a = *args;
         MpiSession session;
         const MpiWorld& world = session.world();
@@ -112,7 +113,10 @@ Command AddScanCommand(CLI::App& app) {
         ScanOptions o;
         std::exception_ptr bad;
         try {
-          if (root && !a.csv.empty()) CheckOutputPath(a.csv, "--csv");
+          if (root) {
+            CheckFiles(*sub, {{"--csv", a.csv, FileUse::kOutput},
+                              {"--params", a.model.params_file, FileUse::kInput}});
+          }
           if (!a.figures.empty()) {
             if (a.csv.empty()) {
               throw std::invalid_argument("--figures: needs --csv (the figures draw the file)");

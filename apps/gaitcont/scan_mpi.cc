@@ -145,7 +145,9 @@ MpiRun MpiComputeLines(const MpiWorld& world, const ScanSetup& setup, const std:
   std::exception_ptr error;
   LinesRun local;
   std::atomic<bool> local_done{false};
+  std::atomic<bool> failed{false};  // this thread failed: the worker stops at its next line
   auto accept = [&](long line, std::string text) {
+    if (failed) throw std::runtime_error("scan: stopped after an error on rank 0");
     const std::lock_guard<std::mutex> lock(mutex);
     if (checkpoint) checkpoint->Append(line, text);
     lines->emplace(line, std::move(text));
@@ -160,6 +162,18 @@ MpiRun MpiComputeLines(const MpiWorld& world, const ScanSetup& setup, const std:
     }
     local_done = true;
   });
+  // An exception below (a failed checkpoint append) must not leave the worker joinable:
+  // it is told to stop and joined first.
+  struct JoinOnExit {
+    std::thread& worker;
+    std::atomic<bool>& failed;
+    ~JoinOnExit() {
+      if (worker.joinable()) {
+        failed = true;
+        worker.join();
+      }
+    }
+  } join_on_exit{worker, failed};
   int pending = world.size - 1;
   while (pending > 0 || !local_done) {
     int flag = 0;

@@ -1,5 +1,8 @@
 // gaitcont simulate: walk N steps, a per-step table, the dense trajectory as CSV.
+#include <fmt/format.h>
+
 #include <iostream>
+#include <memory>
 
 #include "common.h"
 #include "gaitcont/io/output_file.h"
@@ -7,6 +10,55 @@
 #include "gaitcont/poincare/walk.h"
 
 namespace gaitcont::cli {
+
+namespace {
+
+// The most trajectory rows `simulate --csv` writes (about 2.7 GB of CSV for torso_biped).
+constexpr double kMaxTrajectoryRows = 1e7;
+
+std::invalid_argument TooManyRows(const WalkOptions& wo, double rows, const std::string& detail) {
+  return std::invalid_argument(fmt::format(
+      "--sample-dt: {} with --steps {} gives {:.3g} trajectory rows{}: allowed at most {:.0e} rows (raise "
+      "--sample-dt or lower --steps)",
+      wo.sample_dt, wo.steps, rows, detail, kMaxTrajectoryRows));
+}
+
+// The trajectory CSV streamed to its output file (committed whole at the end), with a bound
+// on the rows.
+class CsvStream {
+ public:
+  CsvStream(const std::string& path, const ReturnMap& map, const WalkOptions& wo) : file_(path), wo_(wo) {
+    buffer_ = "t";
+    for (const auto& c : map.trajectory_columns()) buffer_ += "," + c;
+    buffer_ += "\n";
+  }
+  TrajectorySink Sink() {
+    return [this](double t, const std::vector<double>& row) {
+      if (++rows_ > kMaxTrajectoryRows) throw TooManyRows(wo_, rows_, " at least");
+      buffer_ += fmt::format("{:.17g}", t);
+      for (double v : row) buffer_ += fmt::format(",{:.17g}", v);
+      buffer_ += "\n";
+      if (buffer_.size() >= kFlushBytes) Flush();
+    };
+  }
+  void Commit() {
+    Flush();
+    file_.Commit();
+  }
+
+ private:
+  static constexpr std::size_t kFlushBytes = std::size_t{1} << 20;
+  void Flush() {
+    file_.Write(buffer_);
+    buffer_.clear();
+  }
+  AtomicFile file_;
+  WalkOptions wo_;
+  std::string buffer_;
+  double rows_ = 0;
+};
+
+}  // namespace
 
 Command AddSimulateCommand(CLI::App& app) {
   struct Args {
@@ -18,21 +70,27 @@ Command AddSimulateCommand(CLI::App& app) {
   auto args = std::make_shared<Args>();
   auto* sub = app.add_subcommand("simulate", "Walk N steps from an initial section state; per-step table");
   args->model.Add(sub);
-  sub->add_option("--steps", args->steps, "Number of steps (1..100000)")->capture_default_str();
+  sub->add_option("--steps", args->steps, "Number of steps (1..100000)")
+      ->check(IntegerIn(1, 100000))
+      ->capture_default_str();
   sub->add_option("--initial", args->initial,
                   "Initial section state (torso_biped: TH1,DTH1,DTH2 just after heel strike); "
                   "default: the model's default start");
   sub->add_option("--csv", args->csv,
                   "Write the dense trajectory (t, theta1, theta2, theta3, dtheta1, dtheta2, "
-                  "dtheta3, u1, u2, E, Xg, Zg for torso_biped) to this CSV file");
+                  "dtheta3, u1, u2, E, Xg, Zg for torso_biped) to this CSV file (at most 1e7 rows)");
   sub->add_option("--sample-dt", args->sample_dt, "Trajectory sampling interval (s)")
       ->capture_default_str();
   sub->add_option("--json", args->json, "Write the per-step records as JSON");
   sub->footer("Exit status: 0 all steps completed, 3 the walker failed (outcome printed), 2 bad input.");
-  return {sub, [args]() {
+  return {sub, [args, sub]() {
             const Args& a = *args;
-            if (!a.csv.empty()) CheckOutputPath(a.csv, "--csv");
-            if (!a.json.empty()) CheckOutputPath(a.json, "--json");
+            CheckFiles(*sub, {{"--csv", a.csv, FileUse::kOutput},
+                              {"--json", a.json, FileUse::kOutput},
+                              {"--params", a.model.params_file, FileUse::kInput}});
+            if (a.initial.empty() && sub->get_option("--initial")->count() > 0) {
+              throw std::invalid_argument("--initial: the value is empty: allowed a section state A,B,...");
+            }
             auto map = a.model.Build();
             const SectionVector z0 =
                 a.initial.empty() ? map->DefaultStart() : ParseSection(a.initial, *map, "--initial");
@@ -40,12 +98,26 @@ Command AddSimulateCommand(CLI::App& app) {
             wo.steps = a.steps;
             wo.sample_dt = a.sample_dt;
             std::string why;
-            if (!wo.IsValid(&why)) throw std::invalid_argument("--" + why);
-            CsvTrajectory csv;
-            const TrajectorySink sink = csv.Sink(*map);
-            const WalkResult w = Walk(*map, z0, wo, a.csv.empty() ? nullptr : &sink);
+            if (!wo.IsValid(&why)) {
+              throw std::invalid_argument(NameFlag(why, {{"steps", "--steps"}, {"sample_dt", "--sample-dt"}}));
+            }
+            std::unique_ptr<CsvStream> csv;
+            if (!a.csv.empty()) {
+              // The rows to come, from the first step's duration, refused before the walk.
+              WalkOptions one = wo;
+              one.steps = 1;
+              const WalkResult first = Walk(*map, z0, one);
+              const double step = first.steps.empty() ? 0.0 : first.steps.front().duration;
+              const double rows = static_cast<double>(wo.steps) * step / wo.sample_dt;
+              if (rows > kMaxTrajectoryRows) {
+                throw TooManyRows(wo, rows, fmt::format(" (a step lasts about {:.3g} s)", step));
+              }
+              csv = std::make_unique<CsvStream>(a.csv, *map, wo);
+            }
+            const TrajectorySink sink = csv ? csv->Sink() : TrajectorySink();
+            const WalkResult w = Walk(*map, z0, wo, csv ? &sink : nullptr);
             std::cout << WalkReportText(*map, w);
-            if (!a.csv.empty()) WriteFileAtomically(a.csv, csv.text);
+            if (csv) csv->Commit();
             if (!a.json.empty()) WriteFileAtomically(a.json, WalkReportJson(*map, z0, w));
             return w.completed ? kExitOk : kExitNumericalFailure;
           }};

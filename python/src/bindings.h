@@ -90,6 +90,12 @@ py::dict ParamsDict(const ReturnMap& map);
 // A Gait result object from a solved gait (the map supplies names and the report).
 py::object GaitObject(const ReturnMap& map, const GaitResult& g, const std::string& solver,
                       const std::string& floquet, py::object trajectory);
+// A Python value as a double: an int or float (a numpy number too). Refused, with the reason
+// in *why ("a bool", "a str", "an array of shape (2,)", "too large for a double", ...): bools
+// (Python's and numpy's: True is not 1 here), strings, arrays, anything without __float__,
+// and ints beyond the range of double.
+bool AsNumber(const py::handle& value, double* out, std::string* why);
+
 // The section coordinates of a Python sequence of the map's dimension, named `field`.
 SectionVector ToSection(const py::object& seq, const ReturnMap& map, const char* field);
 

@@ -186,10 +186,12 @@ void Family(const py::object& family, std::string* name, std::vector<double>* va
     if (!py::isinstance<py::str>(k)) throw std::invalid_argument("for_: the name must be a string");
     *name = k.cast<std::string>();
     for (const py::handle x : v) {
-      if (py::isinstance<py::str>(x) || py::isinstance<py::bool_>(x) || !py::hasattr(x, "__float__")) {
-        throw std::invalid_argument(fmt::format("for_: values of {} must be numbers", *name));
+      double value = 0.0;
+      std::string why;
+      if (!AsNumber(x, &value, &why)) {
+        throw std::invalid_argument(fmt::format("for_: values of {} must be numbers, not {}", *name, why));
       }
-      values->push_back(x.cast<double>());
+      values->push_back(value);
     }
   }
   if (values->empty()) throw std::invalid_argument(fmt::format("for_: no values given for {}", *name));

@@ -132,6 +132,35 @@ py::dict ParamsDict(const ReturnMap& map) {
   return d;
 }
 
+bool AsNumber(const py::handle& value, double* out, std::string* why) {
+  const std::string type = py::str(value.get_type().attr("__name__"));
+  auto fail = [why](std::string reason) {
+    *why = std::move(reason);
+    return false;
+  };
+  if (py::isinstance<py::str>(value) || py::isinstance<py::bytes>(value)) return fail("a " + type);
+  if (py::isinstance<py::bool_>(value)) return fail("a bool");
+  if (py::hasattr(value, "dtype") && py::hasattr(value.attr("dtype"), "kind") &&
+      std::string(py::str(value.attr("dtype").attr("kind"))) == "b") {
+    return fail(fmt::format("a bool ({})", type));
+  }
+  if (py::hasattr(value, "shape") && py::isinstance<py::tuple>(value.attr("shape")) &&
+      py::len(value.attr("shape")) > 0) {
+    return fail(fmt::format("an array of shape {}", std::string(py::str(value.attr("shape")))));
+  }
+  if (!py::hasattr(value, "__float__")) return fail(fmt::format("a {} (not a number)", type));
+  PyObject* f = PyNumber_Float(value.ptr());
+  if (f == nullptr) {
+    const bool overflow = PyErr_ExceptionMatches(PyExc_OverflowError) != 0;
+    PyErr_Clear();
+    return fail(overflow ? fmt::format("a {} too large for a double (above about 1.8e308)", type)
+                         : fmt::format("a {} that is not a number", type));
+  }
+  *out = PyFloat_AsDouble(f);
+  Py_DECREF(f);
+  return true;
+}
+
 SectionVector ToSection(const py::object& seq, const ReturnMap& map, const char* field) {
   const auto names = map.section_names();
   std::string expected;
@@ -148,12 +177,12 @@ SectionVector ToSection(const py::object& seq, const ReturnMap& map, const char*
   SectionVector z(map.dim());
   int i = 0;
   for (const py::handle item : seq) {
-    if (py::isinstance<py::str>(item) || py::isinstance<py::bool_>(item) ||
-        !py::hasattr(item, "__float__")) {
-      throw std::invalid_argument(fmt::format("{}: element {} ({}) is not a number", field, i,
-                                              names[static_cast<std::size_t>(i)]));
+    double x = 0.0;
+    std::string why;
+    if (!AsNumber(item, &x, &why)) {
+      throw std::invalid_argument(fmt::format("{}: element {} ({}) is not a number: {}", field, i,
+                                              names[static_cast<std::size_t>(i)], why));
     }
-    const double x = item.cast<double>();
     if (!std::isfinite(x)) {
       throw std::invalid_argument(fmt::format("{}: element {} ({}) is not finite", field, i,
                                               names[static_cast<std::size_t>(i)]));

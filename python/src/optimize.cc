@@ -42,8 +42,10 @@ std::vector<OptimizationVariable> Bounds(const py::object& bounds) {
     std::vector<double> lu;
     if (pair) {
       for (const py::handle x : v) {
-        if (py::isinstance<py::str>(x) || py::isinstance<py::bool_>(x) || !py::hasattr(x, "__float__")) break;
-        lu.push_back(x.cast<double>());
+        double value = 0.0;
+        std::string why;
+        if (!AsNumber(x, &value, &why)) break;
+        lu.push_back(value);
       }
     }
     if (lu.size() != 2) {

@@ -55,12 +55,12 @@ void ApplyDict(const py::dict& d, ReturnMap* map, const std::string& where) {
     if (key == "model") continue;  // checked by the caller
     if (const ParameterInfo* p = FindParameter(infos, key)) {
       // bool is an int in Python; a parameter given as True is a mistake, not 1.
-      if (py::isinstance<py::str>(v) || py::isinstance<py::bool_>(v) ||
-          !py::hasattr(v, "__float__")) {
-        throw std::invalid_argument(fmt::format("{}parameter {} must be a number ({}), not {}",
-                                                where, key, p->unit, Repr(v)));
+      double x = 0.0;
+      std::string why;
+      if (!AsNumber(v, &x, &why)) {
+        throw std::invalid_argument(fmt::format("{}parameter {} must be a number ({}), not {}: {}",
+                                                where, key, p->unit, why, Repr(v)));
       }
-      const double x = v.cast<double>();
       if (!p->Admits(x)) {
         throw std::invalid_argument(fmt::format("{}parameter {} = {} is out of range: allowed {}",
                                                 where, key, FormatDouble(x), p->RangeText()));
@@ -85,6 +85,17 @@ void ApplyDict(const py::dict& d, ReturnMap* map, const std::string& where) {
     }
   }
   map->SetParameters(values, names);  // checks the set as a whole (e.g. R < a + b)
+}
+
+// A `model` key among the values to set on existing Params: allowed only naming the
+// Params' own model (a model is chosen when Params are made, not changed later).
+void CheckSameModel(const py::dict& d, const ReturnMap& map) {
+  if (!d.contains("model")) return;
+  const py::object m = d["model"];
+  if (py::isinstance<py::str>(m) && m.cast<std::string>() == map.model_name()) return;
+  throw std::invalid_argument(fmt::format(
+      "model: {} cannot change the model of Params for '{}' (make new ones: gaitcont.Params(model=...))",
+      Repr(m), map.model_name()));
 }
 
 bool IsPath(const py::object& o) {
@@ -235,6 +246,7 @@ p.replace(**overrides) returns a modified copy; p.to_dict() gives {name: value}.
       .def(
           "replace",
           [](const Params& p, const py::kwargs& kw) {
+            CheckSameModel(py::dict(kw), *p.map);
             Params q = p;
             ApplyDict(py::dict(kw), q.map.get(), "");
             return q;
@@ -253,6 +265,7 @@ p.replace(**overrides) returns a modified copy; p.to_dict() gives {name: value}.
            [](Params& p, const std::string& name, const py::object& value) {
              py::dict d;
              d[py::str(name)] = value;
+             CheckSameModel(d, *p.map);
              ApplyDict(d, p.map.get(), "");
            })
       .def("__getattr__",

@@ -113,3 +113,35 @@ def test_bad_arguments():
     with pytest.raises(AttributeError):
         gaitcont.Params().nope
     assert os.path.basename(__file__) == "test_params.py"
+
+
+def test_replace_cannot_change_the_model():
+    p = gaitcont.Params()
+    with pytest.raises(ValueError, match="model"):
+        p.replace(model="nosuch")
+    with pytest.raises(ValueError, match="model"):
+        p.replace(model="rimless_wheel")
+    with pytest.raises(ValueError, match="model"):
+        p["model"] = "nosuch"
+    assert p.replace(model="torso_biped", m=6.0).m == 6.0
+    assert p.model == "torso_biped" and p.m == 5.0
+
+
+def test_numpy_bools_huge_ints_and_arrays_are_value_errors_naming_the_field():
+    np = pytest.importorskip("numpy")
+    p = gaitcont.Params()
+    for bad in (np.bool_(True), np.array(True), 10 ** 400, -(10 ** 400), np.array([5.0, 6.0]),
+                np.array([[5.0]]), np.zeros(0)):
+        with pytest.raises(ValueError, match="parameter m must be a number"):
+            p.replace(m=bad)
+        with pytest.raises(ValueError, match="parameter m"):
+            gaitcont.Params(m=bad)
+    assert p.m == 5.0
+    # numpy numbers are numbers.
+    assert p.replace(m=np.float64(6.0)).m == 6.0
+    assert p.replace(m=np.int32(7)).m == 7.0
+    assert p.replace(m=np.array(8.0)).m == 8.0
+    with pytest.raises(ValueError, match="guess"):
+        gaitcont.gait(guess=[np.bool_(True), 0.8, 0.7])
+    with pytest.raises(ValueError, match="guess"):
+        gaitcont.gait(guess=[10 ** 400, 0.8, 0.7])

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli/cli_test_util.h"
+#include "gaitcont/scan/grid.h"
 
 namespace gaitcont {
 namespace {
@@ -76,6 +77,12 @@ TEST(BadInput, ParameterFiles) {
       {"gait --params FILE", {"model", "nosuch"}, "model: nosuch\n"},
       {"gait --params TMP/none.yaml", {"none.yaml", "cannot open"}},
       {"gait --params TABLE1 --model rimless_wheel", {"torso_biped", "rimless_wheel"}},
+      {"gait --params TMP", {"--params", "is a directory"}},
+      // One YAML document; a number is a plain scalar, neither quoted nor tagged.
+      {"gait --params FILE", {"2 YAML documents", "allowed one"}, t1 + "---\nm: 6\n"},
+      {"gait --params FILE", {"2 YAML documents"}, t1 + "...\nm: 6\n"},
+      {"gait --params FILE", {"'m'", "explicit tag", "plain number"}, "m: !!str 5\n"},
+      {"gait --params FILE", {"'m'", "explicit tag"}, "m: !!float 5\n"},
   });
 }
 
@@ -102,10 +109,40 @@ TEST(BadInput, SetAndNumberFields) {
       {"gait --rtol nan", {"--rtol", "nan"}},
       {"gait --rtol abc", {"--rtol", "abc"}},
       {"gait --atol -1", {"--atol", "-1"}},
-      {"simulate --steps 0", {"--steps", "0", "1 <= steps"}},
+      {"simulate --steps 0", {"--steps", "'0'", "an integer 1..100000"}},
       {"simulate --steps abc", {"--steps", "abc"}},
-      {"simulate --sample-dt 0", {"sample_dt", "0"}},
+      {"simulate --sample-dt 0", {"--sample-dt", "sample_dt = 0"}},
   });
+}
+
+// Messages: the value as it was (control characters escaped), the flag's own name, the range.
+TEST(BadInput, Messages) {
+  CheckAll({
+      {"gait --params FILE", {"'m'", "1e-400", "underflows"}, "m: 1e-400\n"},
+      {"gait --params FILE", {"'m'", "1e400", "overflows"}, "m: 1e400\n"},
+      {"gait --set m=1e-400", {"--set m", "underflows"}},
+      {"gait --params FILE", {"no\\x1bsuch", "unknown key"}, "no\x1bsuch: 1\n"},
+      {"gait --params FILE", {"control", "a\\x07b"}, "control: \"a\\ab\"\n"},
+      {"simulate --steps 1.5", {"--steps", "'1.5'", "an integer 1..100000"}},
+      {"figures fig8 --width 5.5", {"--width", "'5.5'", "100..8000"}},
+      {"scan --grid psi=-0.1:0.1:3 --threads -1", {"--threads", "'-1'", "0..1024"}},
+      {"continue --param l_T --from 0 --to 1 --min-step 0.5 --step 0.1", {"--min-step", "--step", "0.5"}},
+  });
+  // A raw control character never reaches the terminal.
+  const std::string path = Dir() + "/esc.yaml";
+  std::ofstream(path) << "no\x1bsuch: 1\n";
+  const CliResult r = RunCli("gait --params " + path);
+  EXPECT_EQ(r.out.find('\x1b'), std::string::npos) << r.out;
+}
+
+// Blanks are ignored around every field of a grid axis, N included (as around LO and HI).
+TEST(BadInput, BlanksInGridFields) {
+  const Grid g = ParseGrid("psi = -0.1 : 0.1 : 3 , R=0.2:0.3: 2");
+  ASSERT_EQ(g.axes.size(), 2u);
+  EXPECT_EQ(g.axes[0].name, "psi");
+  EXPECT_EQ(g.axes[0].n, 3);
+  EXPECT_EQ(g.axes[1].n, 2);
+  EXPECT_THROW(ParseGrid("psi=-0.1:0.1: "), std::invalid_argument);
 }
 
 // Names from fixed lists: models, solvers, methods, algorithms, events, figures, studies.

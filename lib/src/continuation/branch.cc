@@ -1228,10 +1228,16 @@ std::vector<BranchSummary> RunBranches(
   if (n == 1) {
     worker();
   } else {
-    std::vector<std::thread> pool;
+    // jthreads join on every way out. A thread that cannot be created leaves the jobs to
+    // the ones that could (this thread when none could): the results do not depend on it.
+    std::vector<std::jthread> pool;
     pool.reserve(n);
-    for (int k = 0; k < n; ++k) pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
+    try {
+      for (int k = 0; k < n; ++k) pool.emplace_back(worker);
+    } catch (const std::system_error&) {
+      if (pool.empty()) worker();
+    }
+    pool.clear();  // joins
   }
   for (const auto& e : errors) {
     if (e) std::rethrow_exception(e);

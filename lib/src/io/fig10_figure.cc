@@ -8,9 +8,12 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 
 #include "gaitcont/model/parameter.h"
+#include "gaitcont/io/input_file.h"
+#include "gaitcont/io/printable.h"
 #include "gaitcont/models.h"
 #include "csv_record.h"
 #include "gnuplot_script.h"
@@ -21,7 +24,8 @@ namespace {
 
 using internal::Finish;
 using internal::Path;
-using internal::Quote;
+using internal::EnhancedLiteral;
+using internal::GpString;
 using internal::Terminals;
 
 using internal::SplitCsvRecord;
@@ -75,7 +79,7 @@ std::string AxisLabel(const std::string& parameter) {
   if (parameter == "l_T") description = "torso length";
   if (parameter == "m_T") description = "torso mass";
   if (parameter == "psi") description = "torso offset angle";
-  const std::string name = (description.empty() ? "" : Quote(description) + " ") + Symbol(parameter);
+  const std::string name = (description.empty() ? "" : EnhancedLiteral(description) + " ") + Symbol(parameter);
   return unit.empty() || unit == "-" ? name : fmt::format("{} [{}]", name, unit);
 }
 
@@ -84,7 +88,7 @@ std::string RadiusLegend(const std::string& label) {
   if (label.rfind("R=", 0) == 0 && label.find('/') == std::string::npos) {
     return fmt::format("R = {} m", label.substr(2));
   }
-  return Quote(label);
+  return EnhancedLiteral(label);
 }
 
 // The data file of a panel and the gnuplot plot command drawing it.
@@ -100,7 +104,7 @@ PanelScript BuildPanel(const Fig10PanelData& panel, const std::string& dat_path)
                          panel.parameter);
   int index = 0;
   std::vector<std::string> clauses;
-  const std::string file = fmt::format("'{}'", dat_path);
+  const std::string file = internal::GpFile(dat_path);
   for (std::size_t k = 0; k < panel.curves.size(); ++k) {
     const Fig10Curve& c = panel.curves[k];
     // Runs of equal stability; an event row joins the run before it to the run after it, a
@@ -128,10 +132,10 @@ PanelScript BuildPanel(const Fig10PanelData& panel, const std::string& dat_path)
       if (blocks[s].empty()) continue;
       out.data += fmt::format("# {} {}\n{}\n\n", c.label, s ? "stable" : "unstable", blocks[s]);
       clauses.push_back(fmt::format("{} index {} with lines lw 2 lt {} dt {} {}", file, index++, lt, s ? 1 : 2,
-                                    s ? fmt::format("title \"{}\"", RadiusLegend(c.label)) : "notitle"));
+                                    s ? "title " + GpString(RadiusLegend(c.label)) : std::string("notitle")));
     }
   }
-  clauses.push_back("NaN with lines lw 2 dt 2 lc rgb '#777777' title \"unstable (dashed)\"");
+  clauses.push_back("NaN with lines lw 2 dt 2 lc rgb '#777777' title 'unstable (dashed)'");
   for (const auto& e : kEventStyles) {
     std::string block;
     for (const auto& c : panel.curves) {
@@ -141,8 +145,8 @@ PanelScript BuildPanel(const Fig10PanelData& panel, const std::string& dat_path)
     }
     if (block.empty()) continue;
     out.data += fmt::format("# event {}\n{}\n\n", e.kind, block);
-    clauses.push_back(fmt::format("{} index {} with points pt {} ps 1.4 lc rgb '#000000' title \"{}\"", file,
-                                  index++, e.point_type, e.legend));
+    clauses.push_back(fmt::format("{} index {} with points pt {} ps 1.4 lc rgb '#000000' title {}", file,
+                                  index++, e.point_type, GpString(e.legend)));
   }
   out.plot = "plot ";
   for (std::size_t i = 0; i < clauses.size(); ++i) out.plot += (i ? ", \\\n     " : "") + clauses[i];
@@ -152,13 +156,13 @@ PanelScript BuildPanel(const Fig10PanelData& panel, const std::string& dat_path)
 
 std::string PanelSettings(const Fig10PanelData& panel) {
   return fmt::format(
-      "set title \"walking speed against {}\"\nset xlabel \"{}\"\nset ylabel \"walking speed v [m/s]\"\n"
+      "set title {}\nset xlabel {}\nset ylabel 'walking speed v [m/s]'\n"
       "set grid\nset key below horizontal maxcols 3 font ',9' spacing 1.1\n"
       // Room for four rows of legend below every panel (gnuplot's own margin lets a
       // four-row legend run into the x label in a multiplot).
       "set bmargin 8\nset autoscale\n"
       "set offsets 0, 0, graph 0.05, graph 0.05\n",
-      Symbol(panel.parameter), AxisLabel(panel.parameter));
+      GpString("walking speed against " + Symbol(panel.parameter)), GpString(AxisLabel(panel.parameter)));
 }
 
 constexpr const char* kCaption = "Table I parameters, tan({/Symbol f}) = 0.01";
@@ -166,8 +170,7 @@ constexpr const char* kCaption = "Table I parameters, tan({/Symbol f}) = 0.01";
 }  // namespace
 
 Fig10PanelData ReadFig10Csv(const std::string& csv_path) {
-  std::ifstream in(csv_path);
-  if (!in) throw std::invalid_argument(fmt::format("{}: cannot open the study CSV", csv_path));
+  std::istringstream in(ReadInputFile(csv_path, "", "the study CSV", kMaxCsvFileBytes));
   std::string line;
   if (!std::getline(in, line)) throw std::invalid_argument(fmt::format("{}: the file is empty", csv_path));
   const std::vector<std::string> header = SplitCsvRecord(line);
@@ -191,7 +194,16 @@ Fig10PanelData ReadFig10Csv(const std::string& csv_path) {
       throw std::invalid_argument(fmt::format("{}:{}: {} fields, the header has {}", csv_path, line_no, f.size(),
                                               header.size()));
     }
-    if (panel.parameter.empty()) panel.parameter = f[c_param];
+    if (panel.parameter.empty()) {
+      // The parameter names the panel's files (fig10_<param>.*) and its axis: a name only.
+      const std::string& p = f[c_param];
+      if (p.empty() || p.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") !=
+                           std::string::npos) {
+        throw std::invalid_argument(fmt::format("{}:{}: param '{}' is not a parameter name (letters, digits, _)",
+                                                csv_path, line_no, Printable(p)));
+      }
+      panel.parameter = p;
+    }
     if (f[c_param] != panel.parameter) {
       throw std::invalid_argument(fmt::format("{}:{}: parameter '{}' after '{}': one parameter per panel", csv_path,
                                               line_no, f[c_param], panel.parameter));
@@ -231,7 +243,7 @@ std::vector<std::string> RenderFig10(const std::vector<std::string>& csv_paths, 
     const std::string body = PanelSettings(panel) + ps.plot;
     std::vector<std::string> images;
     const std::string script =
-        Terminals(o, stem, fmt::format("set label 99 \"{}\" at screen 0.01, screen 0.02 font ',8'\n{}", kCaption, body),
+        Terminals(o, stem, fmt::format("set label 99 {} at screen 0.01, screen 0.02 font ',8'\n{}", GpString(kCaption), body),
                   &images);
     Finish(o, stem, script, images);
     files.push_back(Path(o, stem + ".gp"));
@@ -243,9 +255,11 @@ std::vector<std::string> RenderFig10(const std::vector<std::string>& csv_paths, 
   std::vector<std::string> images;
   const std::string script = Terminals(
       wide, "fig10",
-      fmt::format("set multiplot layout 1,{} title \"Fig. 10: walking speed of the UVPDW walker ({}); "
-                  "stable gaits solid, unstable dashed\" font ',11'\n{}unset multiplot\n",
-                  csv_paths.size(), kCaption, combined),
+      fmt::format("set multiplot layout 1,{} title {} font ',11'\n{}unset multiplot\n", csv_paths.size(),
+                  GpString(fmt::format("Fig. 10: walking speed of the UVPDW walker ({}); "
+                                       "stable gaits solid, unstable dashed",
+                                       kCaption)),
+                  combined),
       &images);
   Finish(wide, "fig10", script, images);
   files.push_back(Path(o, "fig10.gp"));

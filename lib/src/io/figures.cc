@@ -4,16 +4,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cerrno>
 #include <cstdio>
-#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include "gaitcont/io/output_file.h"
+#include "gaitcont/io/input_file.h"
 #include "gaitcont/poincare/walk.h"
 #include "gnuplot_script.h"
+#include "subprocess.h"
 
 namespace gaitcont {
 
@@ -21,7 +24,9 @@ namespace fs = std::filesystem;
 
 using internal::Finish;
 using internal::Path;
-using internal::Quote;
+using internal::GpLines;
+using internal::GpString;
+using internal::GpText;
 using internal::Terminals;
 
 namespace {
@@ -67,23 +72,48 @@ bool FigureOptions::IsValid(std::string* why) const {
 }
 
 void RunGnuplot(const std::string& gnuplot, const std::string& script) {
-  const std::string log = script + ".log";
-  const std::string cmd = fmt::format("{} '{}' > '{}' 2>&1", gnuplot, script, log);
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(log);
-  std::stringstream msg;
-  msg << in.rdbuf();
-  std::remove(log.c_str());
-  ThrowIfInterrupted();  // gnuplot got the same SIGINT
-  if (status != 0) {
-    if (WEXITSTATUS(status) == 127) {
-      throw std::runtime_error(fmt::format(
-          "'{}' was not found: figures need gnuplot (Debian package gnuplot-nox; `make run` installs it)",
-          gnuplot));
-    }
-    throw std::runtime_error(fmt::format("gnuplot failed on {}: {}", script, msg.str()));
+  // An absolute path: a script named "-e..." must not read as an option.
+  const std::string file = fs::absolute(script).string();
+  const internal::ProgramRun run = internal::RunProgram({gnuplot, file});
+  if (run.interrupted) throw Interrupted();
+  if (run.spawn_error == ENOENT) {
+    throw std::runtime_error(fmt::format(
+        "'{}' was not found: figures need gnuplot (Debian package gnuplot-nox; `make run` installs it)",
+        gnuplot));
+  }
+  if (run.spawn_error != 0) {
+    throw std::runtime_error(fmt::format("cannot run '{}' ({})", gnuplot, std::strerror(run.spawn_error)));
+  }
+  if (!run.ok()) {
+    const std::string how = run.exited ? fmt::format("exit status {}", run.exit_code)
+                                       : fmt::format("signal {}", run.signal);
+    throw std::runtime_error(fmt::format("gnuplot failed on {} ({}): {}", script, how, run.output));
   }
 }
+
+namespace internal {
+
+void RunGnuplotFor(const std::string& gnuplot, const std::string& script, const std::vector<std::string>& images) {
+  try {
+    RunGnuplot(gnuplot, script);
+    for (const auto& image : images) {
+      std::error_code ec;
+      fs::rename(TempImage(image), image, ec);
+      if (ec) {
+        throw std::runtime_error(
+            fmt::format("cannot rename '{}' to '{}' ({})", TempImage(image), image, ec.message()));
+      }
+    }
+  } catch (...) {
+    for (const auto& image : images) {
+      std::error_code ec;
+      fs::remove(TempImage(image), ec);
+    }
+    throw;
+  }
+}
+
+}  // namespace internal
 
 std::string ParameterLine(const ReturnMap& map) {
   std::string s;
@@ -129,16 +159,18 @@ std::vector<std::string> RenderFig8(const ReturnMap& map, const SectionVector& z
     else if (c.rfind("u", 0) == 0) panels[2].columns.push_back(c);
     else if (c == "E") panels[3].columns.push_back(c);
   }
-  std::string body = fmt::format(
-      "set multiplot layout 2,2 title \"{}: {} steps of the periodic gait (period {:.4f} s)\\n{{/*0.75 {}}}\"\n"
-      "set grid\nset key top right\nset xlabel 't [s]'\n",
-      Quote(std::string(map.model_name())), o.steps, w.steps.front().duration, Quote(ParameterLine(map)));
+  const std::string title = GpLines(
+      GpText(fmt::format("{}: {} steps of the periodic gait (period {:.4f} s)", map.model_name(), o.steps,
+                         w.steps.front().duration)),
+      GpString("{/*0.75 " + internal::EnhancedLiteral(ParameterLine(map)) + "}"));
+  std::string body = fmt::format("set multiplot layout 2,2 title {}\nset grid\nset key top right\nset xlabel 't [s]'\n",
+                                 title);
   for (const auto& p : panels) {
     if (p.columns.empty()) continue;
-    body += fmt::format("set title '{}'\nset ylabel '{}'\nplot ", p.title, p.ylabel);
+    body += fmt::format("set title {}\nset ylabel {}\nplot ", GpText(p.title), GpText(p.ylabel));
     for (std::size_t i = 0; i < p.columns.size(); ++i) {
-      body += fmt::format("{}'{}' using 1:{} with lines lw 2 title \"{}\"", i ? ", " : "", files[0],
-                          ColumnIndex(cols, p.columns[i]) + 2, Quote(p.columns[i]));
+      body += fmt::format("{}{} using 1:{} with lines lw 2 title {}", i ? ", " : "", internal::GpFile(files[0]),
+                          ColumnIndex(cols, p.columns[i]) + 2, GpText(p.columns[i]));
     }
     body += "\n";
   }
@@ -212,17 +244,19 @@ std::vector<std::string> RenderFig9(const ReturnMap& map, const SectionVector& z
   WriteFileAtomically(files[0], data);
   const double pad = 0.1 * (xmax - xmin);
   const std::string body = fmt::format(
-      "set title \"{}: one step, {} poses every {:.4f} s (step length {:.4f} m)\\n{{/*0.75 {}}}\"\n"
+      "set title {}\n"
       "set size ratio -1\nset xrange [{:.6g}:{:.6g}]\nset yrange [-0.05:{:.6g}]\n"
       "set xlabel 'x [m]'\nset ylabel 'z [m]'\nset grid\nunset key\n"
       "set arrow from graph 0, first 0 to graph 1, first 0 nohead lw 2 lc rgb '#555555'\n"
       "set linetype 1 lc rgb '#1f4e9c'\nset linetype 2 lc rgb '#27ae60'\nset linetype 3 lc rgb '#333333'\n"
       "set linetype 4 lc rgb '#c0392b'\n"
-      "plot '{}' index 0 using 1:2:3:4:5 with vectors nohead lw 2 lc variable, "
+      "plot {} index 0 using 1:2:3:4:5 with vectors nohead lw 2 lc variable, "
       "'' index 1 using 1:2:3:4:5:6 with circles lw 1.5 lc variable, "
       "'' index 2 using 1:2 with points pt 7 ps 0.8 lc rgb '#000000'\n",
-      Quote(std::string(map.model_name())), o.stick_poses, dt, rec.figures.step_length, Quote(ParameterLine(map)),
-      xmin - pad, xmax + pad, zmax * 1.1, files[0]);
+      GpLines(GpText(fmt::format("{}: one step, {} poses every {:.4f} s (step length {:.4f} m)", map.model_name(),
+                                 o.stick_poses, dt, rec.figures.step_length)),
+              GpString("{/*0.75 " + internal::EnhancedLiteral(ParameterLine(map)) + "}")),
+      xmin - pad, xmax + pad, zmax * 1.1, internal::GpFile(files[0]));
   (void)probe;
   std::vector<std::string> images;
   const std::string script = Terminals(o, "fig9", body, &images);
@@ -266,33 +300,31 @@ std::vector<std::string> RenderAnimation(const ReturnMap& map, const SectionVect
   }
   std::vector<std::string> files = {Path(o, "animation.dat")};
   WriteFileAtomically(files[0], data);
-  const std::string tmp = Path(o, "animation.tmp.gif");
+  const std::string gif = Path(o, "animation.gif");
   std::string script = fmt::format(
-      "set terminal gif animate delay {} size {},{} optimize\nset output '{}'\n"
+      "set terminal gif animate delay {} size {},{} optimize\nset output {}\n"
       "set size ratio -1\nset xrange [{:.6g}:{:.6g}]\nset yrange [-0.05:{:.6g}]\nset xlabel 'x [m]'\n"
       "set ylabel 'z [m]'\nunset key\nset grid\n"
       "set linetype 1 lc rgb '#1f4e9c'\nset linetype 2 lc rgb '#27ae60'\nset linetype 3 lc rgb '#333333'\n"
       "set linetype 4 lc rgb '#c0392b'\n"
       "set arrow from graph 0, first 0 to graph 1, first 0 nohead lw 2 lc rgb '#555555'\n"
       "do for [i=0:{}] {{\n"
-      "  set title sprintf(\"{}: %d steps of the periodic gait, t = %.2f s\", {}, i*{:.6g})\n"
-      "  plot '{}' index 3*i using 1:2:3:4:5 with vectors nohead lw 3 lc variable, "
+      "  set title {}.sprintf(': %d steps of the periodic gait, t = %.2f s', {}, i*{:.6g})\n"
+      "  plot {} index 3*i using 1:2:3:4:5 with vectors nohead lw 3 lc variable, "
       "'' index 3*i+1 using 1:2:3:4:5:6 with circles lw 2 lc variable, "
       "'' index 3*i+2 using 1:2 with points pt 7 ps 1 lc rgb '#000000'\n}}\nunset output\n",
-      static_cast<int>(std::lround(o.frame_dt * 100)), o.width, o.height, tmp, xmin - 0.1, xmax + 0.1, zmax * 1.1,
-      frames - 1, Quote(std::string(map.model_name())), o.steps, o.frame_dt, files[0]);
+      static_cast<int>(std::lround(o.frame_dt * 100)), o.width, o.height, internal::GpFile(internal::TempImage(gif)), xmin - 0.1, xmax + 0.1, zmax * 1.1,
+      frames - 1, GpText(map.model_name()), o.steps, o.frame_dt, internal::GpFile(files[0]));
   const std::string gp = Path(o, "animation.gp");
   WriteFileAtomically(gp, script);
-  RunGnuplot(o.gnuplot, gp);
-  fs::rename(tmp, Path(o, "animation.gif"));
-  files.push_back(Path(o, "animation.gif"));
+  internal::RunGnuplotFor(o.gnuplot, gp, {gif});
+  files.push_back(gif);
   return files;
 }
 
 std::vector<std::string> RenderCsvPlot(const std::string& csv, const std::string& x, const std::vector<std::string>& ys,
                                        const std::string& out, const std::string& title, const FigureOptions& o) {
-  std::ifstream in(csv);
-  if (!in) throw std::invalid_argument(fmt::format("{}: cannot open the CSV file", csv));
+  std::istringstream in(ReadInputFile(csv, "", "the CSV file", kMaxCsvFileBytes));
   std::string header;
   std::getline(in, header);
   std::vector<std::string> cols;
@@ -318,30 +350,30 @@ std::vector<std::string> RenderCsvPlot(const std::string& csv, const std::string
   }
   CheckOutputPath(out, "--out");
   const int si = ColumnIndex(cols, "stable");
-  const fs::path outp(out);
-  const std::string tmp = (outp.parent_path() / (outp.stem().string() + ".tmp" + ext)).string();
   std::string s = ext == ".svg"
                       ? fmt::format("set terminal svg size {},{} dynamic enhanced background '#ffffff'\n", o.width, o.height)
                       : fmt::format("set terminal pngcairo size {},{} enhanced\n", o.width, o.height);
-  s += fmt::format("set output '{}'\nset datafile separator ','\nset datafile missing ''\nset grid\n"
-                   "set key outside right\nset title \"{}\"\nset xlabel \"{}\"\nset ylabel \"{}\"\nplot ",
-                   tmp, Quote(title), Quote(x), ys.size() == 1 ? Quote(ys.front()) : "value");
+  s += fmt::format("set output {}\nset datafile separator ','\nset datafile missing ''\nset grid\n"
+                   "set key outside right\nset title {}\nset xlabel {}\nset ylabel {}\nplot ",
+                   internal::GpFile(internal::TempImage(out)), GpText(title), GpText(x),
+                   GpText(ys.size() == 1 ? ys.front() : std::string("value")));
   for (std::size_t k = 0; k < ys.size(); ++k) {
     const int yi = index(ys[k], "--y");
     if (si >= 0) {
       // Stable points solid, unstable dashed (NaN breaks the other style's line).
-      s += fmt::format("{}'{}' using {}:(${}==1?${}:NaN) with lines lw 2 lc {} title \"{} (stable)\", "
-                       "'' using {}:(${}==0?${}:NaN) with lines lw 2 dt 2 lc {} title \"{} (unstable)\"",
-                       k ? ", " : "", csv, xi, si + 1, yi, k + 1, Quote(ys[k]), xi, si + 1, yi, k + 1, Quote(ys[k]));
+      s += fmt::format("{}{} using {}:(${}==1?${}:NaN) with lines lw 2 lc {} title {}, "
+                       "'' using {}:(${}==0?${}:NaN) with lines lw 2 dt 2 lc {} title {}",
+                       k ? ", " : "", internal::GpFile(csv), xi, si + 1, yi, k + 1, GpText(ys[k] + " (stable)"), xi, si + 1,
+                       yi, k + 1, GpText(ys[k] + " (unstable)"));
     } else {
-      s += fmt::format("{}'{}' using {}:{} with lines lw 2 title \"{}\"", k ? ", " : "", csv, xi, yi, Quote(ys[k]));
+      s += fmt::format("{}{} using {}:{} with lines lw 2 title {}", k ? ", " : "", internal::GpFile(csv), xi, yi,
+                       GpText(ys[k]));
     }
   }
   s += "\nunset output\n";
   const std::string gp = out + ".gp";
   WriteFileAtomically(gp, s);
-  RunGnuplot(o.gnuplot, gp);
-  fs::rename(tmp, out);
+  internal::RunGnuplotFor(o.gnuplot, gp, {out});
   return {out, gp};
 }
 

@@ -1,11 +1,15 @@
 #include "gaitcont/io/parameter_settings.h"
 
+#include "gaitcont/io/input_file.h"
+#include "gaitcont/io/printable.h"
+
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -40,7 +44,7 @@ void CheckChoice(const ChoiceInfo& c, const std::string& value, std::string_view
     std::string allowed;
     for (const auto& v : c.values) allowed += (allowed.empty() ? "" : ", ") + v;
     throw std::invalid_argument(fmt::format("{}parameter {} = '{}' is not allowed: one of {}",
-                                            where, c.name, value, allowed));
+                                            where, c.name, Printable(value), allowed));
   }
 }
 
@@ -73,9 +77,21 @@ double ParseNumber(std::string_view text, std::string_view field) {
   if (!t.empty() && t.front() == '+') t.remove_prefix(1);
   double value = 0.0;
   const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
+  if (ec == std::errc::result_out_of_range && ptr == t.data() + t.size()) {
+    // A number beyond the range of double: too small (1e-400) or too large (1e400).
+    const double approx = std::strtod(std::string(t).c_str(), nullptr);
+    if (std::fabs(approx) < 1.0) {
+      throw std::invalid_argument(fmt::format(
+          "{}: '{}' underflows: its magnitude is below the smallest normal double, about 2.2e-308 (write 0 for "
+          "zero)",
+          field, Printable(text)));
+    }
+    throw std::invalid_argument(fmt::format(
+        "{}: '{}' overflows: its magnitude is above the largest double, about 1.8e308 (not a finite number)", field,
+        Printable(text)));
+  }
   if (t.empty() || ec != std::errc() || ptr != t.data() + t.size() || !std::isfinite(value)) {
-    throw std::invalid_argument(
-        fmt::format("{}: '{}' is not a finite number", field, std::string(text)));
+    throw std::invalid_argument(fmt::format("{}: '{}' is not a finite number", field, Printable(text)));
   }
   return value;
 }
@@ -92,7 +108,7 @@ std::vector<double> ParseNumberList(std::string_view text, std::string_view fiel
   }
   if (required_length != 0 && out.size() != required_length) {
     throw std::invalid_argument(fmt::format("{}: '{}' has {} numbers; {} are needed", field,
-                                            std::string(text), out.size(), required_length));
+                                            Printable(text), out.size(), required_length));
   }
   return out;
 }
@@ -102,7 +118,14 @@ ParameterSettings ParseParameterDocument(std::string_view text, std::string_view
   const std::string where = fmt::format("{}: ", source);
   YAML::Node root;
   try {
-    root = YAML::Load(std::string(text));
+    // One document: a second one (after "---", or content after "...") is refused, not
+    // silently dropped.
+    const std::vector<YAML::Node> docs = YAML::LoadAll(std::string(text));
+    if (docs.size() > 1) {
+      throw std::invalid_argument(fmt::format(
+          "{}the file holds {} YAML documents (a '---' or content after '...'): allowed one", where, docs.size()));
+    }
+    if (!docs.empty()) root = docs.front();
   } catch (const YAML::Exception& e) {
     throw std::invalid_argument(fmt::format("{}malformed YAML at line {}, column {}: {}", where,
                                             e.mark.line + 1, e.mark.column + 1, e.msg));
@@ -117,10 +140,13 @@ ParameterSettings ParseParameterDocument(std::string_view text, std::string_view
     const YAML::Node n = root["model"];
     if (!n.IsScalar()) throw std::invalid_argument(where + "key 'model' must be a model name");
     file_model = n.as<std::string>();
+    if (n.Tag() != "?" && n.Tag() != "!") {
+      throw std::invalid_argument(fmt::format("{}key 'model' must be a plain model name, not a tagged scalar", where));
+    }
   }
   if (!model.empty() && !file_model.empty() && file_model != model) {
     throw std::invalid_argument(fmt::format("{}the file is for model '{}', not '{}'", where,
-                                            file_model, model));
+                                            Printable(file_model), model));
   }
   s.model = !model.empty() ? std::string(model)
                            : (!file_model.empty() ? file_model : std::string(kDefaultModel));
@@ -128,12 +154,12 @@ ParameterSettings ParseParameterDocument(std::string_view text, std::string_view
   try {
     info = FindModel(s.model);
   } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(where + e.what());
+    throw std::invalid_argument(where + Printable(e.what()));
   }
   std::vector<std::string> seen;
   for (const auto& kv : root) {
     if (!kv.first.IsScalar()) throw std::invalid_argument(where + "keys must be plain names");
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = Printable(kv.first.as<std::string>());
     if (key == "model") continue;
     if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
       throw std::invalid_argument(fmt::format("{}key '{}' is given twice", where, key));
@@ -146,9 +172,16 @@ ParameterSettings ParseParameterDocument(std::string_view text, std::string_view
             fmt::format("{}key '{}' must be a number ({})", where, key, p->unit));
       }
       // A quoted scalar is a string in YAML ("5.0"): a wrong type, not a number.
+      // One rule: a number is a plain scalar; quoting ("5.0") or an explicit tag
+      // (!!str 5, !!float 5) is refused alike.
       if (v.Tag() == "!") {
         throw std::invalid_argument(fmt::format("{}key '{}' must be a number ({}), not the quoted string '{}'",
-                                                where, key, p->unit, v.as<std::string>()));
+                                                where, key, p->unit, Printable(v.as<std::string>())));
+      }
+      if (v.Tag() != "?") {
+        throw std::invalid_argument(fmt::format(
+            "{}key '{}' must be a plain number ({}), not the scalar '{}' with the explicit tag {}", where, key,
+            p->unit, Printable(v.as<std::string>()), Printable(v.Tag())));
       }
       const double x = ParseNumber(v.as<std::string>(), where + "key '" + key + "'");
       if (!p->Admits(x)) {
@@ -159,6 +192,9 @@ ParameterSettings ParseParameterDocument(std::string_view text, std::string_view
     } else if (const ChoiceInfo* c = FindChoice(info, key)) {
       if (!v.IsScalar()) {
         throw std::invalid_argument(fmt::format("{}key '{}' must be a name", where, key));
+      }
+      if (v.Tag() != "?" && v.Tag() != "!") {
+        throw std::invalid_argument(fmt::format("{}key '{}' must be a plain name, not a tagged scalar", where, key));
       }
       CheckChoice(*c, v.as<std::string>(), where);
       s.choices.emplace_back(key, v.as<std::string>());
@@ -177,18 +213,15 @@ ParameterSettings ParseParameterDocument(std::string_view text, std::string_view
 }
 
 ParameterSettings ReadParameterFile(const std::string& path, std::string_view model) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument(fmt::format("{}: cannot open the parameter file", path));
-  std::stringstream buf;
-  buf << in.rdbuf();
-  return ParseParameterDocument(buf.str(), path, model);
+  return ParseParameterDocument(ReadInputFile(path, "", "the parameter file", kMaxParameterFileBytes), path,
+                                model);
 }
 
 void ParseAssignment(std::string_view text, ParameterSettings* s) {
   const std::size_t eq = text.find('=');
   if (eq == std::string_view::npos || eq == 0) {
     throw std::invalid_argument(
-        fmt::format("--set: '{}' is not KEY=VALUE", std::string(text)));
+        fmt::format("--set: '{}' is not KEY=VALUE", Printable(text)));
   }
   // Blanks around the key and the value are ignored ("m = 7").
   auto trim = [](std::string_view t) {
@@ -200,11 +233,11 @@ void ParseAssignment(std::string_view text, ParameterSettings* s) {
   const std::string key = trim(text.substr(0, eq));
   const std::string value = trim(text.substr(eq + 1));
   if (key.empty()) {
-    throw std::invalid_argument(fmt::format("--set: '{}' is not KEY=VALUE", std::string(text)));
+    throw std::invalid_argument(fmt::format("--set: '{}' is not KEY=VALUE", Printable(text)));
   }
   const ModelInfo info = FindModel(s->model);
   if (const ParameterInfo* p = FindParameter(info, key)) {
-    const double x = ParseNumber(value, "--set " + key);
+    const double x = ParseNumber(value, "--set " + key);  // the key is a known name here
     if (!p->Admits(x)) {
       throw std::invalid_argument(fmt::format("--set: parameter {} = {} is out of range: allowed {}",
                                               key, FormatDouble(x), p->RangeText()));
@@ -215,7 +248,7 @@ void ParseAssignment(std::string_view text, ParameterSettings* s) {
     Set(&s->choices, key, value);
   } else {
     throw std::invalid_argument(fmt::format("--set: unknown parameter '{}' for model {}: known are {}",
-                                            key, s->model, KnownKeys(info)));
+                                            Printable(key), s->model, KnownKeys(info)));
   }
 }
 

@@ -11,6 +11,7 @@
 
 #include "gaitcont/io/figures.h"
 #include "gaitcont/io/output_file.h"
+#include "gaitcont/io/input_file.h"
 #include "gaitcont/models.h"
 #include "csv_record.h"
 #include "gnuplot_script.h"
@@ -57,8 +58,7 @@ struct ScanTable {
 };
 
 ScanTable ReadScanCsv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument(fmt::format("scan figures: cannot read '{}'", path));
+  std::istringstream in(ReadInputFile(path, "scan figures", "the scan CSV", kMaxCsvFileBytes));
   ScanTable t;
   std::string line;
   if (!std::getline(in, line))
@@ -93,7 +93,7 @@ std::string UnitOf(const ModelInfo* model, const std::string& name) {
 
 std::string Label(const ModelInfo* model, const std::string& name) {
   const std::string u = UnitOf(model, name);
-  return internal::Quote(u.empty() ? name : fmt::format("{} [{}]", name, u));
+  return internal::GpText(u.empty() ? name : fmt::format("{} [{}]", name, u));
 }
 
 }  // namespace
@@ -210,10 +210,10 @@ std::vector<std::string> RenderScanFigures(const std::string& csv_path,
     const std::string dat = internal::Path(fo, fmt::format("{}_{}.dat", stem, m.name));
     WriteFileAtomically(dat, data);
     std::string body;
-    body += fmt::format("set title \"{} ({})\"\n", internal::Quote(m.title), internal::Quote(stem));
-    body += fmt::format("set xlabel \"{}\" offset 0,0.3\nset ylabel \"{}\"\nset cblabel \"{}\"\n",
+    body += fmt::format("set title {}\n", internal::GpText(fmt::format("{} ({})", m.title, stem)));
+    body += fmt::format("set xlabel {} offset 0,0.3\nset ylabel {}\nset cblabel {}\n",
                         Label(model, t.columns[2]), Label(model, t.columns[1]),
-                        internal::Quote(m.cblabel));
+                        internal::GpText(m.cblabel));
     body += fmt::format("set xrange [{:.12g}:{:.12g}]\nset yrange [{:.12g}:{:.12g}]\n",
                         x[0] - dx / 2, x[n - 1] + dx / 2, y[0] - dy / 2, y[n - 1] + dy / 2);
     body +=
@@ -223,18 +223,19 @@ std::vector<std::string> RenderScanFigures(const std::string& csv_path,
     // Each point a filled cell (boxxyerror) rather than `with image`: failed points have no
     // value, and an image with holes is no longer a regular grid to gnuplot.
     body += fmt::format(
-        "plot '{}' using 1:2:({:.12g}):({:.12g}):3 with boxxyerror fill solid 1.0 noborder "
+        "plot {} using 1:2:({:.12g}):({:.12g}):3 with boxxyerror fill solid 1.0 noborder "
         "lc palette notitle",
-        dat, dx / 2, dy / 2);
+        internal::GpFile(dat), dx / 2, dy / 2);
     if (!boundary.empty()) {
       body +=
-          fmt::format(", '{}' using 1:2:3:4 with vectors nohead lw 2.5 lc rgb 'black' title \"{}\"",
-                      boundary_file, boundary_title);
+          fmt::format(", {} using 1:2:3:4 with vectors nohead lw 2.5 lc rgb 'black' title {}",
+                      internal::GpFile(boundary_file), internal::GpString(boundary_title));
     }
     if (!failed.empty()) {
       body +=
-          fmt::format(", '{}' using 1:2 with points pt 7 ps 0.4 lc rgb '#808080' title \"no {}\"",
-                      failed_file, gait ? "gait (failed point)" : "arrival");
+          fmt::format(", {} using 1:2 with points pt 7 ps 0.4 lc rgb '#808080' title {}",
+                      internal::GpFile(failed_file),
+                      internal::GpString(gait ? "no gait (failed point)" : "no arrival"));
     }
     body += "\n";
     const std::string fig = fmt::format("{}_{}", stem, m.name);

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "gaitcont/io/parameter_settings.h"
+#include "gaitcont/io/printable.h"
 
 namespace gaitcont {
 
@@ -61,6 +62,16 @@ std::vector<std::string_view> Split(std::string_view text, char sep) {
 
 }  // namespace
 
+namespace {
+
+std::string_view Trim(std::string_view t) {
+  while (!t.empty() && (t.front() == ' ' || t.front() == '\t')) t.remove_prefix(1);
+  while (!t.empty() && (t.back() == ' ' || t.back() == '\t')) t.remove_suffix(1);
+  return t;
+}
+
+}  // namespace
+
 Grid ParseGrid(std::string_view spec, std::string_view field) {
   const std::string allowed = "allowed NAME=LO:HI:N[,NAME=LO:HI:N...]";
   if (spec.empty())
@@ -72,7 +83,8 @@ Grid ParseGrid(std::string_view spec, std::string_view field) {
       throw std::invalid_argument(fmt::format("{}: '{}' is not an axis: {}", field, item, allowed));
     }
     GridAxis a;
-    a.name = std::string(item.substr(0, eq));
+    // One rule for blanks: ignored around every field (name, LO, HI and N), as in --set.
+    a.name = std::string(Trim(item.substr(0, eq)));
     if (a.name.empty()) {
       throw std::invalid_argument(
           fmt::format("{}: '{}' has no axis name: {}", field, item, allowed));
@@ -93,11 +105,12 @@ Grid ParseGrid(std::string_view spec, std::string_view field) {
     a.lo = ParseNumber(parts[0], where + " LO");
     a.hi = ParseNumber(parts[1], where + " HI");
     long n = 0;
-    const auto* end = parts[2].data() + parts[2].size();
-    const auto r = std::from_chars(parts[2].data(), end, n);
-    if (r.ec != std::errc() || r.ptr != end || n < 1 || n > kMaxAxisPoints) {
+    const std::string_view n_text = Trim(parts[2]);
+    const auto* end = n_text.data() + n_text.size();
+    const auto r = std::from_chars(n_text.data(), end, n);
+    if (n_text.empty() || r.ec != std::errc() || r.ptr != end || n < 1 || n > kMaxAxisPoints) {
       throw std::invalid_argument(fmt::format("{} N: '{}' is not allowed: an integer 1..{}", where,
-                                              parts[2], kMaxAxisPoints));
+                                              Printable(parts[2]), kMaxAxisPoints));
     }
     a.n = static_cast<int>(n);
     if (a.n > 1 && !(a.lo < a.hi)) {

@@ -166,8 +166,10 @@ class ScanSetup {
 class ScanCheckpoint {
  public:
   // Opens `path` (creating it) for the setup's signature and reads its finished lines.
-  // Throws std::invalid_argument when the file holds another signature (unless `fresh`,
-  // which starts it anew), std::runtime_error on I/O failure.
+  // Holds an exclusive lock (flock on PATH.lock) until destroyed or Remove(). Throws
+  // std::invalid_argument when another run holds the lock, when the file holds another
+  // signature (unless `fresh`, which starts it anew), or is not a regular file of at most
+  // kMaxCheckpointBytes (io/input_file.h); std::runtime_error on I/O failure.
   ScanCheckpoint(std::string path, const ScanSetup& setup, bool fresh);
   ~ScanCheckpoint();
   ScanCheckpoint(const ScanCheckpoint&) = delete;
@@ -178,13 +180,18 @@ class ScanCheckpoint {
   const std::map<long, std::string>& resumed() const { return resumed_; }
   // Appends a finished line; thread-safe. Throws std::runtime_error on I/O failure.
   void Append(long line, const std::string& text);
-  // Deletes the file (after the final CSV was written).
+  // Deletes the file and its lock (after the final CSV was written).
   void Remove();
 
  private:
   std::string path_;
+  void Lock();
+  void Unlock();
+  void Open(const ScanSetup& setup, bool fresh);  // reads, cleans and opens for appends
+
   std::map<long, std::string> resumed_;
   int fd_ = -1;
+  int lock_fd_ = -1;
   std::mutex mutex_;
 };
 

@@ -1,0 +1,80 @@
+// A thread that cannot be created is no crash: `continue --threads N` goes on with the
+// threads it has (or this one). The child gets a stack limit of 1 TiB, which glibc takes as
+// the size of every new thread's stack, so each thread creation fails (EAGAIN) while the
+// main thread runs as usual.
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <string>
+#include <vector>
+
+#include "cli/cli_test_util.h"
+
+namespace gaitcont {
+namespace {
+
+using testing::CliResult;
+
+// Runs gaitcont ARGS with RLIMIT_STACK raised to 1 TiB for the child only.
+CliResult RunWithHugeThreadStacks(const std::vector<std::string>& args) {
+  rlimit old {};
+  ::getrlimit(RLIMIT_STACK, &old);
+  rlimit huge = old;
+  huge.rlim_cur = static_cast<rlim_t>(1) << 40;
+  if (huge.rlim_max != RLIM_INFINITY && huge.rlim_max < huge.rlim_cur) huge.rlim_cur = huge.rlim_max;
+  ::setrlimit(RLIMIT_STACK, &huge);
+  int fds[2];
+  CliResult r;
+  if (::pipe(fds) == 0) {
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_adddup2(&actions, fds[1], 1);
+    posix_spawn_file_actions_adddup2(&actions, fds[1], 2);
+    posix_spawn_file_actions_addclose(&actions, fds[0]);
+    posix_spawn_file_actions_addclose(&actions, fds[1]);
+    std::vector<std::string> all = {GAITCONT_CLI};
+    all.insert(all.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (auto& a : all) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    pid_t pid = -1;
+    const int err = ::posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    ::close(fds[1]);
+    if (err == 0) {
+      char buf[4096];
+      ssize_t n;
+      while ((n = ::read(fds[0], buf, sizeof buf)) > 0) r.out.append(buf, static_cast<std::size_t>(n));
+      int status = 0;
+      ::waitpid(pid, &status, 0);
+      r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+    }
+    ::close(fds[0]);
+  }
+  ::setrlimit(RLIMIT_STACK, &old);
+  return r;
+}
+
+TEST(Threads, ContinuationWhenNoThreadCanBeCreated) {
+  const std::string dir = testing::TempDir("threads_continue");
+  auto args = [&](const std::string& csv) {
+    return std::vector<std::string>{"continue", "--param", "l_T", "--from", "0.3",       "--to", "0.32",
+                                    "--for",    "R=0.2,0.3", "--threads", "2", "--quiet", "--csv", csv};
+  };
+  const CliResult plain = testing::RunCliArgs(args(dir + "/plain.csv"));
+  ASSERT_EQ(plain.exit_code, 0) << plain.out;
+  const CliResult r = RunWithHugeThreadStacks(args(dir + "/limited.csv"));
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_EQ(r.out.find("terminate called"), std::string::npos) << r.out;
+  // The same branches (result files hold no timings), computed on the main thread.
+  EXPECT_EQ(testing::ReadFile(dir + "/limited.csv"), testing::ReadFile(dir + "/plain.csv"));
+}
+
+}  // namespace
+}  // namespace gaitcont
