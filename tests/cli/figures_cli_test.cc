@@ -159,8 +159,8 @@ TEST(FiguresCliTest, FigureTenDataIsTheStudy) {
   EXPECT_GT(bifurcations_all, 0);
   // The legend names the marked kinds.
   const std::string gp = ReadFile(dir + "/img/fig10_psi.gp");
-  EXPECT_NE(gp.find("title \"fold\""), std::string::npos);
-  EXPECT_NE(gp.find("title \"no heel strike\""), std::string::npos);
+  EXPECT_NE(gp.find("title 'fold'"), std::string::npos);
+  EXPECT_NE(gp.find("title 'no heel strike'"), std::string::npos);
   EXPECT_NE(gp.find("unstable (dashed)"), std::string::npos);
   // Bad input: a directory without the study, a model the study is not of.
   const CliResult missing = RunCli("figures fig10 --study " + dir + "/img --out " + dir + "/x");

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli/cli_test_util.h"
+#include "gaitcont/io/parameter_settings.h"
 #include "gaitcont/scan/grid.h"
 
 namespace gaitcont {
@@ -128,6 +129,13 @@ TEST(BadInput, Messages) {
       {"scan --grid psi=-0.1:0.1:3 --threads -1", {"--threads", "'-1'", "0..1024"}},
       {"continue --param l_T --from 0 --to 1 --min-step 0.5 --step 0.1", {"--min-step", "--step", "0.5"}},
   });
+  // A NUL byte in a value is shown as \0, not written raw.
+  try {
+    (void)ParseNumber(std::string_view("5\0x", 3), "--set m");
+    ADD_FAILURE() << "5\\0x was taken as a number";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'5\\0x'"), std::string::npos) << e.what();
+  }
   // A raw control character never reaches the terminal.
   const std::string path = Dir() + "/esc.yaml";
   std::ofstream(path) << "no\x1bsuch: 1\n";

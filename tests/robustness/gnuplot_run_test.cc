@@ -56,7 +56,8 @@ TEST(GnuplotRun, QuotesInTheOutputPathRunNoCommand) {
   const std::string csv = SmallCsv(dir);
   const std::string planted = dir + "/P";
   // Run in dir, so that a relative "touch P" would land there.
-  for (const std::string& name : {"x';touch P;'.svg", "x\";touch P;\".svg", "$(touch P).svg", "a b `touch P`.png"}) {
+  for (const char* const text : {"x';touch P;'.svg", "x\";touch P;\".svg", "$(touch P).svg", "a b `touch P`.png"}) {
+    const std::string name = text;
     const std::string out = dir + "/" + name;
     const CliResult r = RunCliArgs({"plot", csv, "--x", "t", "--y", "E", "--out", out}, dir);
     EXPECT_EQ(r.exit_code, 0) << name << "\n" << r.out;
