@@ -54,7 +54,7 @@ py::object GaitObject(const ReturnMap& map, const GaitResult& g, const std::stri
   d["multipliers"] = ComplexArray(have ? fl->multipliers : none);
   d["multipliers_abs"] = AbsArray(have ? fl->multipliers : none);
   d["max_multiplier_abs"] = have ? Num(fl->max_abs) : py::object(py::none());
-  d["stable"] = g.stable();
+  d["stable"] = have ? py::object(py::bool_(g.stable())) : py::object(py::none());
   AddFloquet(d, "exact", g.floquet_exact);
   AddFloquet(d, "fd", g.floquet_fd);
   d["solver"] = solver;
@@ -88,7 +88,7 @@ py::object GaitObject(const ReturnMap& map, const GaitResult& g, const std::stri
 
 void BindGait(py::module_& m) {
   const GaitOptions go;
-  const FixedPointOptions& fo = go.fixed_point;
+  const FixedPointOptions& defaults = go.fixed_point;
   const IntegratorOptions io;
   m.def(
       "gait",
@@ -181,11 +181,11 @@ void BindGait(py::module_& m) {
       py::arg("set") = py::none(), py::arg("rtol") = io.rtol, py::arg("atol") = io.atol,
       py::arg("integrator") = std::string(ToString(io.method)),
       py::arg("max_time") = io.max_time, py::arg("guess") = py::none(),
-      py::arg("solver") = std::string(ToString(fo.solver)), py::arg("floquet") = "both",
-      py::arg("warmup_steps") = fo.warmup_steps, py::arg("warmup_tolerance") = fo.warmup_tolerance,
-      py::arg("max_iterations") = fo.max_iterations,
-      py::arg("residual_tolerance") = fo.residual_tolerance,
-      py::arg("jacobian") = "fd", py::arg("fd_relative_step") = fo.fd_relative_step,
+      py::arg("solver") = std::string(ToString(defaults.solver)), py::arg("floquet") = "both",
+      py::arg("warmup_steps") = defaults.warmup_steps, py::arg("warmup_tolerance") = defaults.warmup_tolerance,
+      py::arg("max_iterations") = defaults.max_iterations,
+      py::arg("residual_tolerance") = defaults.residual_tolerance,
+      py::arg("jacobian") = "fd", py::arg("fd_relative_step") = defaults.fd_relative_step,
       py::arg("trajectory") = true, py::arg("sample_dt") = 0.005, py::arg("period") = 1,
       py::arg("strategies") = py::none(),
       R"doc(

@@ -83,7 +83,9 @@ TEST(GaitCliTest, NoGaitExitsThreeWithTheReason) {
   EXPECT_EQ(text.find("NaN"), std::string::npos);
   const auto j = nlohmann::json::parse(text);
   EXPECT_FALSE(j["converged"].get<bool>());
-  EXPECT_FALSE(j["stable"].get<bool>());
+  EXPECT_TRUE(j["stable"].is_null()) << j["stable"];  // unknown, not "unstable"
+  EXPECT_TRUE(j["fixed_point"].is_null());
+  EXPECT_TRUE(j["residual"].is_null());
   EXPECT_FALSE(j["message"].get<std::string>().empty());
 }
 

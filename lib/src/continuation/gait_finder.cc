@@ -178,6 +178,17 @@ std::string LegEnd(const BranchSummary& b) {
   return "";
 }
 
+// An event message of the homotopy branch without its " at homotopy = <lambda>" (the
+// caller names the point in the model's own parameters).
+std::string WithoutLambda(std::string message) {
+  const std::string tag = fmt::format(" at {} = ", HomotopyReturnMap::kParameter);
+  const std::size_t at = message.find(tag);
+  if (at == std::string::npos) return message;
+  std::size_t stop = at + tag.size();
+  while (stop < message.size() && message[stop] != ':' && message[stop] != ' ') ++stop;
+  return message.erase(at, stop - at);
+}
+
 // Why a homotopy leg did not reach lambda = 1, in the target's parameters.
 std::string LegFailure(const HomotopyReturnMap& h, const BranchSummary& b,
                        const std::string& target) {
@@ -189,7 +200,8 @@ std::string LegFailure(const HomotopyReturnMap& h, const BranchSummary& b,
   const BranchEvent* end = b.events.empty() ? nullptr : &b.events.back();
   std::string then;
   if (end != nullptr && b.termination == BranchTermination::kPhysicalEnd) {
-    then = fmt::format("ends at {}: {}", h.DescribeAt(end->parameter), end->message);
+    then = fmt::format("ends at {}: {}", h.DescribeAt(end->parameter),
+                       WithoutLambda(end->message));
   } else if (b.termination == BranchTermination::kReachedFrom) {
     then = "returns to the start";
   } else {

@@ -55,9 +55,10 @@ std::string DirectoryOf(const std::string& path) {
 // A temporary file beside `target`, made by mkstemp (O_EXCL, never through a link); -1 and
 // errno on failure.
 int MakeTemp(const std::string& target, std::string* tmp) {
-  std::string name = (fs::path(DirectoryOf(target)) / ("." + fs::path(target).filename().string() +
-                                                       ".tmp.XXXXXX"))
-                         .string();
+  std::string leaf = ".";
+  leaf += fs::path(target).filename().string();
+  leaf += ".tmp.XXXXXX";
+  std::string name = (fs::path(DirectoryOf(target)) / leaf).string();
   const int fd = ::mkostemp(name.data(), O_CLOEXEC);
   if (fd >= 0) *tmp = name;
   return fd;

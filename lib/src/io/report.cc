@@ -158,7 +158,8 @@ std::string GaitReportJson(const ReturnMap& map, const GaitResult& g, const Gait
   const FloquetResult* fl = g.floquet();
   j["multipliers"] = (ok && fl != nullptr && fl->ok) ? MultipliersJson(*fl) : Json::array();
   j["max_multiplier_abs"] = (ok && fl != nullptr && fl->ok) ? Num(fl->max_abs) : Json(nullptr);
-  j["stable"] = g.stable();
+  // No gait, or no multipliers: stability is unknown, not "unstable".
+  j["stable"] = (ok && fl != nullptr && fl->ok) ? Json(g.stable()) : Json(nullptr);
   j["solver"] = info.solver;
   j["floquet"] = info.floquet;
   // Beyond the documented keys:
