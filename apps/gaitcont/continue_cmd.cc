@@ -128,9 +128,8 @@ Command AddContinueCommand(CLI::App& app) {
             // The branch starts at the parameter set's own value when it lies in the interval,
             // else at the nearer end (reached from the parameter set's gait by homotopy).
             if (std::isnan(a.start) && std::isfinite(a.from) && std::isfinite(a.to) && !a.param.empty()) {
-              const double own = WithFlag("--param", [&] { return map->GetParameter(a.param); });
-              const double lo = std::min(a.from, a.to), hi = std::max(a.from, a.to);
-              o.start = std::clamp(own, lo, hi);
+              o.start = WithFlag("--param",
+                                 [&] { return DefaultBranchStart(*map, a.param, a.from, a.to); });
             }
             if (!a.stop_at.empty()) {
               std::string item;
@@ -171,37 +170,8 @@ Command AddContinueCommand(CLI::App& app) {
               job.switch_period_doubling = a.period2;
               jobs.push_back(std::move(job));
             }
-            // The first gait of every branch by the gait finder: the base gait (the parameter
-            // set's, at the start value) is found once and each branch's start is followed from
-            // it by homotopy, before the model's references and the other strategies.
-            auto base = map->Clone();
-            base->SetParameter(a.param, o.start);
-            GaitFinderOptions fo;
-            fo.gait.fixed_point = o.start_solver;
-            fo.gait.fixed_point.initial_guess = guess;
-            fo.gait.floquet_exact = fo.gait.floquet_fd = false;
-            const GaitResult base_gait = FindGait(*base, fo);
-            std::optional<HomotopySource> source;
-            if (base_gait.converged) {
-              HomotopySource src;
-              src.name = fmt::format("the parameter set's gait at {} = {}", a.param, FormatDouble(o.start));
-              for (const auto& info : base->parameter_info()) {
-                src.values.emplace_back(info.name, base->GetParameter(info.name));
-              }
-              src.z = base_gait.fixed_point.z;
-              source = std::move(src);
-            }
-            for (auto& job : jobs) {
-              job.find_start = [fo, source](const ReturnMap& m, std::string* failure)
-                  -> std::optional<SectionVector> {
-                GaitFinderOptions f = fo;
-                f.source = source;
-                const GaitResult g = FindGait(m, f);
-                if (g.converged) return g.fixed_point.z;
-                *failure = g.fixed_point.message;
-                return std::nullopt;
-              };
-            }
+            // The first gait of every branch by the gait finder, followed from the base gait.
+            UseGaitFinder(*map, o, guess, &jobs);
             Progress progress(a.quiet);
             const auto branches = RunBranches(
                 *map, jobs, a.threads, [&progress](const ContinuationProgress& p) { progress(p); });

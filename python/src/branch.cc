@@ -10,6 +10,7 @@
 #include "bindings.h"
 #include "gaitcont/continuation/branch.h"
 #include "gaitcont/continuation/branch_output.h"
+#include "gaitcont/continuation/gait_finder.h"
 #include "gaitcont/io/parameter_settings.h"
 
 namespace gaitcont::python {
@@ -248,7 +249,13 @@ py::object RunContinuation(const ContinueArgs& a, bool single) {
   o.end_tolerance = a.end_tolerance;
   o.fd_relative_step = a.fd_relative_step;
   o.switch_offset = a.switch_offset;
-  if (!a.guess.is_none()) o.start_solver.initial_guess = ToSection(a.guess, map, "guess");
+  std::optional<SectionVector> guess;
+  if (!a.guess.is_none()) guess = ToSection(a.guess, map, "guess");
+  // As the command line: the branch starts at the parameter set's own value when it lies in
+  // [from, to], else at the nearer end.
+  if (a.start.is_none() && std::isfinite(o.from) && std::isfinite(o.to)) {
+    o.start = DefaultBranchStart(map, o.parameter, o.from, o.to);
+  }
   o.stop_at = StopAt(a.stop_at);
   std::string why;
   if (!o.IsValid(&why)) throw std::invalid_argument(why);
@@ -265,6 +272,8 @@ py::object RunContinuation(const ContinueArgs& a, bool single) {
     job.switch_period_doubling = a.period2;
     jobs.push_back(std::move(job));
   }
+  // The first gait of every branch by the gait finder, followed from the base gait.
+  UseGaitFinder(map, o, guess, &jobs);
   const auto branches = RunInterruptible<std::vector<BranchSummary>>(
       [&] { return RunBranches(map, jobs, a.threads); });
   if (single) return BranchObject(branches.front(), map);

@@ -152,11 +152,12 @@ TEST(ContinueCli, BadInputIsRejectedWithTheFieldNamed) {
 }
 
 TEST(ContinueCli, NoGaitAtTheStartExitsThree) {
-  // gamma = 0.03 is far past the simplest walker's last gaits (~0.019, simplest_walker.yaml).
-  const CliResult r = RunCli("continue --model simplest_walker --param gamma --from 0.03 "
-                             "--to 0.04 --quiet");
+  // psi = 0.1 lies beyond the fold at psi = 0.0833 of the Table I branch (R = 0.3): no
+  // gait to start from, and the reason names the fold.
+  const CliResult r = RunCli("continue --param psi --from 0.1 --to 0.12 --quiet");
   EXPECT_EQ(r.exit_code, 3) << r.out;
   EXPECT_NE(r.out.find("start_failed"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("fold at psi = 0.0832"), std::string::npos) << r.out;
 }
 
 TEST(StudyCli, Fig10WritesThreeCsvFiles) {

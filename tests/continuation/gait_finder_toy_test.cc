@@ -12,6 +12,7 @@
 namespace gaitcont {
 namespace {
 
+using ::testing::ContainsRegex;
 using ::testing::HasSubstr;
 using testing::FallingMap;
 using testing::FoldMap;
@@ -94,7 +95,10 @@ TEST(GaitFinder, APhysicalEndOnTheWayIsNamedWithItsOutcome) {
   EXPECT_FALSE(g.converged);
   ASSERT_EQ(g.attempts.size(), 1u);
   EXPECT_EQ(g.attempts[0].end, "fall");
-  EXPECT_THAT(g.attempts[0].message, HasSubstr("ends at p = 1 before p = 1.5"));
+  // A physical end is located to 1e-4 in lambda (1.5e-4 in p), from below: p = 1 or
+  // 0.99985 ... 0.9999999.
+  EXPECT_THAT(g.attempts[0].message,
+              ContainsRegex("the branch ends at p = (1|0\\.999[89][0-9]*) before p = 1\\.5: fall"));
 }
 
 TEST(GaitFinder, TriesTheStrategiesInOrderAndStopsAtTheFirstThatFinds) {

@@ -60,6 +60,7 @@ class ToyMap final : public ReturnMap {
     r.duration = 1.0;
     r.figures.step_length = 1.0 + z[0];  // speed = 1 + z0, period 1
     r.input_work = 0.5;
+    r.min_monitor = 1.0;  // a forward rate well away from 0: never a standstill
     return r;
   }
   StepRecord EvaluateWithJacobian(const SectionVector& z, SectionMatrix* DP) const override {

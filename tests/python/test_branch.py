@@ -75,16 +75,16 @@ def test_branch_equals_the_command_line(run_cli):
 
 
 def test_family_equals_the_command_line(run_cli):
-    # At l_T = 0.35 walking from the default start falls: a branch without points (exit 3).
-    code, out = run_cli("continue", *ARGS, "--for", "l_T=0.3,0.35", "--stop-at", "fold",
+    # At phi = 0 no energy is put in: no gait, a branch without points (exit 3).
+    code, out = run_cli("continue", *ARGS, "--for", "phi=0.01,0", "--stop-at", "fold",
                         "--threads", "2", "--quiet")
     assert code == 3
     j = json_of(out["--json"])
-    c = gaitcont.continue_(**KWARGS, for_={"l_T": [0.3, 0.35]}, stop_at=["fold"], threads=2)
+    c = gaitcont.continue_(**KWARGS, for_={"phi": [0.01, 0.0]}, stop_at=["fold"], threads=2)
     assert len(c) == len(j["branches"]) == 2
     for b, jb in zip(c, j["branches"]):
         assert_branch_equals_json(b, jb, j["section"])
-    assert [b.label for b in c] == ["l_T=0.3", "l_T=0.35"]
+    assert [b.label for b in c] == ["phi=0.01", "phi=0"]
     assert c[0].termination == "stop_event" and c[0].usable
     assert not c.usable and not c[1].usable and c[1].termination == "start_failed"
     assert c[1].points.shape == (0, 14) and c[1].z.shape == (0, 3)

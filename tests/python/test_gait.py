@@ -104,8 +104,10 @@ def test_shapes_and_types(table1):
 
 
 def test_no_gait_is_a_result_not_an_error():
-    g = gaitcont.gait(max_iterations=1, warmup_steps=1, residual_tolerance=1e-14)
-    assert not g.converged
+    # psi = 0.1 lies beyond the fold at psi = 0.0833 of the Table I branch.
+    g = gaitcont.gait(set={"psi": 0.1})
+    assert not g.converged and g.stable is None
+    assert "fold at psi = 0.0832" in g.attempts[0]["message"] and g.attempts[0]["end"] == "fold"
     assert g.speed is None and g.period is None and g.multipliers.shape == (0,)
     assert g.trajectory is None and "NO GAIT FOUND" in g.report
     # No number that could be read as a gait: no fixed point, no residual.

@@ -26,8 +26,11 @@ struct BadInput {
   std::string file_content = "";    // written to FILE when non-empty ("<empty>": empty file)
 };
 
+// One directory per test: CTest runs the tests of this file as parallel processes.
 std::string Dir() {
-  static const std::string dir = TempDir("bad_input");
+  static const std::string dir =
+      TempDir(std::string("bad_input_") +
+              ::testing::UnitTest::GetInstance()->current_test_info()->name());
   return dir;
 }
 

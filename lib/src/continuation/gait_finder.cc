@@ -111,11 +111,10 @@ ReferenceSolve SolveReference(const ReturnMap& target, const ReferenceGait& ref,
   {
     const std::lock_guard<std::mutex> lock(mutex);
     const auto it = cache.find(key);
-    if (it != cache.end()) {
-      ReferenceSolve cached = it->second;
-      cached.map_evaluations = 0;
-      return cached;
-    }
+    // A cached solve counts its evaluations as when it was made: the counts reported do not
+    // depend on what the process solved before (a scan's cells on any thread count, Python
+    // calls in any order).
+    if (it != cache.end()) return it->second;
   }
   ReferenceSolve out;
   auto map = target.Clone();
@@ -160,9 +159,11 @@ ContinuationOptions HomotopyOptions(const SectionVector& z0, const GaitFinderOpt
   // Steps of up to a tenth of the path: a smooth path is crossed in about a dozen points.
   o.max_step = 0.1;
   o.initial_step = 0.05;
-  // Located to 1e-6 in lambda: enough to name a fold or an end to the digits reported.
+  // Folds located to 1e-6 in lambda: named to the digits reported. A physical end only to
+  // 1e-4: the steps next to the controller singularity are stiff (tens of milliseconds
+  // each), and the seven further bisections would cost more than the whole path.
   o.event_tolerance = 1e-6;
-  o.end_tolerance = 1e-6;
+  o.end_tolerance = 1e-4;
   o.label = "homotopy";
   return o;
 }
@@ -198,22 +199,25 @@ std::string LegFailure(const HomotopyReturnMap& h, const BranchSummary& b,
     folds += fmt::format("{}{}", folds.empty() ? "" : "; ", h.DescribeAt(e->parameter));
   }
   const BranchEvent* end = b.events.empty() ? nullptr : &b.events.back();
-  std::string then;
+  std::string where, why;  // where the branch stops, and why
   if (end != nullptr && b.termination == BranchTermination::kPhysicalEnd) {
-    then = fmt::format("ends at {}: {}", h.DescribeAt(end->parameter),
-                       WithoutLambda(end->message));
+    where = "ends at " + h.DescribeAt(end->parameter);
+    why = WithoutLambda(end->message);
   } else if (b.termination == BranchTermination::kReachedFrom) {
-    then = "returns to the start";
+    where = "returns to the start";
   } else {
-    then = fmt::format("stops ({}): {}", ToString(b.termination), b.message);
+    where = fmt::format("stops ({})", ToString(b.termination));
+    why = WithoutLambda(b.message);
   }
+  const std::string then = why.empty() ? where : fmt::format("{}: {}", where, why);
   if (!folds.empty()) {
     return fmt::format(
         "reached a fold at {} before {}: no gait on this branch beyond it (the branch then "
         "turns back and {})",
         folds, target, then);
   }
-  return fmt::format("the branch {} before {}", then, target);
+  return why.empty() ? fmt::format("the branch {} before {}", where, target)
+                     : fmt::format("the branch {} before {}: {}", where, target, why);
 }
 
 // Follows the gait z0 at the parameters `from` (the target's choices) to the target's
@@ -414,6 +418,17 @@ class Finder {
       last_ = std::move(s);
       return false;
     }
+    // The model's monitor (the forward rate a gait keeps positive: thetadot_H for the seed
+    // walker) at ~0 over the step: the standstill that a branch approaches where the energy
+    // input vanishes (phi -> 0), not a walking gait. Gaits at a branch's singular end keep
+    // minima of 1e-4 and more (docs/continuation.md); 1e-9 is far below them.
+    if (s.record.ok() && s.record.min_monitor < 1e-9) {
+      *why = fmt::format("{}{}converged to a standstill, not a walking gait (the monitor's minimum "
+                         "over the step is {:.3g}, the edge of viability)",
+                         what, *what ? ": " : "", s.record.min_monitor);
+      last_ = std::move(s);
+      return false;
+    }
     if (o_.period > 1 && IsLowerPeriod(map_, s.z)) {
       *why = fmt::format("converged to a period-1 gait, not a period-{} one", o_.period);
       return false;
@@ -579,6 +594,43 @@ std::string GaitSearchSummary(const GaitResult& g) {
                        a.found ? "found (" + a.message + ")" : a.message);
   }
   return out;
+}
+
+double DefaultBranchStart(const ReturnMap& map, const std::string& parameter, double from,
+                          double to) {
+  const double own = map.GetParameter(parameter);
+  return std::clamp(own, std::min(from, to), std::max(from, to));
+}
+
+void UseGaitFinder(const ReturnMap& map, const ContinuationOptions& options,
+                   const std::optional<SectionVector>& guess, std::vector<BranchJob>* jobs) {
+  auto base = map.Clone();
+  base->SetParameter(options.parameter, options.start);
+  GaitFinderOptions fo;
+  fo.gait.fixed_point = options.start_solver;
+  fo.gait.fixed_point.initial_guess = guess;
+  fo.gait.floquet_exact = fo.gait.floquet_fd = false;
+  const GaitResult base_gait = FindGait(*base, fo);
+  std::optional<HomotopySource> source;
+  if (base_gait.converged) {
+    HomotopySource src;
+    src.name = fmt::format("the parameter set's gait at {} = {}", options.parameter,
+                           FormatDouble(options.start));
+    src.values = NumericValues(*base);
+    src.z = base_gait.fixed_point.z;
+    source = std::move(src);
+  }
+  for (auto& job : *jobs) {
+    job.find_start = [fo, source](const ReturnMap& m,
+                                  std::string* failure) -> std::optional<SectionVector> {
+      GaitFinderOptions f = fo;
+      f.source = source;
+      const GaitResult g = FindGait(m, f);
+      if (g.converged) return g.fixed_point.z;
+      *failure = g.fixed_point.message;
+      return std::nullopt;
+    };
+  }
 }
 
 }  // namespace gaitcont

@@ -175,10 +175,14 @@ class GaitEvaluator {
     if (guess) {
       c.gait = SolveGait(*map_, go);
     } else {
-      // Cold: the gait finder (homotopy from the model's references, then walking), so that
-      // the optimiser sees the gaits `gaitcont gait` finds.
+      // Cold: the gait finder's walk from the default start. Its homotopy is left out here:
+      // most of the box has no gait, and a homotopy that ends at the controller singularity
+      // costs seconds (stiff steps as thetadot_H -> 0), so a global search would spend its
+      // time proving absences; the warm starts from the cache reach the gaits connected to
+      // the solved ones, and `gaitcont gait` (with the homotopy) finds the optimum's gait.
       GaitFinderOptions fo;
       fo.gait = go;
+      fo.homotopy = false;
       fo.multistart = false;
       c.gait = FindGait(*map_, fo);
     }

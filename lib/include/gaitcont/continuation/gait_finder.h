@@ -25,6 +25,7 @@
 #include <utility>
 #include <vector>
 
+#include "gaitcont/continuation/branch.h"
 #include "gaitcont/poincare/gait.h"
 #include "gaitcont/poincare/return_map.h"
 
@@ -70,5 +71,18 @@ GaitResult FindGait(const ReturnMap& map, const GaitFinderOptions& options);
 // One line on how the gait was found, or why none was ("homotopy from Table I: ...; warmup:
 // ...").
 std::string GaitSearchSummary(const GaitResult& result);
+
+// The value where a branch of `parameter` over [from, to] starts when none is given: the
+// map's own value when it lies in the interval, else the nearer end. Throws
+// std::invalid_argument for an unknown parameter.
+double DefaultBranchStart(const ReturnMap& map, const std::string& parameter, double from,
+                          double to);
+
+// Gives every job the gait finder as its find_start (`gaitcont continue` and Python's
+// continue_/branch): the base gait (`map` with the continued parameter at options.start,
+// found from `guess` or by the finder) is solved once here, and each job's first gait is
+// followed from it by homotopy before the model's references and the other strategies.
+void UseGaitFinder(const ReturnMap& map, const ContinuationOptions& options,
+                   const std::optional<SectionVector>& guess, std::vector<BranchJob>* jobs);
 
 }  // namespace gaitcont
