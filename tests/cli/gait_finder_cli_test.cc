@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -77,6 +79,25 @@ TEST(GaitFinderCli, ContinueStartsAtTheParameterSetsValueAndEveryFamilyMemberSta
   // The README's family: every R has a start (R = 0.1 had none before the finder).
   const CliResult f = RunCli("continue --param l_T --from 0 --to 1 --for R=0.1,0.2,0.3,0.4 --quiet");
   EXPECT_EQ(f.exit_code, 0) << f.out;
+}
+
+TEST(GaitFinderCli, TheOptimisersOptimumIsAGaitTheGaitCommandFinds) {
+  // The optimiser reaches its optimum (psi = 0.0824, R = 0.5) by warm starts from Table I;
+  // `gait` at those values, from the parameters alone, finds the same gait.
+  const std::string dir = TempDir("finder_optimum");
+  const CliResult opt = RunCli("optimize --json " + dir + "/o.json");
+  ASSERT_EQ(opt.exit_code, 0) << opt.out;
+  const auto o = nlohmann::json::parse(ReadFile(dir + "/o.json"));
+  const double psi = o["optimum"]["psi"].get<double>(), R = o["optimum"]["R"].get<double>();
+  const CliResult g = RunCli(fmt::format("gait --set psi={:.17g} --set R={:.17g} --json {}/g.json",
+                                         psi, R, dir));
+  ASSERT_EQ(g.exit_code, 0) << g.out;
+  const auto j = nlohmann::json::parse(ReadFile(dir + "/g.json"));
+  EXPECT_EQ(j["found_by"], "homotopy");
+  // Both solves stop at ||P(z) - z|| <= 1e-12; the speed is smooth in z*: 1e-9 leaves the
+  // conditioning of the two solves (max |mu| = 0.84 here) three decades.
+  EXPECT_NEAR(j["speed"].get<double>(), o["speed"].get<double>(), 1e-9);
+  EXPECT_TRUE(j["stable"].get<bool>());
 }
 
 }  // namespace

@@ -7,6 +7,8 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <map>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
@@ -281,18 +283,16 @@ ScanPoint ScanSetup::SolveGaitPoint(ReturnMap* work, long index, const ScanPoint
     p.warm_start = solved;
   }
   if (!solved) {
-    // Cold: the gait finder, first following the previous cell's gait (when there is one)
-    // to this cell, then from the model's references, then walking.
+    // Cold, first pass: walking from the model's default start (and the multi-start). The
+    // homotopies come in the second pass (FollowToPoint), from the nearest solved cell.
     GaitFinderOptions fo;
     fo.gait = options_.gait;
-    if (have_previous) fo.source = Source(*work, *previous);
+    fo.homotopy = false;
     g = FindGait(*work, fo);
     if (const GaitAttempt* by = g.found_by()) {
       p.found_by = std::string(ToString(by->strategy));
-      // Found, but not by following the previous cell's branch: another branch.
-      if (have_previous && by->detail != "from " + fo.source->name) {
-        p.branch_switch = true;
-      }
+      // Found, but not from the previous cell's gait: maybe another branch.
+      p.branch_switch = have_previous;
     }
   }
   if (options_.all_gaits && !InterruptRequested()) {
@@ -388,20 +388,115 @@ ScanPoint ScanSetup::WalkBasinPoint(const ReturnMap& work, long index, bool* int
   return p;
 }
 
-std::vector<ScanPoint> ScanSetup::SolveLine(ReturnMap* work, long line, bool* interrupted) const {
-  *interrupted = false;
-  std::vector<ScanPoint> out;
+ScanPoint ScanSetup::FollowToPoint(ReturnMap* work, long index, const ScanPoint* source,
+                                   bool* end_located) const {
+  ScanPoint p;
+  p.index = index;
+  p.coordinates = grid().Point(index);
+  *end_located = false;
+  try {
+    work->SetParameters(Settings(grid(), p.coordinates), {});
+  } catch (const std::invalid_argument&) {
+    p.status = "invalid_parameters";
+    return p;
+  }
+  GaitFinderOptions fo;
+  fo.gait = options_.gait;
+  fo.warmup = fo.multistart = false;  // walked in the first pass
+  if (source != nullptr) {
+    fo.source = Source(*work, *source);
+    fo.references = false;  // the solved cell's branch only
+  }
+  const GaitResult g = FindGait(*work, fo);
+  for (const auto& a : g.attempts) *end_located = *end_located || !a.end.empty();
+  p.status = GaitFailure(g);
+  p.iterations = g.fixed_point.iterations;
+  if (!p.ok()) return p;
+  p.found_by = "homotopy";
+  p.z = g.fixed_point.z;
+  p.residual = g.fixed_point.residual;
+  p.figures = g.figures;
+  p.max_multiplier_abs = g.max_multiplier_abs();
+  p.stable = g.stable();
+  if (source != nullptr) p.step_change = (p.z - source->z).lpNorm<Eigen::Infinity>();
+  return p;
+}
+
+// A line in two passes. First, in order, each cell by Newton from the previous solved cell,
+// else by walking (the cheap strategies). Second, each cell left without a gait, nearest to a
+// solved cell first: that cell's gait followed to it by homotopy (a line without a solved
+// cell: the gait finder from the model's references). Where the branch followed from a
+// solved cell ends before a cell (a fold, a physical end), every cell farther along the
+// line on that side lies on the same ray from the solved cell and shares that end: it is
+// not followed again. Each line is computed alone, so the CSV does not depend on threads or
+// ranks.
+std::vector<ScanPoint> ScanSetup::SolveGaitLine(ReturnMap* work, long line,
+                                               bool* interrupted) const {
   const int n = grid().line_length();
+  std::vector<ScanPoint> out;
   out.reserve(n);
   std::optional<ScanPoint> previous;  // the line's last solved cell
   for (int i = 0; i < n; ++i) {
-    const long index = line * n + i;
-    if (options_.kind == ScanKind::kGait) {
-      out.push_back(SolveGaitPoint(work, index, previous ? &*previous : nullptr, interrupted));
-      if (out.back().ok()) previous = out.back();
-    } else {
-      out.push_back(WalkBasinPoint(*work, index, interrupted));
+    out.push_back(SolveGaitPoint(work, line * n + i, previous ? &*previous : nullptr, interrupted));
+    if (*interrupted) return {};
+    if (out.back().ok()) previous = out.back();
+  }
+  if (!options_.warm_start) return out;
+  std::vector<bool> tried(n, false);
+  // (source cell, side) -> the status of the end its branch reaches on that side.
+  std::map<std::pair<int, int>, std::string> ends;
+  for (;;) {
+    // The untried cell without a gait nearest to a solved one (ties: the lower index).
+    int best = -1, best_source = -1, best_distance = n + 1;
+    for (int i = 0; i < n; ++i) {
+      if (out[i].ok() || tried[i]) continue;
+      int source = -1, distance = n + 1;
+      for (int j = 0; j < n; ++j) {
+        if (out[j].ok() && std::abs(i - j) < distance) {
+          distance = std::abs(i - j);
+          source = j;
+        }
+      }
+      if (distance < best_distance) {
+        best = i;
+        best_source = source;
+        best_distance = distance;
+      }
     }
+    if (best < 0) break;
+    tried[best] = true;
+    const ScanPoint first_pass = out[best];
+    const int side = best_source < 0 ? 0 : (best > best_source ? 1 : -1);
+    if (const auto it = ends.find({best_source, side}); best_source >= 0 && it != ends.end()) {
+      out[best].status = it->second;  // beyond the end already located on this side
+      continue;
+    }
+    bool end_located = false;
+    ScanPoint p = FollowToPoint(work, line * n + best,
+                                best_source >= 0 ? &out[best_source] : nullptr, &end_located);
+    if (InterruptRequested()) {
+      *interrupted = true;
+      return {};
+    }
+    if (p.ok() || end_located || p.status == "invalid_parameters") {
+      p.iterations = p.ok() ? p.iterations : first_pass.iterations;
+      out[best] = std::move(p);
+      if (end_located && best_source >= 0) ends[{best_source, side}] = out[best].status;
+    } else {
+      out[best].status = "no_gait_found";
+    }
+  }
+  return out;
+}
+
+std::vector<ScanPoint> ScanSetup::SolveLine(ReturnMap* work, long line, bool* interrupted) const {
+  *interrupted = false;
+  if (options_.kind == ScanKind::kGait) return SolveGaitLine(work, line, interrupted);
+  std::vector<ScanPoint> out;
+  const int n = grid().line_length();
+  out.reserve(n);
+  for (int i = 0; i < n; ++i) {
+    out.push_back(WalkBasinPoint(*work, line * n + i, interrupted));
     if (*interrupted) return {};
   }
   return out;

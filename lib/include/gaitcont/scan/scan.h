@@ -156,8 +156,16 @@ class ScanSetup {
   std::string Csv(const std::map<long, std::string>& lines) const;
 
  private:
+  // First pass of a line: Newton from the previous solved cell, else walking (cheap).
   ScanPoint SolveGaitPoint(ReturnMap* work, long index, const ScanPoint* previous,
                            bool* interrupted) const;
+  // Second pass: the solved cell `source` of the line followed to cell `index` by homotopy;
+  // with no source, the gait finder from the model's references. `end_located` is set when
+  // the branch followed ends (fold, physical end) before the cell.
+  ScanPoint FollowToPoint(ReturnMap* work, long index, const ScanPoint* source,
+                          bool* end_located) const;
+  // The gait cells of a line, both passes.
+  std::vector<ScanPoint> SolveGaitLine(ReturnMap* work, long line, bool* interrupted) const;
   // The solved cell `point` as a starting gait for the gait finder's homotopy.
   HomotopySource Source(const ReturnMap& work, const ScanPoint& point) const;
   ScanPoint WalkBasinPoint(const ReturnMap& work, long index, bool* interrupted) const;
