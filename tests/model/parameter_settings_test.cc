@@ -226,7 +226,7 @@ ParameterSettings TorsoBipedSettings() {
 }
 
 TEST(ParseAssignment, BadAssignmentsAreRefusedNamingTheField) {
-  for (const auto& [text, field] : std::vector<std::pair<std::string, std::string>>{
+  for (const auto& case_ : std::vector<std::pair<std::string, std::string>>{
            {"m=abc", "m"},
            {"m=", "m"},
            {"m=nan", "m"},
@@ -237,6 +237,9 @@ TEST(ParseAssignment, BadAssignmentsAreRefusedNamingTheField) {
            {"psi=2", "parameter psi = 2"},
            {"control=foo", "parameter control = 'foo'"},
        }) {
+    // References, not a structured binding: clang 14 cannot capture one in a lambda.
+    const std::string& text = case_.first;
+    const std::string& field = case_.second;
     ParameterSettings s = TorsoBipedSettings();
     const std::string msg = InvalidArgumentMessage([&] { ParseAssignment(text, &s); });
     EXPECT_THAT(msg, AllOf(HasSubstr("--set"), HasSubstr(field))) << text;

@@ -147,7 +147,9 @@ Eigen::Vector2d MomentumBalanceImpact(const TorsoBipedParams& p, const Eigen::Ve
 // and qdot+ is the motion of the bodies with leg 2 rolling.
 TEST(TorsoBipedImpact, SaddlePointSatisfiesTheSevenConstraints) {
   StateGenerator gen(31);
-  for (const auto& [name, p] : AllParamSets()) {
+  for (const auto& named : AllParamSets()) {
+    [[maybe_unused]] const std::string& name = named.name;
+    const auto& p = named.params;
     const double lR = p.l() - p.R;
     for (int k = 0; k < kSamples; ++k) {
       const Eigen::Vector4d x = RandomPreImpact(&gen);
@@ -176,7 +178,9 @@ TEST(TorsoBipedImpact, SaddlePointSatisfiesTheSevenConstraints) {
 // balance derived here; the relabelled state is back on the section (theta2 = -theta1).
 TEST(TorsoBipedImpact, ThreeDerivationsAgree) {
   StateGenerator gen(32);
-  for (const auto& [name, p] : AllParamSets()) {
+  for (const auto& named : AllParamSets()) {
+    [[maybe_unused]] const std::string& name = named.name;
+    const auto& p = named.params;
     for (int k = 0; k < kSamples; ++k) {
       const Eigen::Vector4d x = RandomPreImpact(&gen);
       const Eigen::Vector4d xp = Impact<double>(p, x);
@@ -195,7 +199,9 @@ TEST(TorsoBipedImpact, ThreeDerivationsAgree) {
 // momentum-balance oracle valid.
 TEST(TorsoBipedImpact, OracleKinematicsAreContinuousAtTheGuard) {
   StateGenerator gen(33);
-  for (const auto& [name, p] : AllParamSets()) {
+  for (const auto& named : AllParamSets()) {
+    [[maybe_unused]] const std::string& name = named.name;
+    const auto& p = named.params;
     for (int k = 0; k < kSamples; ++k) {
       const Eigen::Vector4d x = RandomPreImpact(&gen);
       const Eigen::Vector2d th = x.head<2>();
@@ -211,7 +217,9 @@ TEST(TorsoBipedImpact, OracleKinematicsAreContinuousAtTheGuard) {
 // The library's KineticEnergy of the relabelled state is the bodies' energy after impact.
 TEST(TorsoBipedImpact, NeverAddsEnergyAndLosesTheJumpsEnergy) {
   StateGenerator gen(34);
-  for (const auto& [name, p] : AllParamSets()) {
+  for (const auto& named : AllParamSets()) {
+    [[maybe_unused]] const std::string& name = named.name;
+    const auto& p = named.params;
     double max_gain = -std::numeric_limits<double>::infinity();
     for (int k = 0; k < kEnergySamples; ++k) {
       const Eigen::Vector4d x = RandomPreImpact(&gen);
@@ -254,7 +262,9 @@ TEST(TorsoBipedImpact, AtASimulatedHeelStrike) {
 // against central differences of the double impact, off the guard too (the map is smooth).
 TEST(TorsoBipedImpact, JetDerivativeMatchesCentralDifferences) {
   StateGenerator gen(35);
-  for (const auto& [name, p] : AllParamSets()) {
+  for (const auto& named : AllParamSets()) {
+    [[maybe_unused]] const std::string& name = named.name;
+    const auto& p = named.params;
     for (int k = 0; k < kSamples; ++k) {
       const Eigen::Vector4d x = RandomPreImpact(&gen) + Eigen::Vector4d(0.0, 0.05, 0.0, 0.0);
       auto impact = [&](const auto& xs) {

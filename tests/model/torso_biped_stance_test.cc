@@ -94,7 +94,9 @@ double MaxRelativeDrift(const Trajectory& run, F&& f) {
 // With u = 0 the energy of Eq. (20) is conserved over a stance, level or sloped, to a
 // relative 1e-10: from the integrator's own tracking and from the sampled trajectory.
 TEST(TorsoBipedStance, PassiveStanceConservesEnergy) {
-  for (auto [name, p] : test_util::AllParamSets()) {
+  for (auto named : test_util::AllParamSets()) {
+    [[maybe_unused]] const std::string& name = named.name;
+    auto& p = named.params;
     p.control = Control::kPassive;
     const Trajectory run = Simulate(p, StartFor(name));
     ASSERT_TRUE(run.record.ok()) << name << ": " << run.record.message;
@@ -114,7 +116,9 @@ TEST(TorsoBipedStance, PassiveStanceConservesEnergy) {
 // Under UVPDW (Eq. 42) E - M g tan(phi) X_g is constant over a stance (Eq. 41) to 1e-10,
 // at Table I and at the other parameter sets, while E itself changes by the input work.
 TEST(TorsoBipedStance, UvpdwStanceConservesEquation41) {
-  for (const auto& [name, p] : test_util::AllParamSets()) {
+  for (const auto& named : test_util::AllParamSets()) {
+    [[maybe_unused]] const std::string& name = named.name;
+    const auto& p = named.params;
     ASSERT_EQ(p.control, Control::kUvpdw);
     const Trajectory run = Simulate(p, StartFor(name));
     ASSERT_TRUE(run.record.ok()) << name << ": " << run.record.message;
@@ -218,7 +222,9 @@ TEST_F(TableIGait, StepLengthIsTheContactPointDistance) {
 // kinetic energy the impact took; in the new stance frame the potential moves by the frame's
 // shift along the slope.
 TEST(TorsoBipedStance, StepFiguresEnergies) {
-  for (const auto& [name, p] : test_util::AllParamSets()) {
+  for (const auto& named : test_util::AllParamSets()) {
+    [[maybe_unused]] const std::string& name = named.name;
+    const auto& p = named.params;
     const Trajectory run = Simulate(p, StartFor(name));
     ASSERT_TRUE(run.record.ok()) << name << ": " << run.record.message;
     const State xm(run.record.x_minus), xp(run.record.x_plus);

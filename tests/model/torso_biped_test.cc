@@ -173,7 +173,9 @@ Eigen::Vector3d RandomRates(StateGenerator* gen) {
 TYPED_TEST(TorsoBipedEquations, OracleVelocitiesAreDerivativesOfPositions) {
   using T = TypeParam;
   StateGenerator gen(11);
-  for (const auto& [name, p] : AllParamSets()) {
+  for (const auto& named : AllParamSets()) {
+    [[maybe_unused]] const std::string& name = named.name;
+    const auto& p = named.params;
     for (int k = 0; k < kSamples; ++k) {
       const Eigen::Vector3d th = RandomAngles(&gen);
       const Bodies<double> b = StanceBodies<double>(p, th);
@@ -198,7 +200,9 @@ TYPED_TEST(TorsoBipedEquations, OracleVelocitiesAreDerivativesOfPositions) {
 TYPED_TEST(TorsoBipedEquations, MassMatrixIsTheBodiesKineticMetricAndSpd) {
   using T = TypeParam;
   StateGenerator gen(12);
-  for (const auto& [name, p] : AllParamSets()) {
+  for (const auto& named : AllParamSets()) {
+    [[maybe_unused]] const std::string& name = named.name;
+    const auto& p = named.params;
     const bool torso_has_inertia = p.m_T * p.l_T * p.l_T + p.I_T > 0;
     for (int k = 0; k < kSamples; ++k) {
       const Eigen::Vector3d th = RandomAngles(&gen);
@@ -221,7 +225,9 @@ TYPED_TEST(TorsoBipedEquations, MassMatrixIsTheBodiesKineticMetricAndSpd) {
 // The Jet flavour also compares dM/dtheta of the library's M with that of the bodies' metric.
 TEST(TorsoBipedEquationsJet, MassMatrixDerivativeMatchesBodies) {
   StateGenerator gen(13);
-  for (const auto& [name, p] : AllParamSets()) {
+  for (const auto& named : AllParamSets()) {
+    [[maybe_unused]] const std::string& name = named.name;
+    const auto& p = named.params;
     for (int k = 0; k < kSamples; ++k) {
       const Eigen::Vector3d th = RandomAngles(&gen);
       auto vec = [&](auto&& M) {
@@ -251,7 +257,9 @@ TYPED_TEST(TorsoBipedEquations, ReducedMassMatrixAndBias) {
   using T = TypeParam;
   StateGenerator gen(14);
   const Eigen::Matrix<double, 3, 2> Tm = TMatrix();
-  for (const auto& [name, p] : AllParamSets()) {
+  for (const auto& named : AllParamSets()) {
+    [[maybe_unused]] const std::string& name = named.name;
+    const auto& p = named.params;
     for (int k = 0; k < kSamples; ++k) {
       const Eigen::Vector4d x = gen.Next();
       const Eigen::Vector3d th = BhmAngles<double>(p, x.head<2>());
@@ -275,7 +283,9 @@ TYPED_TEST(TorsoBipedEquations, ReducedMassMatrixAndBias) {
 TYPED_TEST(TorsoBipedEquations, CenterOfMassIsTheBodiesMassWeightedMean) {
   using T = TypeParam;
   StateGenerator gen(15);
-  for (const auto& [name, p] : AllParamSets()) {
+  for (const auto& named : AllParamSets()) {
+    [[maybe_unused]] const std::string& name = named.name;
+    const auto& p = named.params;
     for (int k = 0; k < kSamples; ++k) {
       const Eigen::Vector3d th = RandomAngles(&gen);
       EXPECT_TRUE(MatricesNear(Values(CenterOfMass3<T>(p, Lift<T>(th))),
@@ -292,7 +302,9 @@ TYPED_TEST(TorsoBipedEquations, CenterOfMassIsTheBodiesMassWeightedMean) {
 TYPED_TEST(TorsoBipedEquations, CenterOfMassJacobianIsItsDerivative) {
   using T = TypeParam;
   StateGenerator gen(16);
-  for (const auto& [name, p] : AllParamSets()) {
+  for (const auto& named : AllParamSets()) {
+    [[maybe_unused]] const std::string& name = named.name;
+    const auto& p = named.params;
     for (int k = 0; k < kSamples; ++k) {
       const Eigen::Vector3d th = RandomAngles(&gen);
       const Eigen::Vector2d thb = th.head<2>();
@@ -331,7 +343,9 @@ TEST(TorsoBipedEquationsPaper, PrintedEquation38HasTheSignSlip) {
 TYPED_TEST(TorsoBipedEquations, PotentialIsTheBodiesWeight) {
   using T = TypeParam;
   StateGenerator gen(17);
-  for (auto [name, p] : AllParamSets()) {
+  for (auto named : AllParamSets()) {
+    [[maybe_unused]] const std::string& name = named.name;
+    auto& p = named.params;
     for (const double gamma : {0.0, p.gamma, 0.15, -0.1}) {
       p.gamma = gamma;
       const Eigen::Vector3d th = RandomAngles(&gen);
@@ -349,7 +363,9 @@ TYPED_TEST(TorsoBipedEquations, PotentialIsTheBodiesWeight) {
 TYPED_TEST(TorsoBipedEquations, BiasIsChristoffelTermsPlusPotentialGradient) {
   using T = TypeParam;
   StateGenerator gen(18);
-  for (auto [name, p] : AllParamSets()) {
+  for (auto named : AllParamSets()) {
+    [[maybe_unused]] const std::string& name = named.name;
+    auto& p = named.params;
     for (const double gamma : {0.0, 0.07, -0.12}) {
       p.gamma = gamma;
       for (int k = 0; k < kSamples; ++k) {
@@ -398,7 +414,9 @@ TYPED_TEST(TorsoBipedEquations, BiasIsChristoffelTermsPlusPotentialGradient) {
 TYPED_TEST(TorsoBipedEquations, ConstrainedFormGivesTheReducedAccelerations) {
   using T = TypeParam;
   StateGenerator gen(19);
-  for (const auto& [name, p] : AllParamSets()) {
+  for (const auto& named : AllParamSets()) {
+    [[maybe_unused]] const std::string& name = named.name;
+    const auto& p = named.params;
     if (name == "Degenerate") continue;
     for (int k = 0; k < kSamples; ++k) {
       const Eigen::Vector4d x = gen.Next();
@@ -439,7 +457,9 @@ TYPED_TEST(TorsoBipedEquations, ConstrainedFormGivesTheReducedAccelerations) {
 TYPED_TEST(TorsoBipedEquations, ModelFlowIsTheConstrainedFormUnderEachLaw) {
   using T = TypeParam;
   StateGenerator gen(20);
-  for (auto [name, p] : AllParamSets()) {
+  for (auto named : AllParamSets()) {
+    [[maybe_unused]] const std::string& name = named.name;
+    auto& p = named.params;
     if (name == "Degenerate") continue;
     for (const Control law : {Control::kPassive, Control::kUvpdw, Control::kUvpdwU2}) {
       p.control = law;
@@ -494,7 +514,9 @@ TEST(TorsoBipedEquationsLaws, Equation43DrivesTheSameReducedInput) {
 TYPED_TEST(TorsoBipedEquations, EnergyIsTheBodiesEnergy) {
   using T = TypeParam;
   StateGenerator gen(22);
-  for (const auto& [name, p] : AllParamSets()) {
+  for (const auto& named : AllParamSets()) {
+    [[maybe_unused]] const std::string& name = named.name;
+    const auto& p = named.params;
     for (int k = 0; k < kSamples; ++k) {
       const Eigen::Vector4d x = gen.Next();
       const Eigen::Vector3d th = BhmAngles<double>(p, x.head<2>());
