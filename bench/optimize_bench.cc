@@ -1,4 +1,4 @@
-// The default two-parameter optimisation of issue 6 (psi in [-0.3, 0.3], R in [0, 0.5],
+// The default two-parameter optimisation (psi in [-0.3, 0.3], R in [0, 0.5],
 // margin 0.05, min thetadot_H >= 0.05) with each algorithm. Budget: the default (direct-l)
 // run in at most 10 s on this machine. Figures go to docs/optimization.md ("Performance").
 #include <benchmark/benchmark.h>

@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -181,6 +182,42 @@ TEST(GaitFinderWalker, PeriodTwoGaitsPastAPeriodDoubling) {
   const StepRecord two = map->Evaluate(one.z_next);
   ASSERT_TRUE(two.ok());
   EXPECT_LT((two.z_next - g.fixed_point.z).lpNorm<Eigen::Infinity>(), 1e-11);
+}
+
+TEST(GaitFinderWalker, PeriodTwoGaitsOfTheContinuationAreFoundFromTheParameters) {
+  // `continue --period2` switches to the period-2 branch at a period doubling; a point of
+  // that branch is found again by the finder from its parameters alone (period = 2).
+  const Fig10Study study = RunFig10Study(Fig10Options{});
+  for (std::size_t s = 0; s < study.sweeps.size(); ++s) {
+    for (std::size_t r = 0; r < study.foot_radii.size(); ++r) {
+      const BranchSummary& b = study.branch(s, r);
+      for (const BranchEvent* e : b.EventsOf(BranchEventType::kPeriodDoubling)) {
+        if (!e->located) continue;
+        auto map = Walker({{"R", study.foot_radii[r]}}, 3.0);
+        ContinuationOptions co;
+        co.parameter = b.parameter;
+        co.from = b.from;
+        co.to = b.to;
+        const BranchSummary b2 = ContinuePeriodDoubled(*map, *e, co);
+        ASSERT_GE(b2.points.size(), 4u) << b2.FullReport();
+        const BranchPoint& p = b2.points[3];
+        SCOPED_TRACE(b.label + ", " + b.parameter + " = " + FormatDouble(p.parameter));
+        map->SetParameter(b.parameter, p.parameter);
+        GaitFinderOptions o = Cold();
+        o.period = 2;
+        const GaitResult g = FindGait(*map, o);
+        ASSERT_TRUE(g.converged) << GaitSearchSummary(g);
+        // Either point of the two-step orbit.
+        const StepRecord one = map->Evaluate(g.fixed_point.z);
+        ASSERT_TRUE(one.ok());
+        const double d = std::min((g.fixed_point.z - p.z).lpNorm<Eigen::Infinity>(),
+                                  (one.z_next - p.z).lpNorm<Eigen::Infinity>());
+        EXPECT_LT(d, kSameGait) << GaitSearchSummary(g);
+        return;  // one period doubling is enough
+      }
+    }
+  }
+  FAIL() << "no located period doubling in the study";
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// The fastest stable gait of the seed walker (issue 6, tests 2 and 3): the optimum is
+// The fastest stable gait of the seed walker: the optimum is
 // feasible by an independent gait solve, at least as fast as every feasible point of a coarse
 // grid computed here, and the same twice with the same seed.
 #include "gaitcont/optimize/gait_optimizer.h"

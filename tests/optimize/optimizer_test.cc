@@ -1,4 +1,4 @@
-// The NLopt engine on functions with known optima (issue 6, test 1), its handling of
+// The NLopt engine on functions with known optima, its handling of
 // undefined points, evaluator failures and bad input, and the warm-start cache.
 #include "gaitcont/optimize/optimizer.h"
 

@@ -1,5 +1,5 @@
 // Periodic gaits of the seed walker: fixed points by Newton and Ceres, Floquet multipliers by
-// finite differences and exactly, and the gait's figures (issue 3).
+// finite differences and exactly, and the gait's figures.
 #include <gtest/gtest.h>
 
 #include <chrono>

@@ -489,7 +489,10 @@ class Finder {
       if (!e->located) continue;
       const BranchSummary b2 = ContinuePeriodDoubled(h, *e, co);
       out.map_evaluations += b2.map_evaluations + b2.jacobian_evaluations;
-      if (!b2.points.empty() && b2.points.back().parameter == 1.0) {
+      // The period-2 branch may stop a hair short of lambda = 1 (its corrector stepping past
+      // the path's end); its last point within 1e-3 of the end is a close guess for the
+      // solver that polishes it at the target (a failed polish fails the attempt).
+      if (!b2.points.empty() && b2.points.back().parameter >= 1.0 - 1e-3) {
         out.ok = true;
         out.z = b2.points.back().z;
         out.message = fmt::format("switched to the period-2 branch at the period doubling at {}",
