@@ -1,15 +1,18 @@
-// A thread that cannot be created is no crash: `continue --threads N` goes on with the
-// threads it has (or this one). The child gets a stack limit of 1 TiB, which glibc takes as
-// the size of every new thread's stack, so each thread creation fails (EAGAIN) while the
-// main thread runs as usual.
+// Threads and failures: a thread that cannot be created is no crash (`continue --threads N`
+// goes on with the threads it has, or this one: the child gets a stack limit of 1 TiB, which
+// glibc takes as the size of every new thread's stack, so each thread creation fails with
+// EAGAIN while the main thread runs as usual); a write that fails while worker threads run
+// stops them and is reported (the child's file-size limit stands in for a full disk).
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -20,14 +23,14 @@ namespace {
 
 using testing::CliResult;
 
-// Runs gaitcont ARGS with RLIMIT_STACK raised to 1 TiB for the child only.
-CliResult RunWithHugeThreadStacks(const std::vector<std::string>& args) {
+// Runs gaitcont ARGS with the soft limit of `resource` set to `value` for the child only.
+CliResult RunWithLimit(int resource, rlim_t value, const std::vector<std::string>& args) {
   rlimit old {};
-  ::getrlimit(RLIMIT_STACK, &old);
-  rlimit huge = old;
-  huge.rlim_cur = static_cast<rlim_t>(1) << 40;
-  if (huge.rlim_max != RLIM_INFINITY && huge.rlim_max < huge.rlim_cur) huge.rlim_cur = huge.rlim_max;
-  ::setrlimit(RLIMIT_STACK, &huge);
+  ::getrlimit(resource, &old);
+  rlimit limit = old;
+  limit.rlim_cur = value;
+  if (limit.rlim_max != RLIM_INFINITY && limit.rlim_max < limit.rlim_cur) limit.rlim_cur = limit.rlim_max;
+  ::setrlimit(resource, &limit);
   int fds[2];
   CliResult r;
   if (::pipe(fds) == 0) {
@@ -57,8 +60,13 @@ CliResult RunWithHugeThreadStacks(const std::vector<std::string>& args) {
     }
     ::close(fds[0]);
   }
-  ::setrlimit(RLIMIT_STACK, &old);
+  ::setrlimit(resource, &old);
   return r;
+}
+
+// RLIMIT_STACK raised to 1 TiB: glibc takes it as every new thread's stack size.
+CliResult RunWithHugeThreadStacks(const std::vector<std::string>& args) {
+  return RunWithLimit(RLIMIT_STACK, static_cast<rlim_t>(1) << 40, args);
 }
 
 TEST(Threads, ContinuationWhenNoThreadCanBeCreated) {
@@ -74,6 +82,27 @@ TEST(Threads, ContinuationWhenNoThreadCanBeCreated) {
   EXPECT_EQ(r.out.find("terminate called"), std::string::npos) << r.out;
   // The same branches (result files hold no timings), computed on the main thread.
   EXPECT_EQ(testing::ReadFile(dir + "/limited.csv"), testing::ReadFile(dir + "/plain.csv"));
+}
+
+TEST(Threads, ScanWhoseCheckpointWriteFailsWhileWorkersRunEndsCleanly) {
+  // A full disk, as the file-size limit makes it: the checkpoint (FILE.partial) cannot grow
+  // past 2000 bytes, a few lines into the scan, while two worker threads compute. The command
+  // must stop its threads and report the error, not abort ("terminate called ...").
+  // SIGXFSZ is ignored (an ignored signal stays ignored in the child), so the write fails with
+  // EFBIG instead of killing the process.
+  const std::string dir = testing::TempDir("threads_fsize");
+  struct sigaction ignore {}, old {};
+  ignore.sa_handler = SIG_IGN;
+  ::sigaction(SIGXFSZ, &ignore, &old);
+  const CliResult r = RunWithLimit(
+      RLIMIT_FSIZE, 2000,
+      {"scan", "--grid", "psi=-0.1:0.1:40,R=0.1:0.4:4", "--threads", "2", "--csv", dir + "/map.csv"});
+  ::sigaction(SIGXFSZ, &old, nullptr);
+  EXPECT_GT(r.exit_code, 0) << r.out;     // a reported error ...
+  EXPECT_LT(r.exit_code, 128) << r.out;   // ... not a signal (abort would be -6)
+  EXPECT_NE(r.out.find("File too large"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("terminate called"), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/map.csv"));  // no partial result as the result
 }
 
 }  // namespace
