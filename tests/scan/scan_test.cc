@@ -168,10 +168,16 @@ TEST(ScanTest, GaitMapIsTheSameBytesOnOneAndTwoThreadsAndMatchesIndependentSolve
     const bool warm = row[Col(h, "warm_start")] == "1";
     const double speed = std::stod(row[Col(h, "speed")]);
     const double mu = std::stod(row[Col(h, "max_multiplier_abs")]);
-    if (!warm) {
-      // The same computation: the same digits (shortest round-trip printing).
-      EXPECT_EQ(speed, g.figures.speed) << "point " << row[0];
-      EXPECT_EQ(mu, g.max_multiplier_abs()) << "point " << row[0];
+    const std::string by = row[Col(h, "found_by")];
+    if (!warm && (by == "warmup" || by == "multistart")) {
+      // Found by walking in the scan's first pass: the finder's walk alone is the same
+      // computation, hence the same digits (shortest round-trip printing).
+      GaitFinderOptions walk = cold;
+      walk.homotopy = false;
+      const GaitResult w = FindGait(*m, walk);
+      ASSERT_TRUE(w.converged) << "point " << row[0];
+      EXPECT_EQ(speed, w.figures.speed) << "point " << row[0];
+      EXPECT_EQ(mu, w.max_multiplier_abs()) << "point " << row[0];
     }
     EXPECT_NEAR(speed, g.figures.speed, kSameGait) << "point " << row[0];
     EXPECT_NEAR(mu, g.max_multiplier_abs(), 1e-8) << "point " << row[0];
