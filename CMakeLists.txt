@@ -35,7 +35,7 @@ if(GAITCONT_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "GAITCONT_FUZZ needs clang (CXX=clang++): libFuzzer is clang's")
   endif()
-  # Coverage instrumentation for the library and the fuzz targets (lib/CMakeLists.txt,
+  # Coverage instrumentation for the library's parsers and the fuzz targets (lib/CMakeLists.txt,
   # tests/fuzz/CMakeLists.txt); the fuzz programs link libFuzzer's main. The test programs
   # and the command line are not instrumented: the library's coverage callbacks resolve to
   # the sanitizer runtime's no-op defaults there.

@@ -25,5 +25,11 @@ target_compile_definitions(gaitcont PUBLIC GAITCONT_VERSION="${PROJECT_VERSION}"
 gaitcont_set_warnings(gaitcont)
 gaitcont_pch(gaitcont lib ${GAITCONT_PCH_COMMON} <nlohmann/json.hpp>)
 if(GAITCONT_FUZZ)
-  target_compile_options(gaitcont PRIVATE ${GAITCONT_FUZZ_COVERAGE})
+  # libFuzzer's coverage guidance for the parsers only. Instrumenting the whole library (every
+  # comparison in the integrator's loops traced) made the sanitizer tree's test suite some 60
+  # times slower than the Release one (the Fig. 10 study: 1.5 s -> 100 s per test).
+  set_source_files_properties(src/io/parameter_settings.cc src/io/input_file.cc
+                              src/model/parameter.cc
+                              PROPERTIES COMPILE_OPTIONS "${GAITCONT_FUZZ_COVERAGE}"
+                                         SKIP_PRECOMPILE_HEADERS ON)
 endif()
