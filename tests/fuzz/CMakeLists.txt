@@ -1,4 +1,4 @@
-# Fuzz targets of the parameter parsers (issue 8). In every build the seed corpus is replayed
+# Fuzz targets of the parameter parsers. In every build the seed corpus is replayed
 # through the entry points as a CTest regression test (<target>_replay); with GAITCONT_FUZZ
 # (clang, the sanitizer tree of `make asan` / `make fuzz`) the same sources are also linked as
 # libFuzzer programs (<target>_fuzz).

@@ -1,4 +1,4 @@
-# optimisation tests (issue 6)
+# optimisation tests
 gaitcont_add_test(optimizer_test optimizer_test.cc)
 gaitcont_add_test(gait_optimizer_test gait_optimizer_test.cc)
 if(TARGET gaitcont_cli)
