@@ -148,6 +148,8 @@ TEST(ParameterFile, MalformedAndEmptyDocumentsAreRefused) {
   EXPECT_THAT(Parse("# nothing but a comment\n"), AllOf(HasSubstr(kSource), HasSubstr("empty")));
   EXPECT_THAT(Parse("- 1\n- 2\n"), AllOf(HasSubstr(kSource), HasSubstr("mapping")));
   EXPECT_THAT(Parse("just a string\n"), HasSubstr(kSource));
+  // Inputs on which yaml-cpp's LoadAll loops forever (found by the fuzzer): refused, at once.
+  for (const std::string text : {" , ", ",{{{[\n"}) EXPECT_THAT(Parse(text), HasSubstr(kSource)) << text;
   EXPECT_THAT(Parse(ReadText(kTable1) + "m: 6\n"), AllOf(HasSubstr(kSource), NamesKey("m")));
 }
 

@@ -113,6 +113,36 @@ std::vector<double> ParseNumberList(std::string_view text, std::string_view fiel
   return out;
 }
 
+namespace {
+
+// How many YAML documents `text` holds: its parts between document markers at column 0
+// ("---", "...") that have content other than blanks and comments. Counted here, not by
+// YAML::LoadAll, which loops forever on some inputs (" , ", found by the fuzzer).
+int DocumentCount(std::string_view text) {
+  int documents = 0;
+  bool content = false;  // the current part has content
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view line = text.substr(start, end - start);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    const bool marker = (line.substr(0, 3) == "---" || line.substr(0, 3) == "...") &&
+                        (line.size() == 3 || line[3] == ' ' || line[3] == '\t');
+    if (marker) {
+      if (content) ++documents;
+      content = false;
+      line.remove_prefix(3);  // "--- m: 5" has content after the marker
+    }
+    const std::size_t first = line.find_first_not_of(" \t");
+    if (first != std::string_view::npos && line[first] != '#') content = true;
+    start = end + 1;
+  }
+  return documents + (content ? 1 : 0);
+}
+
+}  // namespace
+
 ParameterSettings ParseParameterDocument(std::string_view text, std::string_view source,
                                          std::string_view model) {
   const std::string where = fmt::format("{}: ", source);
@@ -120,12 +150,13 @@ ParameterSettings ParseParameterDocument(std::string_view text, std::string_view
   try {
     // One document: a second one (after "---", or content after "...") is refused, not
     // silently dropped.
-    const std::vector<YAML::Node> docs = YAML::LoadAll(std::string(text));
-    if (docs.size() > 1) {
+    const int documents = DocumentCount(text);
+    if (documents > 1) {
       throw std::invalid_argument(fmt::format(
-          "{}the file holds {} YAML documents (a '---' or content after '...'): allowed one", where, docs.size()));
+          "{}the file holds {} YAML documents (a '---' or content after '...'): allowed one",
+          where, documents));
     }
-    if (!docs.empty()) root = docs.front();
+    root = YAML::Load(std::string(text));
   } catch (const YAML::Exception& e) {
     throw std::invalid_argument(fmt::format("{}malformed YAML at line {}, column {}: {}", where,
                                             e.mark.line + 1, e.mark.column + 1, e.msg));
