@@ -52,9 +52,19 @@ Command AddStudyCommand(CLI::App& app) {
             o.threads = a.threads;
             std::string why;
             if (!o.IsValid(&why)) throw std::invalid_argument(why);
+            // A missing directory is made when its parent exists (as `scan --figures`).
+            if (!std::filesystem::exists(a.out)) {
+              std::error_code ec;
+              std::filesystem::path dir = std::filesystem::path(a.out).lexically_normal();
+              if (dir.filename().empty()) dir = dir.parent_path();  // "study/" -> "study"
+              const std::filesystem::path parent = dir.parent_path();
+              if (parent.empty() || std::filesystem::is_directory(parent)) {
+                std::filesystem::create_directory(a.out, ec);
+              }
+            }
             if (!std::filesystem::is_directory(a.out)) {
               throw std::invalid_argument(
-                  fmt::format("--out: '{}' is not a directory", a.out));
+                  fmt::format("--out: '{}' is not a directory (nor one that can be made)", a.out));
             }
             std::vector<std::string> paths;
             for (const auto& s : o.sweeps) {

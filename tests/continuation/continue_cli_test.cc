@@ -2,6 +2,8 @@
 // event rows, the same files for 1 and 2 threads, exit codes and messages for bad input.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -158,6 +160,17 @@ TEST(ContinueCli, NoGaitAtTheStartExitsThree) {
   EXPECT_EQ(r.exit_code, 3) << r.out;
   EXPECT_NE(r.out.find("start_failed"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("fold at psi = 0.0832"), std::string::npos) << r.out;
+}
+
+TEST(StudyCli, Fig10MakesAMissingOutputDirectory) {
+  // `study fig10 --out study/` (the README's command) makes study/ when its parent exists.
+  const std::string dir = TempDir("study_mkdir");
+  const CliResult r = RunCli("study fig10 --R 0.3 --step-scale 4 --quiet --out " + dir + "/new/");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/new/fig10_psi.csv"));
+  const CliResult deep = RunCli("study fig10 --R 0.3 --quiet --out " + dir + "/no/such/dir");
+  EXPECT_EQ(deep.exit_code, 2) << deep.out;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/no"));
 }
 
 TEST(StudyCli, Fig10WritesThreeCsvFiles) {
