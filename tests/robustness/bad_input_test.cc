@@ -208,7 +208,8 @@ TEST(BadInput, UnwritableOutputPaths) {
       {"optimize --json TMP/no/o.json", {"--json", "o.json"}},
       {"continue --param l_T --from 0 --to 1 --csv TMP/no/b.csv", {"--csv", "b.csv"}},
       {"continue --param l_T --from 0 --to 1 --json TMP/no/b.json", {"--json", "b.json"}},
-      {"study fig10 --out TMP/no", {"--out", "not a directory"}},
+      // A missing directory is made when its parent exists; one under a missing parent is not.
+      {"study fig10 --out TMP/no/dir", {"--out", "not a directory"}},
       {"figures fig8 --out /proc/none", {"--out", "/proc/none"}},
   });
   EXPECT_FALSE(std::filesystem::exists(Dir() + "/no"));
