@@ -125,6 +125,34 @@ std::string GaitFailure(const GaitResult& g) {
   return "ok";
 }
 
+// A gait cell at grid index `index`, the work map set to its parameters; status
+// invalid_parameters (and false) when the model refuses the set.
+bool StartCell(const Grid& grid, ReturnMap* work, long index, ScanPoint* p) {
+  p->index = index;
+  p->coordinates = grid.Point(index);
+  try {
+    work->SetParameters(Settings(grid, p->coordinates), {});
+  } catch (const std::invalid_argument&) {
+    p->status = "invalid_parameters";
+    return false;
+  }
+  return true;
+}
+
+// The cell's status and, when it has a gait, the gait's numbers; `from` (optional) is the
+// solved cell it was reached from.
+void FinishCell(const GaitResult& g, const ScanPoint* from, ScanPoint* p) {
+  p->status = GaitFailure(g);
+  p->iterations = g.fixed_point.iterations;
+  if (!p->ok()) return;
+  p->z = g.fixed_point.z;
+  p->residual = g.fixed_point.residual;
+  p->figures = g.figures;
+  p->max_multiplier_abs = g.max_multiplier_abs();
+  p->stable = g.stable();
+  if (from != nullptr) p->step_change = (p->z - from->z).lpNorm<Eigen::Infinity>();
+}
+
 }  // namespace
 
 ScanSetup::ScanSetup(const ReturnMap& map, const ScanOptions& options)
@@ -238,14 +266,7 @@ std::uint64_t ScanSetup::SignatureHash() const { return Fnv1a64(Signature()); }
 ScanPoint ScanSetup::SolveGaitPoint(ReturnMap* work, long index, const ScanPoint* previous,
                                     bool* interrupted) const {
   ScanPoint p;
-  p.index = index;
-  p.coordinates = grid().Point(index);
-  try {
-    work->SetParameters(Settings(grid(), p.coordinates), {});
-  } catch (const std::invalid_argument&) {
-    p.status = "invalid_parameters";
-    return p;
-  }
+  if (!StartCell(grid(), work, index, &p)) return p;
   const bool have_previous = previous != nullptr && previous->ok() && options_.warm_start;
   GaitResult g;
   bool solved = false;
@@ -320,15 +341,7 @@ ScanPoint ScanSetup::SolveGaitPoint(ReturnMap* work, long index, const ScanPoint
     *interrupted = true;
     return p;
   }
-  p.status = GaitFailure(g);
-  p.iterations = g.fixed_point.iterations;
-  if (!p.ok()) return p;
-  p.z = g.fixed_point.z;
-  p.residual = g.fixed_point.residual;
-  p.figures = g.figures;
-  p.max_multiplier_abs = g.max_multiplier_abs();
-  p.stable = g.stable();
-  if (have_previous) p.step_change = (p.z - previous->z).lpNorm<Eigen::Infinity>();
+  FinishCell(g, have_previous ? previous : nullptr, &p);
   return p;
 }
 
@@ -391,15 +404,8 @@ ScanPoint ScanSetup::WalkBasinPoint(const ReturnMap& work, long index, bool* int
 ScanPoint ScanSetup::FollowToPoint(ReturnMap* work, long index, const ScanPoint* source,
                                    bool* end_located) const {
   ScanPoint p;
-  p.index = index;
-  p.coordinates = grid().Point(index);
   *end_located = false;
-  try {
-    work->SetParameters(Settings(grid(), p.coordinates), {});
-  } catch (const std::invalid_argument&) {
-    p.status = "invalid_parameters";
-    return p;
-  }
+  if (!StartCell(grid(), work, index, &p)) return p;
   GaitFinderOptions fo;
   fo.gait = options_.gait;
   fo.warmup = fo.multistart = false;  // walked in the first pass
@@ -409,16 +415,8 @@ ScanPoint ScanSetup::FollowToPoint(ReturnMap* work, long index, const ScanPoint*
   }
   const GaitResult g = FindGait(*work, fo);
   for (const auto& a : g.attempts) *end_located = *end_located || !a.end.empty();
-  p.status = GaitFailure(g);
-  p.iterations = g.fixed_point.iterations;
-  if (!p.ok()) return p;
-  p.found_by = "homotopy";
-  p.z = g.fixed_point.z;
-  p.residual = g.fixed_point.residual;
-  p.figures = g.figures;
-  p.max_multiplier_abs = g.max_multiplier_abs();
-  p.stable = g.stable();
-  if (source != nullptr) p.step_change = (p.z - source->z).lpNorm<Eigen::Infinity>();
+  FinishCell(g, source, &p);
+  if (p.ok()) p.found_by = "homotopy";
   return p;
 }
 
