@@ -7,6 +7,7 @@
 #include <exception>
 #include <mutex>
 #include <stdexcept>
+#include <stop_token>
 #include <thread>
 
 #include "bindings.h"
@@ -30,10 +31,13 @@ void RunInterruptible(const std::function<void()>& work) {
   bool done = false;
   std::exception_ptr error;
   bool interrupted = false;
+  // This call's own stop request: a KeyboardInterrupt stops this computation (and the worker
+  // pools it starts) and leaves any other thread's call running.
+  std::stop_source stop;
   {
     py::gil_scoped_release release;
-    ClearInterrupt();
     std::thread worker([&] {
+      const InterruptScope scope(stop.get_token());
       try {
         work();
       } catch (...) {
@@ -53,12 +57,11 @@ void RunInterruptible(const std::function<void()>& work) {
       // stays set as the thread's Python error until it is re-raised below.
       if (PyErr_CheckSignals() != 0) {
         interrupted = true;
-        RequestInterrupt();  // every stance integration ends within milliseconds
+        stop.request_stop();  // every stance integration of this call ends within milliseconds
         break;
       }
     }
     worker.join();
-    ClearInterrupt();
   }
   if (interrupted) throw py::error_already_set();
   if (error) std::rethrow_exception(error);

@@ -61,3 +61,38 @@ def test_the_gil_is_released_during_a_computation():
     stop.set()
     counter.join()
     assert during > 20  # a thread that held the GIL would have let the counter run ~0 times
+
+
+def test_an_interrupt_stops_only_the_call_it_was_aimed_at():
+    # A KeyboardInterrupt in the main thread's long run must not reach a computation running
+    # meanwhile in another thread: each call has its own stop request.
+    reference = gaitcont.gait(trajectory=False)
+    walk_reference = gaitcont.simulate(steps=50, trajectory=False)
+    results = []
+    walks = []
+    main_done = threading.Event()
+
+    def other_thread():
+        # Keeps computing until well after the interrupt has landed and been handled.
+        while not main_done.is_set() or len(results) < 3:
+            results.append(gaitcont.gait(trajectory=False))
+            walks.append(gaitcont.simulate(steps=50, trajectory=False))
+
+    worker = threading.Thread(target=other_thread)
+    worker.start()
+    timer = threading.Timer(0.3, _thread.interrupt_main)
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            long_continuation()
+    finally:
+        main_done.set()
+        timer.join()
+        worker.join()
+    assert len(results) >= 3
+    for g in results:
+        assert g.converged, g.message
+        assert g.fixed_point.tolist() == reference.fixed_point.tolist()
+    for w in walks:
+        assert w.completed
+        assert w.z_after.tolist() == walk_reference.z_after.tolist()

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "gaitcont/continuation/iterated_return_map.h"
+#include "gaitcont/internal/worker_pool.h"
 
 namespace gaitcont {
 
@@ -1262,22 +1263,7 @@ std::vector<BranchSummary> RunBranches(
       }
     }
   };
-  int n = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
-  n = std::clamp(n, 1, std::max(1, static_cast<int>(jobs.size())));
-  if (n == 1) {
-    worker();
-  } else {
-    // jthreads join on every way out. A thread that cannot be created leaves the jobs to
-    // the ones that could (this thread when none could): the results do not depend on it.
-    std::vector<std::jthread> pool;
-    pool.reserve(n);
-    try {
-      for (int k = 0; k < n; ++k) pool.emplace_back(worker);
-    } catch (const std::system_error&) {
-      if (pool.empty()) worker();
-    }
-    pool.clear();  // joins
-  }
+  internal::RunOnThreads(internal::PoolSize(threads, jobs.size()), worker);
   for (const auto& e : errors) {
     if (e) std::rethrow_exception(e);
   }

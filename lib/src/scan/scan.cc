@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "gaitcont/continuation/gait_finder.h"
+#include "gaitcont/internal/worker_pool.h"
 #include "gaitcont/sim/interrupt.h"
 
 namespace gaitcont {
@@ -586,15 +587,7 @@ LinesRun ComputeLines(const ScanSetup& setup, const std::vector<long>& lines, in
       failed = true;
     }
   };
-  int n = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
-  n = std::clamp(n, 1, std::max(1, static_cast<int>(lines.size())));
-  if (n == 1) {
-    worker();
-  } else {
-    std::vector<std::jthread> pool;
-    pool.reserve(n);
-    for (int k = 0; k < n; ++k) pool.emplace_back(worker);
-  }
+  internal::RunOnThreads(internal::PoolSize(threads, lines.size()), worker);
   if (error) std::rethrow_exception(error);
   LinesRun r;
   r.computed = computed;

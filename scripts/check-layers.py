@@ -1,0 +1,90 @@
+#!/usr/bin/env python3
+"""Checks that the library's layers include one way only.
+
+Every `#include "gaitcont/..."` in lib/, apps/ and python/src/ is checked against the layer
+of the including file. A file may include headers of its own directory and of lower layers;
+directories of the same rank (optimize and scan) may not include each other. Exit status 1
+and one line per offending include when the rule is broken.
+
+    python3 scripts/check-layers.py [REPO_ROOT]
+"""
+import pathlib
+import re
+import sys
+
+# Lowest first. One rank may hold several directories; they are peers and may not include
+# each other, except at rank 0 (small shared utilities).
+LAYERS = [
+    ("internal", "common"),  # Eigen wrapper, worker pool; interrupts, safe files
+    ("model",),              # the walkers' equations, parameters, step records
+    ("sim",),                # integration of one step of a hybrid model
+    ("poincare",),           # return maps, fixed points, Floquet multipliers, walks
+    ("continuation",),       # branches, bifurcations, the gait finder
+    ("optimize", "scan"),    # design optimisation, design maps and basins
+    ("models.h",),           # the model registry (lib/src/models.cc)
+    ("io",),                 # parameter files, reports, JSON, figures
+    ("studies",),            # the paper's studies built on all of the above
+    ("apps", "python"),      # the command line and the Python module
+]
+RANK = {name: rank for rank, names in enumerate(LAYERS) for name in names}
+INCLUDE = re.compile(r'^\s*#\s*include\s+"gaitcont/([^"]+)"', re.M)
+
+
+def layer_of_header(path):
+    """The layer of an included header, from its path under gaitcont/."""
+    head = path.split("/", 1)[0]
+    return head if "/" in path else path  # "models.h" at the top level
+
+
+def layer_of_file(root, f):
+    rel = f.relative_to(root).parts
+    if rel[0] in ("apps", "python"):
+        return rel[0]
+    if rel[0] == "lib":
+        # lib/include/gaitcont/<layer>/... or lib/src/<layer>/... or lib/src/models.cc
+        parts = rel[3:] if rel[1] == "include" else rel[2:]
+        if len(parts) == 1:
+            return "models.h" if parts[0] in ("models.h", "models.cc") else None
+        return parts[0]
+    return None
+
+
+def main():
+    root = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else pathlib.Path(__file__).parent.parent)
+    bad = []
+    checked = 0
+    for top in ("lib", "apps", "python/src"):
+        for f in sorted((root / top).rglob("*")):
+            if f.suffix not in (".h", ".cc") or not f.is_file():
+                continue
+            layer = layer_of_file(root, f)
+            if layer is None:
+                continue
+            if layer not in RANK:
+                bad.append(f"{f.relative_to(root)}: directory '{layer}' has no layer in "
+                           "scripts/check-layers.py")
+                continue
+            for m in INCLUDE.finditer(f.read_text(errors="replace")):
+                checked += 1
+                target = layer_of_header(m.group(1))
+                if target not in RANK:
+                    bad.append(f"{f.relative_to(root)}: includes gaitcont/{m.group(1)}, "
+                               "which has no layer")
+                    continue
+                if target == layer:
+                    continue
+                if RANK[target] > RANK[layer] or (RANK[target] == RANK[layer] and RANK[layer] > 0):
+                    bad.append(f"{f.relative_to(root)}: layer '{layer}' includes "
+                               f"gaitcont/{m.group(1)} of layer '{target}' "
+                               f"({'higher' if RANK[target] > RANK[layer] else 'a peer'})")
+    for line in bad:
+        print(line)
+    if checked == 0:
+        print("no includes found: wrong repository root?")
+        return 1
+    print(f"check-layers: {checked} includes, {len(bad)} against the layer order")
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
