@@ -2,7 +2,7 @@
 file(GLOB GAITCONT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gaitcont/*.cc)
 add_executable(gaitcont_cli ${GAITCONT_CLI_SOURCES})
 set_target_properties(gaitcont_cli PROPERTIES OUTPUT_NAME gaitcont)
-target_link_libraries(gaitcont_cli PRIVATE gaitcont::gaitcont CLI11::CLI11 fmt::fmt)
+target_link_libraries(gaitcont_cli PRIVATE gaitcont::gaitcont gaitcont::studies CLI11::CLI11 fmt::fmt)
 gaitcont_set_warnings(gaitcont_cli)
 gaitcont_pch(gaitcont_cli cli ${GAITCONT_PCH_COMMON} <CLI/CLI.hpp>)
 

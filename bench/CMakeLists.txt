@@ -1,6 +1,6 @@
 function(gaitcont_add_bench name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE gaitcont::gaitcont benchmark::benchmark)
+  target_link_libraries(${name} PRIVATE gaitcont::gaitcont gaitcont::studies benchmark::benchmark)
   gaitcont_set_warnings(${name})
   gaitcont_pch(${name} bench ${GAITCONT_PCH_COMMON} <benchmark/benchmark.h>)
 endfunction()

@@ -6,7 +6,7 @@
 #include <algorithm>
 
 #include "gaitcont/continuation/branch.h"
-#include "gaitcont/continuation/fig10_study.h"
+#include "gaitcont/studies/fig10_study.h"
 #include "gaitcont/models.h"
 
 namespace {

@@ -4,7 +4,7 @@ include(GoogleTest)
 # directory and the command-line binary reached through compile definitions.
 function(gaitcont_add_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE gaitcont::gaitcont GTest::gtest_main GTest::gmock
+  target_link_libraries(${name} PRIVATE gaitcont::gaitcont gaitcont::studies GTest::gtest_main GTest::gmock
                                         nlohmann_json::nlohmann_json)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE

@@ -7,10 +7,10 @@
 #include <filesystem>
 
 #include "gaitcont/continuation/gait_finder.h"
-#include "gaitcont/io/input_file.h"
-#include "gaitcont/io/output_file.h"
+#include "gaitcont/common/input_file.h"
+#include "gaitcont/common/output_file.h"
 #include "gaitcont/io/parameter_settings.h"
-#include "gaitcont/io/printable.h"
+#include "gaitcont/common/printable.h"
 #include "gaitcont/models.h"
 
 namespace gaitcont::cli {

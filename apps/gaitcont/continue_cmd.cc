@@ -10,7 +10,7 @@
 #include "common.h"
 #include "gaitcont/continuation/branch_output.h"
 #include "gaitcont/continuation/gait_finder.h"
-#include "gaitcont/io/output_file.h"
+#include "gaitcont/common/output_file.h"
 #include "gaitcont/io/parameter_settings.h"
 
 namespace gaitcont::cli {

@@ -5,10 +5,10 @@
 #include <iostream>
 
 #include "common.h"
-#include "gaitcont/continuation/fig10_study.h"
-#include "gaitcont/io/fig10_figure.h"
+#include "gaitcont/studies/fig10_study.h"
+#include "gaitcont/studies/fig10_figure.h"
 #include "gaitcont/io/figures.h"
-#include "gaitcont/io/output_file.h"
+#include "gaitcont/common/output_file.h"
 #include "gaitcont/io/scan_figures.h"
 #include "gaitcont/io/parameter_settings.h"
 #include "gaitcont/poincare/gait.h"

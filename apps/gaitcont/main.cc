@@ -16,8 +16,8 @@
 
 #include "common.h"
 #include "stdout_buffer.h"
-#include "gaitcont/io/output_file.h"
-#include "gaitcont/sim/interrupt.h"
+#include "gaitcont/common/output_file.h"
+#include "gaitcont/common/interrupt.h"
 
 namespace {
 
@@ -56,8 +56,8 @@ int Main(int argc, char** argv) {
   return kExitBadInput;
 }
 
-// Ctrl-C (SIGINT) and SIGTERM ask the computation to stop (sim/interrupt.h): it winds down
-// within a few map evaluations, and no result file is written (io/output_file.h). The
+// Ctrl-C (SIGINT) and SIGTERM ask the computation to stop (common/interrupt.h): it winds down
+// within a few map evaluations, and no result file is written (common/output_file.h). The
 // handler is reset by the first signal, so a second Ctrl-C ends the program at once.
 extern "C" void OnInterrupt(int) { gaitcont::RequestInterrupt(); }
 

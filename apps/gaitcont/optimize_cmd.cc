@@ -4,8 +4,9 @@
 #include <iostream>
 
 #include "common.h"
-#include "gaitcont/io/output_file.h"
+#include "gaitcont/common/output_file.h"
 #include "gaitcont/optimize/gait_optimizer.h"
+#include "gaitcont/io/specs.h"
 
 namespace gaitcont::cli {
 

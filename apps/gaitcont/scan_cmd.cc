@@ -10,10 +10,11 @@
 
 #include "common.h"
 #include "scan_mpi.h"
-#include "gaitcont/io/output_file.h"
+#include "gaitcont/common/output_file.h"
 #include "gaitcont/io/scan_figures.h"
 #include "gaitcont/scan/scan.h"
-#include "gaitcont/sim/interrupt.h"
+#include "gaitcont/common/interrupt.h"
+#include "gaitcont/io/specs.h"
 
 namespace gaitcont::cli {
 

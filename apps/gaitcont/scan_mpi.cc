@@ -28,7 +28,7 @@
 
 #include "gaitcont/scan/scan.h"
 #include "scan_mpi.h"
-#include "gaitcont/sim/interrupt.h"
+#include "gaitcont/common/interrupt.h"
 
 #ifdef GAITCONT_HAVE_MPI
 #include <mpi.h>

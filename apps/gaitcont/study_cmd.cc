@@ -6,8 +6,8 @@
 #include <iostream>
 
 #include "common.h"
-#include "gaitcont/continuation/fig10_study.h"
-#include "gaitcont/io/output_file.h"
+#include "gaitcont/studies/fig10_study.h"
+#include "gaitcont/common/output_file.h"
 #include "gaitcont/io/parameter_settings.h"
 
 namespace gaitcont::cli {

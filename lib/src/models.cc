@@ -7,6 +7,7 @@
 #include "gaitcont/model/rimless_wheel.h"
 #include "gaitcont/model/simplest_walker.h"
 #include "gaitcont/model/torso_biped_model.h"
+#include "gaitcont/poincare/model_return_map.h"
 
 namespace gaitcont {
 

@@ -56,7 +56,7 @@ void ApplyIntegrator(ReturnMap* map, double rtol, double atol, const std::string
 
 // Runs `work` with the GIL released on a worker thread, while the calling thread checks for
 // Python signals every ~50 ms. On KeyboardInterrupt (or any exception a signal handler
-// raises) it requests the library-wide interrupt (sim/interrupt.h), waits for the worker to
+// raises) it requests the library-wide interrupt (common/interrupt.h), waits for the worker to
 // wind down, clears the request and re-raises the Python exception; the work's result is then
 // discarded. An exception thrown by `work` is rethrown on the calling thread.
 void RunInterruptible(const std::function<void()>& work);

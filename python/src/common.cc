@@ -11,7 +11,7 @@
 #include <thread>
 
 #include "bindings.h"
-#include "gaitcont/sim/interrupt.h"
+#include "gaitcont/common/interrupt.h"
 
 namespace gaitcont::python {
 

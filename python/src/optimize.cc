@@ -7,7 +7,8 @@
 
 #include "bindings.h"
 #include "gaitcont/optimize/gait_optimizer.h"
-#include "gaitcont/sim/interrupt.h"
+#include "gaitcont/common/interrupt.h"
+#include "gaitcont/io/specs.h"
 
 namespace gaitcont::python {
 

@@ -24,7 +24,7 @@
 #include "gaitcont/model/torso_biped_model.h"
 #include "gaitcont/poincare/fixed_point.h"
 #include "gaitcont/poincare/floquet.h"
-#include "gaitcont/poincare/return_map.h"
+#include "gaitcont/poincare/model_return_map.h"
 #include "model/test_util.h"
 
 namespace gaitcont {

@@ -21,7 +21,7 @@
 #include "gaitcont/poincare/fixed_point.h"
 #include "gaitcont/poincare/floquet.h"
 #include "gaitcont/poincare/ridders_jacobian.h"
-#include "gaitcont/poincare/return_map.h"
+#include "gaitcont/poincare/model_return_map.h"
 
 namespace gaitcont {
 namespace {

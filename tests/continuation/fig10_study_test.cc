@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "gaitcont/continuation/fig10_study.h"
+#include "gaitcont/studies/fig10_study.h"
 
 namespace gaitcont {
 namespace {

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "gaitcont/continuation/branch.h"
-#include "gaitcont/continuation/fig10_study.h"
+#include "gaitcont/studies/fig10_study.h"
 #include "gaitcont/continuation/gait_finder.h"
 #include "gaitcont/models.h"
 

@@ -12,7 +12,7 @@
 
 #include "gaitcont/model/torso_biped_model.h"
 #include "gaitcont/poincare/fixed_point.h"
-#include "gaitcont/poincare/return_map.h"
+#include "gaitcont/poincare/model_return_map.h"
 #include "gaitcont/sim/hybrid_step.h"
 #include "model/test_util.h"
 

@@ -15,6 +15,7 @@
 #include "gaitcont/models.h"
 #include "gaitcont/optimize/fixed_point_cache.h"
 #include "gaitcont/optimize/gait_optimizer.h"
+#include "gaitcont/io/specs.h"
 
 namespace gaitcont {
 namespace {

@@ -1,1 +1,2 @@
 gaitcont_add_test(gait_test gait_test.cc)
+gaitcont_add_test(model_registry_test model_registry_test.cc)

@@ -11,6 +11,7 @@
 #include "cli/cli_test_util.h"
 #include "gaitcont/io/parameter_settings.h"
 #include "gaitcont/scan/grid.h"
+#include "gaitcont/io/specs.h"
 
 namespace gaitcont {
 namespace {

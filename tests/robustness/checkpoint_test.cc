@@ -14,9 +14,10 @@
 #include <string>
 
 #include "cli/cli_test_util.h"
-#include "gaitcont/io/input_file.h"
+#include "gaitcont/common/input_file.h"
 #include "gaitcont/models.h"
 #include "gaitcont/scan/scan.h"
+#include "gaitcont/io/specs.h"
 
 namespace gaitcont {
 namespace {

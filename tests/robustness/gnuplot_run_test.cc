@@ -18,9 +18,9 @@
 
 #include "cli/cli_test_util.h"
 #include "gaitcont/io/figures.h"
-#include "gaitcont/io/output_file.h"
+#include "gaitcont/common/output_file.h"
 #include "gaitcont/models.h"
-#include "gaitcont/sim/interrupt.h"
+#include "gaitcont/common/interrupt.h"
 
 namespace gaitcont {
 namespace {

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "cli/cli_test_util.h"
-#include "gaitcont/io/input_file.h"
+#include "gaitcont/common/input_file.h"
 #include "gaitcont/io/parameter_settings.h"
 
 namespace gaitcont {

@@ -15,7 +15,7 @@
 #include <thread>
 
 #include "cli/cli_test_util.h"
-#include "gaitcont/io/output_file.h"
+#include "gaitcont/common/output_file.h"
 
 namespace gaitcont {
 namespace {

@@ -12,7 +12,8 @@
 #include "gaitcont/models.h"
 #include "gaitcont/scan/grid.h"
 #include "gaitcont/scan/scan.h"
-#include "gaitcont/sim/interrupt.h"
+#include "gaitcont/common/interrupt.h"
+#include "gaitcont/io/specs.h"
 
 namespace gaitcont {
 namespace {

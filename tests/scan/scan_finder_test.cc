@@ -9,9 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "gaitcont/continuation/fig10_study.h"
+#include "gaitcont/studies/fig10_study.h"
 #include "gaitcont/models.h"
 #include "gaitcont/scan/scan.h"
+#include "gaitcont/io/specs.h"
 
 namespace gaitcont {
 namespace {

@@ -15,9 +15,10 @@
 #include "gaitcont/continuation/gait_finder.h"
 
 #include "cli/cli_test_util.h"
-#include "gaitcont/io/output_file.h"
+#include "gaitcont/common/output_file.h"
 #include "gaitcont/io/scan_figures.h"
 #include "gaitcont/models.h"
+#include "gaitcont/io/specs.h"
 
 namespace gaitcont {
 namespace {

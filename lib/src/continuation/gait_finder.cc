@@ -15,7 +15,7 @@
 #include "gaitcont/continuation/branch.h"
 #include "gaitcont/continuation/homotopy_map.h"
 #include "gaitcont/continuation/iterated_return_map.h"
-#include "gaitcont/sim/interrupt.h"
+#include "gaitcont/common/interrupt.h"
 
 namespace gaitcont {
 

@@ -12,8 +12,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "gaitcont/io/output_file.h"
-#include "gaitcont/io/input_file.h"
+#include "gaitcont/common/output_file.h"
+#include "gaitcont/common/input_file.h"
 #include "gaitcont/poincare/walk.h"
 #include "gnuplot_script.h"
 #include "subprocess.h"
@@ -144,27 +144,25 @@ std::vector<std::string> RenderFig8(const ReturnMap& map, const SectionVector& z
   std::vector<std::string> files = {Path(o, "fig8.dat")};
   WriteFileAtomically(files[0], data);
 
-  // Panels by quantity: angles, rates, torques, energy (the columns the model has).
-  struct Panel {
-    std::string title, ylabel;
-    std::vector<std::string> columns;
-  };
-  std::vector<Panel> panels = {{"(a) angular positions", "angle [rad]", {}},
-                               {"(b) angular velocities", "rate [rad/s]", {}},
-                               {"(c) hip torques", "torque [N m]", {}},
-                               {"(d) mechanical energy", "E [J]", {}}};
-  for (const auto& c : cols) {
-    if (c.rfind("theta", 0) == 0) panels[0].columns.push_back(c);
-    else if (c.rfind("dtheta", 0) == 0) panels[1].columns.push_back(c);
-    else if (c.rfind("u", 0) == 0) panels[2].columns.push_back(c);
-    else if (c == "E") panels[3].columns.push_back(c);
+  // The model's panels (one of every column when it names none), lettered in order.
+  std::vector<TrajectoryPanel> panels = map.trajectory_panels();
+  if (panels.empty()) panels.push_back({"trajectory", "value", cols});
+  for (std::size_t i = 0; i < panels.size(); ++i) {
+    panels[i].title = fmt::format("({}) {}", static_cast<char>('a' + i % 26), panels[i].title);
+    for (const auto& c : panels[i].columns) {
+      if (std::find(cols.begin(), cols.end(), c) == cols.end()) {
+        throw std::logic_error(fmt::format("fig8: panel '{}' names '{}', which is not a trajectory column of {}",
+                                           panels[i].title, c, map.model_name()));
+      }
+    }
   }
   const std::string title = GpLines(
       GpText(fmt::format("{}: {} steps of the periodic gait (period {:.4f} s)", map.model_name(), o.steps,
                          w.steps.front().duration)),
       GpString("{/*0.75 " + internal::EnhancedLiteral(ParameterLine(map)) + "}"));
-  std::string body = fmt::format("set multiplot layout 2,2 title {}\nset grid\nset key top right\nset xlabel 't [s]'\n",
-                                 title);
+  const std::size_t columns = panels.size() > 1 ? 2 : 1;
+  std::string body = fmt::format("set multiplot layout {},{} title {}\nset grid\nset key top right\nset xlabel 't [s]'\n",
+                                 (panels.size() + columns - 1) / columns, columns, title);
   for (const auto& p : panels) {
     if (p.columns.empty()) continue;
     body += fmt::format("set title {}\nset ylabel {}\nplot ", GpText(p.title), GpText(p.ylabel));

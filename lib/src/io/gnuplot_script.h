@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "gaitcont/io/figures.h"
-#include "gaitcont/io/output_file.h"
-#include "gaitcont/io/printable.h"
+#include "gaitcont/common/output_file.h"
+#include "gaitcont/common/printable.h"
 
 namespace gaitcont::internal {
 

@@ -1,7 +1,7 @@
 #include "gaitcont/io/parameter_settings.h"
 
-#include "gaitcont/io/input_file.h"
-#include "gaitcont/io/printable.h"
+#include "gaitcont/common/input_file.h"
+#include "gaitcont/common/printable.h"
 
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>

@@ -10,8 +10,8 @@
 #include <stdexcept>
 
 #include "gaitcont/io/figures.h"
-#include "gaitcont/io/output_file.h"
-#include "gaitcont/io/input_file.h"
+#include "gaitcont/common/output_file.h"
+#include "gaitcont/common/input_file.h"
 #include "gaitcont/models.h"
 #include "csv_record.h"
 #include "gnuplot_script.h"

@@ -12,7 +12,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "gaitcont/sim/interrupt.h"
+#include "gaitcont/common/interrupt.h"
 
 extern char** environ;
 

@@ -20,7 +20,7 @@ struct ProgramRun {
 // Runs argv[0] (searched on PATH) with the arguments argv[1..] as they are: no shell, so no
 // character in them means anything but itself. stdin is /dev/null, stdout and stderr go to
 // an unnamed temporary file that is read back. SIGINT and SIGTERM have their default
-// action in the child. An interrupt request (sim/interrupt.h) while it runs is forwarded as
+// action in the child. An interrupt request (common/interrupt.h) while it runs is forwarded as
 // SIGINT, then SIGKILL after two seconds; the call returns once the child has ended.
 ProgramRun RunProgram(const std::vector<std::string>& argv, std::size_t max_output = 64 * 1024);
 

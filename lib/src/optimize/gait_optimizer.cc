@@ -12,7 +12,6 @@
 #include <optional>
 #include <stdexcept>
 
-#include "gaitcont/io/parameter_settings.h"
 #include "gaitcont/optimize/fixed_point_cache.h"
 
 namespace gaitcont {
@@ -24,25 +23,6 @@ using Clock = std::chrono::steady_clock;
 // Walking speed is positive for every forward gait, so 0 lies below every feasible objective:
 // the base of the penalty (optimize/optimizer.h).
 constexpr double kInfeasibleSpeed = 0.0;
-
-std::string_view Trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
-  return s;
-}
-
-std::vector<std::string_view> Split(std::string_view text, char sep) {
-  std::vector<std::string_view> parts;
-  std::size_t begin = 0;
-  while (true) {
-    const std::size_t end = text.find(sep, begin);
-    parts.push_back(
-        Trim(text.substr(begin, end == std::string_view::npos ? text.npos : end - begin)));
-    if (end == std::string_view::npos) break;
-    begin = end + 1;
-  }
-  return parts;
-}
 
 const ParameterInfo* FindInfo(const std::vector<ParameterInfo>& infos, std::string_view name) {
   for (const auto& i : infos) {
@@ -337,49 +317,6 @@ void CheckVariables(const ReturnMap& map, const std::vector<OptimizationVariable
       }
     }
   }
-}
-
-std::vector<std::string> ParseNameList(std::string_view text, std::string_view field) {
-  std::vector<std::string> names;
-  for (std::string_view part : Split(text, ',')) {
-    if (part.empty()) {
-      throw std::invalid_argument(fmt::format(
-          "{}: '{}' has an empty name: give names separated by commas, e.g. psi,R", field, text));
-    }
-    if (std::find(names.begin(), names.end(), part) != names.end()) {
-      throw std::invalid_argument(fmt::format("{}: '{}' is named twice", field, part));
-    }
-    names.emplace_back(part);
-  }
-  return names;
-}
-
-std::vector<OptimizationVariable> ParseBounds(std::string_view text, std::string_view field) {
-  std::vector<OptimizationVariable> bounds;
-  for (std::string_view part : Split(text, ',')) {
-    const std::size_t eq = part.find('=');
-    const std::size_t colon = part.find(':', eq == std::string_view::npos ? 0 : eq);
-    if (eq == std::string_view::npos || colon == std::string_view::npos || eq == 0) {
-      throw std::invalid_argument(
-          fmt::format("{}: '{}' is not NAME=LOWER:UPPER (e.g. psi=-0.3:0.3,R=0:0.5)", field, part));
-    }
-    OptimizationVariable v;
-    v.name = std::string(Trim(part.substr(0, eq)));
-    const std::string sub = fmt::format("{} ({})", field, v.name);
-    v.lower = ParseNumber(Trim(part.substr(eq + 1, colon - eq - 1)), sub);
-    v.upper = ParseNumber(Trim(part.substr(colon + 1)), sub);
-    if (!(v.lower < v.upper)) {
-      throw std::invalid_argument(fmt::format("{}: {}={}:{} needs lower < upper", field, v.name,
-                                              FormatDouble(v.lower), FormatDouble(v.upper)));
-    }
-    for (const auto& b : bounds) {
-      if (b.name == v.name) {
-        throw std::invalid_argument(fmt::format("{}: bounds of '{}' given twice", field, v.name));
-      }
-    }
-    bounds.push_back(std::move(v));
-  }
-  return bounds;
 }
 
 std::vector<OptimizationVariable> ResolveVariables(const std::vector<std::string>& names,

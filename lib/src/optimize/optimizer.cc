@@ -1,6 +1,6 @@
 #include "gaitcont/optimize/optimizer.h"
 
-#include "gaitcont/sim/interrupt.h"
+#include "gaitcont/common/interrupt.h"
 
 #include <fmt/format.h>
 
@@ -92,7 +92,7 @@ class Run {
   // `exact_x` (optional) is the point itself when the caller has it (the start), so that the
   // evaluator sees it bit for bit rather than through the scaling and back.
   const PointEvaluation& EvaluateAt(const double* u, const std::vector<double>* exact_x = nullptr) {
-    // Ctrl-C / KeyboardInterrupt (sim/interrupt.h): the callbacks turn this into NLopt's
+    // Ctrl-C / KeyboardInterrupt (common/interrupt.h): the callbacks turn this into NLopt's
     // forced stop, so the run ends at once rather than spending its budget on failed gaits.
     if (InterruptRequested()) throw std::runtime_error("interrupted");
     if (have_last_ && std::equal(last_u_.begin(), last_u_.end(), u)) {

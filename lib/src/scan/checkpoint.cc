@@ -13,8 +13,8 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "gaitcont/io/input_file.h"
-#include "gaitcont/io/output_file.h"
+#include "gaitcont/common/input_file.h"
+#include "gaitcont/common/output_file.h"
 #include "gaitcont/scan/scan.h"
 
 namespace gaitcont {

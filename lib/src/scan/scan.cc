@@ -14,7 +14,7 @@
 
 #include "gaitcont/continuation/gait_finder.h"
 #include "gaitcont/internal/worker_pool.h"
-#include "gaitcont/sim/interrupt.h"
+#include "gaitcont/common/interrupt.h"
 
 namespace gaitcont {
 

@@ -1,7 +1,7 @@
 // The one way the library runs work on several threads: `worker` pulls jobs from a queue the
 // caller owns (typically an atomic index) until none is left, on `threads` threads.
 //
-// Every worker runs under the calling thread's stop token (sim/interrupt.h), so a per-call
+// Every worker runs under the calling thread's stop token (common/interrupt.h), so a per-call
 // interrupt reaches the whole pool. Threads are std::jthread, joined on every way out. A
 // thread that cannot be created leaves the work to those that could, and to this thread when
 // none could: the results never depend on how many threads ran.
@@ -13,7 +13,7 @@
 #include <thread>
 #include <vector>
 
-#include "gaitcont/sim/interrupt.h"
+#include "gaitcont/common/interrupt.h"
 
 namespace gaitcont::internal {
 

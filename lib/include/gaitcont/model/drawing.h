@@ -1,8 +1,10 @@
-// Shapes a model draws for stick diagrams and animations (in its own length unit, the
-// slope frame's x along the ground and z along its normal).
+// What a model tells the figures about itself: the shapes it draws for stick diagrams and
+// animations (in its own length unit, the slope frame's x along the ground and z along its
+// normal), and how its trajectory columns group into the panels of a time-history figure.
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace gaitcont {
 
@@ -15,6 +17,14 @@ struct Shape {
   double arc_from = 0.0;      // arc of the circle drawn, degrees counter-clockwise from +x
   double arc_to = 360.0;
   std::string role;           // "stance_leg", "swing_leg", "torso", "foot", "hip", ...
+};
+
+// One panel of a trajectory figure (Fig. 8 of the paper for the seed walker): trajectory
+// columns of one quantity drawn against time.
+struct TrajectoryPanel {
+  std::string title;                 // e.g. "angular positions"
+  std::string ylabel;                // the quantity with its unit, e.g. "angle [rad]"
+  std::vector<std::string> columns;  // names from the model's TrajectoryColumns()
 };
 
 }  // namespace gaitcont

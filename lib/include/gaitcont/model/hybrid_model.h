@@ -24,8 +24,8 @@
 #include <concepts>
 
 #include "gaitcont/internal/eigen.h"
-#include "gaitcont/sim/step_outcome.h"
-#include "gaitcont/sim/step_record.h"
+#include "gaitcont/model/step_outcome.h"
+#include "gaitcont/model/step_record.h"
 
 namespace gaitcont {
 

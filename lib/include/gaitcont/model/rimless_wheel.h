@@ -40,9 +40,10 @@
 #include <vector>
 
 #include "gaitcont/internal/eigen.h"
+#include "gaitcont/model/drawing.h"
 #include "gaitcont/model/hybrid_model.h"
 #include "gaitcont/model/parameter.h"
-#include "gaitcont/sim/step_record.h"
+#include "gaitcont/model/step_record.h"
 
 namespace gaitcont {
 
@@ -92,6 +93,11 @@ class RimlessWheel {
   }
   static std::vector<std::string> TrajectoryColumns() {
     return {"theta", "thetadot", "E", "x_hub", "z_hub"};
+  }
+  static std::vector<TrajectoryPanel> TrajectoryPanels() {
+    return {{"stance angle", "angle [rad]", {"theta"}},
+            {"angular velocity", "rate [rad/s]", {"thetadot"}},
+            {"mechanical energy per unit mass", "E [J/kg]", {"E"}}};
   }
   // One trajectory row; x_offset is the stance frame's origin along the slope, so x_hub is
   // the absolute progress and E (per unit mass) stays continuous over the steps.

@@ -42,9 +42,10 @@
 #include <vector>
 
 #include "gaitcont/internal/eigen.h"
+#include "gaitcont/model/drawing.h"
 #include "gaitcont/model/hybrid_model.h"
 #include "gaitcont/model/parameter.h"
-#include "gaitcont/sim/step_record.h"
+#include "gaitcont/model/step_record.h"
 
 namespace gaitcont {
 
@@ -109,6 +110,12 @@ class SimplestWalker {
   }
   static std::vector<std::string> TrajectoryColumns() {
     return {"theta", "thetadot", "phi", "phidot", "E", "x_hip", "z_hip"};
+  }
+  // Nondimensional (Garcia et al. 1998): angles in rad, time in sqrt(l/g).
+  static std::vector<TrajectoryPanel> TrajectoryPanels() {
+    return {{"leg angles", "angle [rad]", {"theta", "phi"}},
+            {"angular velocities", "rate [1/sqrt(l/g)]", {"thetadot", "phidot"}},
+            {"energy per unit hip mass", "E [m g l]", {"E"}}};
   }
   // One trajectory row (nondimensional, per unit hip mass); x_hip is the hip's absolute
   // progress down the slope, x_offset that of the stance foot, so E stays continuous.

@@ -14,7 +14,7 @@
 #include "gaitcont/model/hybrid_model.h"
 #include "gaitcont/model/torso_biped.h"
 #include "gaitcont/model/torso_biped_impact.h"
-#include "gaitcont/sim/step_record.h"
+#include "gaitcont/model/step_record.h"
 
 namespace gaitcont {
 
@@ -39,6 +39,14 @@ class TorsoBiped {
   static std::vector<std::string> TrajectoryColumns() {
     return {"theta1", "theta2", "theta3", "dtheta1", "dtheta2", "dtheta3",
             "u1",     "u2",     "E",      "Xg",      "Zg"};
+  }
+  // Fig. 8's panels: absolute angles, their rates, the hip torques u1 (stance) and u2 (swing),
+  // and the mechanical energy of Eq. 41.
+  static std::vector<TrajectoryPanel> TrajectoryPanels() {
+    return {{"angular positions", "angle [rad]", {"theta1", "theta2", "theta3"}},
+            {"angular velocities", "rate [rad/s]", {"dtheta1", "dtheta2", "dtheta3"}},
+            {"hip torques", "torque [N m]", {"u1", "u2"}},
+            {"mechanical energy", "E [J]", {"E"}}};
   }
   // One trajectory row; x_offset is the stance frame's origin along the ground, so Xg is the
   // walker's absolute progress and E stays continuous on a slope.

@@ -8,7 +8,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "gaitcont/sim/step_record.h"
+#include "gaitcont/model/step_record.h"
 
 namespace gaitcont {
 

@@ -131,11 +131,6 @@ void CheckVariables(const ReturnMap& map, const std::vector<OptimizationVariable
 void CheckParameterNames(const ReturnMap& map, const std::vector<std::string>& names,
                          std::string_view field);
 
-// Command-line forms. "psi,R" -> {"psi", "R"}: names separated by commas, none empty, none
-// repeated. Throws std::invalid_argument naming `field`.
-std::vector<std::string> ParseNameList(std::string_view text, std::string_view field);
-// "psi=-0.3:0.3,R=0:0.5" -> bounds by name. Throws std::invalid_argument naming `field`.
-std::vector<OptimizationVariable> ParseBounds(std::string_view text, std::string_view field);
 // The variables of `names` in that order, bounds from `bounds` (which may name only variables
 // of `names`) or else from DefaultVariables(); a name with neither is an error naming
 // `bounds_field`.

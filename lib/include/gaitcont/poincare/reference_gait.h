@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "gaitcont/sim/step_record.h"  // SectionVector
+#include "gaitcont/model/step_record.h"  // SectionVector
 
 namespace gaitcont {
 

@@ -39,10 +39,4 @@ inline constexpr int kMaxGridAxes = 6;
 inline constexpr int kMaxAxisPoints = 100000;
 inline constexpr long kMaxGridPoints = 100000000;
 
-// Parses `NAME=LO:HI:N[,NAME=LO:HI:N...]`. Throws std::invalid_argument starting with
-// `field` and naming the bad part, its value and what is allowed: malformed item, empty or
-// repeated name, non-finite LO or HI, N not an integer in 1..100000, LO > HI (or LO == HI)
-// with N > 1, more than 6 axes or more than 1e8 points.
-Grid ParseGrid(std::string_view spec, std::string_view field = "--grid");
-
 }  // namespace gaitcont

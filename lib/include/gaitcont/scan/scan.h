@@ -191,7 +191,7 @@ class ScanCheckpoint {
   // Holds an exclusive lock (flock on PATH.lock) until destroyed or Remove(). Throws
   // std::invalid_argument when another run holds the lock, when the file holds another
   // signature (unless `fresh`, which starts it anew), or is not a regular file of at most
-  // kMaxCheckpointBytes (io/input_file.h); std::runtime_error on I/O failure.
+  // kMaxCheckpointBytes (common/input_file.h); std::runtime_error on I/O failure.
   ScanCheckpoint(std::string path, const ScanSetup& setup, bool fresh);
   ~ScanCheckpoint();
   ScanCheckpoint(const ScanCheckpoint&) = delete;

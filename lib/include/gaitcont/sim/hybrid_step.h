@@ -24,19 +24,12 @@
 #include "gaitcont/model/hybrid_model.h"
 #include "gaitcont/sim/dop853.h"
 #include "gaitcont/sim/integrator_options.h"
-#include "gaitcont/sim/interrupt.h"
+#include "gaitcont/common/interrupt.h"
 #include "gaitcont/sim/odeint_dopri5.h"
-#include "gaitcont/sim/step_record.h"
+#include "gaitcont/sim/step_extras.h"
+#include "gaitcont/model/step_record.h"
 
 namespace gaitcont {
-
-// Extra work a step may do beyond what a return map needs.
-struct StepExtras {
-  bool track_invariant = false;  // evaluate the model's invariant at every step (its drift)
-  // Locate the monitor's minimum (seed: min thetadot_H) on the dense output rather than only
-  // sampling it at the integrator's steps; costs a second pass over the stance.
-  bool refine_monitor_min = false;
-};
 
 // A sampler receives the trajectory on a grid of times: it tells the next time it wants and
 // takes (t, x) there. NoSampler wants none.

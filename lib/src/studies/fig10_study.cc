@@ -1,4 +1,4 @@
-#include "gaitcont/continuation/fig10_study.h"
+#include "gaitcont/studies/fig10_study.h"
 
 #include <fmt/format.h>
 

@@ -1,4 +1,4 @@
-#include "gaitcont/io/fig10_figure.h"
+#include "gaitcont/studies/fig10_figure.h"
 
 #include <fmt/format.h>
 
@@ -12,8 +12,8 @@
 #include <stdexcept>
 
 #include "gaitcont/model/parameter.h"
-#include "gaitcont/io/input_file.h"
-#include "gaitcont/io/printable.h"
+#include "gaitcont/common/input_file.h"
+#include "gaitcont/common/printable.h"
 #include "gaitcont/models.h"
 #include "csv_record.h"
 #include "gnuplot_script.h"

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "gaitcont/internal/eigen.h"
-#include "gaitcont/sim/step_outcome.h"
+#include "gaitcont/model/step_outcome.h"
 
 namespace gaitcont {
 

@@ -1,5 +1,5 @@
 // Fig. 10 of [UVPDW]: walking speed against l_T, m_T and psi, one curve per foot radius R,
-// drawn from the CSV files of the parametric study (continuation/fig10_study.h,
+// drawn from the CSV files of the parametric study (studies/fig10_study.h,
 // `gaitcont study fig10`): stable gaits solid, unstable ones dashed, the located bifurcations
 // (fold, period doubling, Neimark-Sacker) and the physical ends of the branches (controller
 // singularity, fall, no heel strike) marked, one legend entry per kind.

@@ -4,7 +4,7 @@
 // which is written (the link stays). A target that is not a regular file (a character device
 // such as /dev/null or /dev/stdout, a FIFO) is written directly, never replaced. An existing
 // file keeps its permission bits; a new one gets 0644 less the umask. After an interrupt
-// request (sim/interrupt.h: Ctrl-C) nothing is written: the results of an interrupted
+// request (common/interrupt.h: Ctrl-C) nothing is written: the results of an interrupted
 // computation are incomplete.
 #pragma once
 

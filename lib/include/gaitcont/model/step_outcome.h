@@ -12,7 +12,7 @@ enum class StepOutcome {
   kNoHeelStrike,           // no heel strike before the time limit
   kNonFinite,              // the state became NaN or infinite
   kIntegratorFailure,      // the step size underflowed or the integrator gave up
-  kInterrupted,            // stopped on request (sim/interrupt.h: Ctrl-C, KeyboardInterrupt)
+  kInterrupted,            // stopped on request (common/interrupt.h: Ctrl-C, KeyboardInterrupt)
 };
 
 std::string_view ToString(StepOutcome outcome);

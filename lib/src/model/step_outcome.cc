@@ -1,4 +1,4 @@
-#include "gaitcont/sim/step_outcome.h"
+#include "gaitcont/model/step_outcome.h"
 
 namespace gaitcont {
 

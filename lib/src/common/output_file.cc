@@ -1,4 +1,4 @@
-#include "gaitcont/io/output_file.h"
+#include "gaitcont/common/output_file.h"
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -13,7 +13,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "gaitcont/sim/interrupt.h"
+#include "gaitcont/common/interrupt.h"
 
 namespace gaitcont {
 

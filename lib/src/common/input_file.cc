@@ -1,4 +1,4 @@
-#include "gaitcont/io/input_file.h"
+#include "gaitcont/common/input_file.h"
 
 #include <fcntl.h>
 #include <fmt/format.h>
