@@ -1,11 +1,18 @@
 include(GoogleTest)
 
-# gaitcont_add_test(NAME SOURCES...): a GoogleTest program discovered by CTest, with the data
-# directory and the command-line binary reached through compile definitions.
+# gaitcont_add_test(NAME SOURCES... [ONE_PROCESS] [LABELS LABEL...]): a GoogleTest program
+# run by CTest, with the data directory and the command-line binary reached through compile
+# definitions.
+# - Each test case is its own CTest test (run in parallel), unless ONE_PROCESS: then the
+#   program runs once, as one CTest test, so that a fixture computed in SetUpTestSuite (the
+#   Fig. 10 study) is computed once rather than once per case.
+# - Labels (`ctest -L fast`, `-LE slow`): `fast` unless LABELS says otherwise; `slow` marks
+#   programs whose cases take over 10 s each in Release on 2 cores, `mpi` those that run mpirun.
 function(gaitcont_add_test name)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE gaitcont::gaitcont gaitcont::studies GTest::gtest_main GTest::gmock
-                                        nlohmann_json::nlohmann_json)
+  cmake_parse_arguments(ARG "ONE_PROCESS" "" "LABELS" ${ARGN})
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE gaitcont::gaitcont gaitcont::studies GTest::gtest_main
+                                        GTest::gmock nlohmann_json::nlohmann_json)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     GAITCONT_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
@@ -17,7 +24,17 @@ function(gaitcont_add_test name)
   gaitcont_set_warnings(${name})
   gaitcont_pch(${name} tests ${GAITCONT_PCH_COMMON} <filesystem> <gtest/gtest.h> <gmock/gmock.h>
                <nlohmann/json.hpp>)
-  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
+  set(labels ${ARG_LABELS})
+  if(NOT labels)
+    set(labels fast)
+  endif()
+  if(ARG_ONE_PROCESS)
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES TIMEOUT 600 LABELS "${labels}")
+  else()
+    gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 120
+                         PROPERTIES TIMEOUT 600 LABELS "${labels}")
+  endif()
 endfunction()
 
 add_subdirectory(model)

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <numbers>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -36,7 +37,7 @@ using ::gaitcont::testing::Complexes;
 using ::gaitcont::testing::Doubles;
 using ::gaitcont::testing::MultiplierError;
 
-constexpr double kSlope = 3.0 * M_PI / 180;  // compass_gait.yaml: phi_deg 3.0
+constexpr double kSlope = 3.0 * std::numbers::pi / 180;  // compass_gait.yaml: phi_deg 3.0
 constexpr double kRtol = 1e-12;
 constexpr double kAtol = 1e-14;
 // Two codings of the same equations agree to round-off: |qdd| ~ 10 rad/s^2 at 1e-15 relative.
@@ -91,7 +92,7 @@ struct CompassGaitParams {
         {"m_H", "kg", "hip mass", 10.0, 0.0, INFINITY, true, true},
         {"a", "m", "foot to leg mass", 0.5, 0.0, INFINITY, false, true},
         {"b", "m", "leg mass to hip", 0.5, 0.0, INFINITY, false, true},
-        {"phi", "rad", "slope", kSlope, 0.0, M_PI / 2, true, false},
+        {"phi", "rad", "slope", kSlope, 0.0, std::numbers::pi / 2, true, false},
         {"g", "m/s^2", "gravity", 9.81, 0.0, INFINITY, false, true},
     };
     return info;
@@ -437,7 +438,7 @@ TEST(CompassGait, GaitMatchesTheBenchmarkValues) {
   // The digitized figures of RR-2996 (unverified, +-2%): T = 0.735 s, alpha = 15.5 deg.
   const YAML::Node dg = BenchmarkValue("compass_gait.yaml", "goswami_gait_quantities_3deg_digitized");
   EXPECT_NEAR(b.s.record.duration, dg["step_period_s"].as<double>(), 0.02 * 0.735);
-  EXPECT_NEAR(b.s.record.figures.alpha * 180 / M_PI, dg["half_interleg_angle_deg"].as<double>(),
+  EXPECT_NEAR(b.s.record.figures.alpha * 180 / std::numbers::pi, dg["half_interleg_angle_deg"].as<double>(),
               0.02 * 15.5);
   std::printf("[ measured ] 3 deg, g = 9.81: |post - yaml| = %.1e, |pre - yaml| = %.1e, "
               "|T - yaml| = %.1e, |alpha - yaml| = %.1e, multipliers %.1e; T = %.10f, "

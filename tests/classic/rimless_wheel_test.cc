@@ -11,6 +11,7 @@
 #include <ceres/jet.h>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -236,7 +237,7 @@ TEST(RimlessWheel, BhounsuleDistributedInertiaFixedPoint) {
   p.l = 1.0;
   p.g = 1.0;
   p.r = std::sqrt(0.5);
-  p.alpha = M_PI / v["parameters"]["n"].as<double>();
+  p.alpha = std::numbers::pi / v["parameters"]["n"].as<double>();
   p.gamma = v["parameters"]["gamma"].as<double>();
   EXPECT_NEAR(p.lambda_squared(), std::pow(v["parameters"]["lambda"].as<double>(), 2), 1e-15);
   EXPECT_NEAR(p.eta(), v["parameters"]["mu"].as<double>(), 1e-15);
@@ -364,7 +365,7 @@ TEST(RimlessWheelParams, RejectsBadInputNamingTheField) {
   // The return map rejects a bad set and stays unchanged.
   Map map = MakeMap({});
   EXPECT_THROW(map.SetParameter("alpha", 1.0), std::invalid_argument);
-  EXPECT_DOUBLE_EQ(map.GetParameter("alpha"), M_PI / 8);
+  EXPECT_DOUBLE_EQ(map.GetParameter("alpha"), std::numbers::pi / 8);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <numbers>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -379,7 +380,7 @@ TEST(SimplestWalker, FallIsAReportedOutcome) {
   const StepRecord r = map.Evaluate(ToVector(z), {});
   EXPECT_EQ(r.outcome, StepOutcome::kFall);
   EXPECT_THAT(r.message, ::testing::HasSubstr("fell"));
-  EXPECT_NEAR(std::abs(r.x_minus[0]), M_PI / 2, 1e-9);
+  EXPECT_NEAR(std::abs(r.x_minus[0]), std::numbers::pi / 2, 1e-9);
   // No period-one gait on a steep slope: walking from the default start falls.
   const Map steep = MakeMap(0.05);
   const FixedPointSummary s = Solve(steep);

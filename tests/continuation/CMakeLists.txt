@@ -1,7 +1,7 @@
 # continuation tests
 gaitcont_add_test(branch_toy_test branch_toy_test.cc)
 gaitcont_add_test(branch_walker_test branch_walker_test.cc)
-gaitcont_add_test(fig10_study_test fig10_study_test.cc)
+gaitcont_add_test(fig10_study_test fig10_study_test.cc ONE_PROCESS)
 gaitcont_add_test(continue_cli_test continue_cli_test.cc)
 gaitcont_add_test(gait_finder_toy_test gait_finder_toy_test.cc)
 gaitcont_add_test(gait_finder_walker_test gait_finder_walker_test.cc)

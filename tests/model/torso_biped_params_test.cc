@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -44,11 +45,11 @@ std::vector<BadValue> BadValues() {
       {"a", -0.5, "a > 0"},          {"b", 0.0, "b > 0"},
       {"l_T", -0.1, "l_T >= 0"},     {"R", -0.1, "R >= 0"},
       {"R", 1.0, "l = a + b"},       {"R", 2.0, "l = a + b"},
-      {"psi", M_PI / 2, "|psi| < pi/2"}, {"psi", -M_PI / 2, "|psi| < pi/2"},
+      {"psi", std::numbers::pi / 2, "|psi| < pi/2"}, {"psi", -std::numbers::pi / 2, "|psi| < pi/2"},
       {"psi", 2.0, "|psi| < pi/2"},  {"phi", -0.01, "0 <= phi < pi/2"},
-      {"phi", M_PI / 2, "0 <= phi < pi/2"}, {"phi", 2.0, "0 <= phi < pi/2"},
+      {"phi", std::numbers::pi / 2, "0 <= phi < pi/2"}, {"phi", 2.0, "0 <= phi < pi/2"},
       {"g", 0.0, "g > 0"},           {"g", -9.81, "g > 0"},
-      {"gamma", M_PI / 2, "|gamma| < pi/2"}, {"gamma", -M_PI / 2, "|gamma| < pi/2"},
+      {"gamma", std::numbers::pi / 2, "|gamma| < pi/2"}, {"gamma", -std::numbers::pi / 2, "|gamma| < pi/2"},
   };
   for (const auto& info : TorsoBipedParams::Info()) {
     for (const double x : {kNaN, kInf, -kInf}) v.push_back({info.name, x, info.RangeText()});
@@ -112,8 +113,8 @@ TEST(TorsoBipedParams, BadValuesAreRefusedNamingFieldAndRange) {
 TEST(TorsoBipedParams, ValuesJustInsideTheBoundsAreAccepted) {
   for (const auto& [field, value] : std::vector<std::pair<std::string, double>>{
            {"m", 1e-9}, {"a", 1e-9}, {"b", 1e-9}, {"g", 1e-9}, {"R", 0.999999},
-           {"psi", M_PI / 2 - 1e-9}, {"psi", -M_PI / 2 + 1e-9}, {"phi", 0.0},
-           {"phi", M_PI / 2 - 1e-9}, {"gamma", -M_PI / 2 + 1e-9}}) {
+           {"psi", std::numbers::pi / 2 - 1e-9}, {"psi", -std::numbers::pi / 2 + 1e-9}, {"phi", 0.0},
+           {"phi", std::numbers::pi / 2 - 1e-9}, {"gamma", -std::numbers::pi / 2 + 1e-9}}) {
     TorsoBipedParams p;
     p.Set(field, value);
     EXPECT_NO_THROW(p.Validate()) << field << " = " << value;

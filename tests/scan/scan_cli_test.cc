@@ -1,11 +1,10 @@
-// `gaitcont scan` on the command line: the same bytes on 1 and 2 threads and under
-// `mpirun -n 2`, a stopped or interrupted run resumed to the same bytes without recomputing,
+// `gaitcont scan` on the command line: the same bytes on 1 and 2 threads (under mpirun:
+// scan_mpi_test.cc), a stopped or interrupted run resumed to the same bytes without recomputing,
 // bad input named with exit 2, and the --figures option.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <regex>
 #include <string>
@@ -29,8 +28,6 @@ std::string Scan(const std::string& csv, const std::string& extra = "") {
   return "scan --params " + TableOneFile() + " --grid " + kGrid + " --csv " + csv + " " + extra;
 }
 
-bool HaveMpirun() { return std::system("command -v mpirun > /dev/null 2>&1") == 0; }
-
 TEST(ScanCliTest, OneAndTwoThreadsWriteTheSameBytes) {
   const std::string dir = TempDir("scan_threads");
   const CliResult one = RunCli(Scan(dir + "/one.csv", "--threads 1"));
@@ -46,33 +43,6 @@ TEST(ScanCliTest, OneAndTwoThreadsWriteTheSameBytes) {
   EXPECT_TRUE(std::regex_search(
       one.out, std::regex(R"(scan: 20/20 points \(100\.0%\), 5/5 lines, [0-9.]+ points/s, done)")))
       << one.out;
-}
-
-TEST(ScanCliTest, MpirunWithTwoRanksWritesTheSameBytesAsOneThread) {
-  if (!HaveMpirun()) GTEST_SKIP() << "mpirun is not installed (Debian: openmpi-bin)";
-  const std::string dir = TempDir("scan_mpi");
-  const CliResult one = RunCli(Scan(dir + "/one.csv", "--threads 1 --quiet"));
-  ASSERT_EQ(one.exit_code, 0) << one.out;
-  // Open MPI's plugins are loaded and unloaded at run time and keep allocations until exit;
-  // LeakSanitizer (make asan) cannot name their unloaded modules to suppress them, so the two
-  // ranks run without leak checking. Everything else of the scan is leak-checked in the
-  // threaded tests.
-  const std::string cmd = std::string("ASAN_OPTIONS=detect_leaks=0 mpirun --allow-run-as-root --oversubscribe -n 2 ") +
-                          GAITCONT_CLI + " " + Scan(dir + "/mpi.csv") + " 2>&1";
-  CliResult mpi;
-  {
-    FILE* p = ::popen(cmd.c_str(), "r");
-    ASSERT_NE(p, nullptr);
-    char buf[4096];
-    std::size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) mpi.out.append(buf, n);
-    const int status = ::pclose(p);
-    mpi.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-  ASSERT_EQ(mpi.exit_code, 0) << mpi.out;
-  EXPECT_NE(mpi.out.find("2 rank(s)"), std::string::npos) << mpi.out;  // really two ranks
-  EXPECT_EQ(ReadFile(dir + "/mpi.csv"), ReadFile(dir + "/one.csv"));
-  EXPECT_FALSE(std::filesystem::exists(dir + "/mpi.csv.partial"));
 }
 
 TEST(ScanCliTest, StoppedRunResumesToTheSameBytesWithoutRecomputing) {

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -183,7 +184,7 @@ TEST(HybridStep, PassiveWalkerFallsBackward) {
     EXPECT_GT(r.duration, 0.0);
     EXPECT_LT(r.duration, IntegratorOptions{}.max_time);
     ASSERT_TRUE(AllFinite(r.x_minus));
-    EXPECT_NEAR(r.x_minus[0], -M_PI / 2, 1e-10);  // backward, located to the event tolerance
+    EXPECT_NEAR(r.x_minus[0], -std::numbers::pi / 2, 1e-10);  // backward, located to the event tolerance
     EXPECT_NE(r.message.find("pi/2"), std::string::npos) << r.message;
   }
 }

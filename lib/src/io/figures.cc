@@ -12,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "gaitcont/common/demand.h"
 #include "gaitcont/common/output_file.h"
 #include "gaitcont/common/input_file.h"
 #include "gaitcont/poincare/walk.h"
@@ -150,10 +151,9 @@ std::vector<std::string> RenderFig8(const ReturnMap& map, const SectionVector& z
   for (std::size_t i = 0; i < panels.size(); ++i) {
     panels[i].title = fmt::format("({}) {}", static_cast<char>('a' + i % 26), panels[i].title);
     for (const auto& c : panels[i].columns) {
-      if (std::find(cols.begin(), cols.end(), c) == cols.end()) {
-        throw std::logic_error(fmt::format("fig8: panel '{}' names '{}', which is not a trajectory column of {}",
-                                           panels[i].title, c, map.model_name()));
-      }
+      GAITCONT_DEMAND(std::find(cols.begin(), cols.end(), c) != cols.end(),
+                      fmt::format("fig8: panel '{}' names '{}', which is not a trajectory column of {}",
+                                  panels[i].title, c, map.model_name()));
     }
   }
   const std::string title = GpLines(

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <numbers>
 #include <stdexcept>
 
 namespace gaitcont {
@@ -10,8 +11,8 @@ namespace {
 
 std::string Bound(double v) {
   // Ranges are written with the symbolic bounds users know.
-  if (std::abs(v - M_PI / 2) < 1e-15) return "pi/2";
-  if (std::abs(v + M_PI / 2) < 1e-15) return "-pi/2";
+  if (std::abs(v - std::numbers::pi / 2) < 1e-15) return "pi/2";
+  if (std::abs(v + std::numbers::pi / 2) < 1e-15) return "-pi/2";
   return FormatDouble(v);
 }
 

@@ -3,13 +3,12 @@
 #include <fmt/format.h>
 
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 
 namespace gaitcont {
 
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 double RimlessWheelParams::*FieldOf(std::string_view name) {
   if (name == "l") return &RimlessWheelParams::l;
@@ -36,13 +35,11 @@ std::string KnownNames() {
 const std::vector<ParameterInfo>& RimlessWheelParams::Info() {
   // Defaults: Tedrake's phase-portrait figure (rimless_wheel.yaml, tedrake_example_gamma_008).
   static const std::vector<ParameterInfo> info = {
-      {"l", "m", "spoke length", 1.0, 0.0, kInf, false, true},
-      {"alpha", "rad", "half inter-spoke angle pi/n (0 < alpha < pi/4 when r = 0)", M_PI / 8, 0.0,
-       M_PI / 2, false, false},
-      {"gamma", "rad", "slope, downhill towards +x", 0.08, -M_PI / 2, M_PI / 2, false, false},
-      {"g", "m/s^2", "gravitational acceleration", 9.8, 0.0, kInf, false, true},
-      {"r", "m", "hub radius of gyration, I = m r^2 (0: point mass at the hub)", 0.0, 0.0, kInf,
-       true, true, /*required=*/false},
+      {.name = "l", .unit = "m", .description = "spoke length", .default_value = 1.0, .lower = 0.0, .lower_inclusive = false},
+      {.name = "alpha", .unit = "rad", .description = "half inter-spoke angle pi/n (0 < alpha < pi/4 when r = 0)", .default_value = std::numbers::pi / 8, .lower = 0.0, .upper = std::numbers::pi / 2, .lower_inclusive = false, .upper_inclusive = false},
+      {.name = "gamma", .unit = "rad", .description = "slope, downhill towards +x", .default_value = 0.08, .lower = -std::numbers::pi / 2, .upper = std::numbers::pi / 2, .lower_inclusive = false, .upper_inclusive = false},
+      {.name = "g", .unit = "m/s^2", .description = "gravitational acceleration", .default_value = 9.8, .lower = 0.0, .lower_inclusive = false},
+      {.name = "r", .unit = "m", .description = "hub radius of gyration, I = m r^2 (0: point mass at the hub)", .default_value = 0.0, .lower = 0.0, .required = false},
   };
   return info;
 }

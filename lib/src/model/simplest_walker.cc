@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <numbers>
 #include <stdexcept>
 
 namespace gaitcont {
@@ -18,8 +19,7 @@ namespace {
 const std::vector<ParameterInfo>& SimplestWalkerParams::Info() {
   // Default: the slope of Garcia's and Bhounsule's reference gaits (simplest_walker.yaml).
   static const std::vector<ParameterInfo> info = {
-      {"gamma", "rad", "slope, downhill (nondimensional model, tau = t sqrt(g/l))", 0.009,
-       -M_PI / 2, M_PI / 2, false, false},
+      {.name = "gamma", .unit = "rad", .description = "slope, downhill (nondimensional model, tau = t sqrt(g/l))", .default_value = 0.009, .lower = -std::numbers::pi / 2, .upper = std::numbers::pi / 2, .lower_inclusive = false, .upper_inclusive = false},
   };
   return info;
 }

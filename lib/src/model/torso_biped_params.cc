@@ -4,13 +4,12 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 
 namespace gaitcont {
 
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 double TorsoBipedParams::*FieldOf(std::string_view name) {
   if (name == "m") return &TorsoBipedParams::m;
@@ -58,25 +57,18 @@ Control ControlFromString(std::string_view name) {
 
 const std::vector<ParameterInfo>& TorsoBipedParams::Info() {
   static const std::vector<ParameterInfo> info = {
-      {"m", "kg", "leg mass", 5.0, 0.0, kInf, false, true},
-      {"m_T", "kg", "torso mass", 5.0, 0.0, kInf, true, true},
-      {"I", "kg m^2", "leg inertia about the leg's own CoM", 0.001, 0.0, kInf,
-       true, true},
-      {"I_T", "kg m^2", "torso inertia about its CoM", 0.001, 0.0, kInf, true,
-       true},
-      {"a", "m", "foot tip to leg CoM", 0.5, 0.0, kInf, false, true},
-      {"b", "m", "leg CoM to hip", 0.5, 0.0, kInf, false, true},
-      {"l_T", "m", "hip to torso CoM", 0.3, 0.0, kInf, true, true},
-      {"R", "m", "foot radius (0 <= R < l = a + b)", 0.3, 0.0, kInf, true,
-       false},
-      {"psi", "rad", "torso offset angle of the BHM, Eq. (3)", 0.0, -M_PI / 2,
-       M_PI / 2, false, false},
-      {"phi", "rad", "virtual slope of UVPDW, Eq. (41)", 0.01, 0.0, M_PI / 2,
-       true, false},
-      {"g", "m/s^2", "gravitational acceleration", 9.81, 0.0, kInf, false,
-       true},
-      {"gamma", "rad", "ground slope, downhill towards +x (0: level)", 0.0,
-       -M_PI / 2, M_PI / 2, false, false, /*required=*/false},
+      {.name = "m", .unit = "kg", .description = "leg mass", .default_value = 5.0, .lower = 0.0, .lower_inclusive = false},
+      {.name = "m_T", .unit = "kg", .description = "torso mass", .default_value = 5.0, .lower = 0.0},
+      {.name = "I", .unit = "kg m^2", .description = "leg inertia about the leg's own CoM", .default_value = 0.001, .lower = 0.0},
+      {.name = "I_T", .unit = "kg m^2", .description = "torso inertia about its CoM", .default_value = 0.001, .lower = 0.0},
+      {.name = "a", .unit = "m", .description = "foot tip to leg CoM", .default_value = 0.5, .lower = 0.0, .lower_inclusive = false},
+      {.name = "b", .unit = "m", .description = "leg CoM to hip", .default_value = 0.5, .lower = 0.0, .lower_inclusive = false},
+      {.name = "l_T", .unit = "m", .description = "hip to torso CoM", .default_value = 0.3, .lower = 0.0},
+      {.name = "R", .unit = "m", .description = "foot radius (0 <= R < l = a + b)", .default_value = 0.3, .lower = 0.0, .upper_inclusive = false},
+      {.name = "psi", .unit = "rad", .description = "torso offset angle of the BHM, Eq. (3)", .default_value = 0.0, .lower = -std::numbers::pi / 2, .upper = std::numbers::pi / 2, .lower_inclusive = false, .upper_inclusive = false},
+      {.name = "phi", .unit = "rad", .description = "virtual slope of UVPDW, Eq. (41)", .default_value = 0.01, .lower = 0.0, .upper = std::numbers::pi / 2, .upper_inclusive = false},
+      {.name = "g", .unit = "m/s^2", .description = "gravitational acceleration", .default_value = 9.81, .lower = 0.0, .lower_inclusive = false},
+      {.name = "gamma", .unit = "rad", .description = "ground slope, downhill towards +x (0: level)", .default_value = 0.0, .lower = -std::numbers::pi / 2, .upper = std::numbers::pi / 2, .lower_inclusive = false, .upper_inclusive = false, .required = false},
   };
   return info;
 }

@@ -1,5 +1,6 @@
 #include "gaitcont/optimize/optimizer.h"
 
+#include "gaitcont/common/demand.h"
 #include "gaitcont/common/interrupt.h"
 
 #include <fmt/format.h>
@@ -103,11 +104,9 @@ class Run {
     have_last_ = false;
     PointEvaluation e = problem_.evaluate(x);
     if (e.defined) {
-      if (static_cast<int>(e.constraints.size()) != m()) {
-        throw std::logic_error(
-            fmt::format("the evaluator returned {} constraint values, the problem declares {}",
-                        e.constraints.size(), m()));
-      }
+      GAITCONT_DEMAND(static_cast<int>(e.constraints.size()) == m(),
+                      fmt::format("the evaluator returned {} constraint values, the problem "
+                                  "declares {}", e.constraints.size(), m()));
       bool finite = std::isfinite(e.objective);
       for (double c : e.constraints) finite = finite && std::isfinite(c);
       if (!finite) {

@@ -14,6 +14,7 @@
 
 #include "gaitcont/continuation/gait_finder.h"
 #include "gaitcont/internal/worker_pool.h"
+#include "gaitcont/common/demand.h"
 #include "gaitcont/common/interrupt.h"
 
 namespace gaitcont {
@@ -544,7 +545,7 @@ std::string ScanSetup::Csv(const std::map<long, std::string>& lines) const {
   const long n = grid().lines();
   for (long k = 0; k < n; ++k) {
     const auto it = lines.find(k);
-    if (it == lines.end()) throw std::logic_error(fmt::format("scan CSV: line {} is missing", k));
+    GAITCONT_DEMAND(it != lines.end(), fmt::format("scan CSV: line {} is missing", k));
     s += it->second;
   }
   return s;

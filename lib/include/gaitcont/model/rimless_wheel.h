@@ -35,6 +35,7 @@
 
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -49,7 +50,7 @@ namespace gaitcont {
 
 struct RimlessWheelParams {
   double l = 1.0;
-  double alpha = M_PI / 8;
+  double alpha = std::numbers::pi / 8;
   double gamma = 0.08;
   double g = 9.8;
   double r = 0.0;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <numbers>
 #include <optional>
 #include <cmath>
 #include <string>
@@ -141,7 +142,7 @@ class TorsoBiped {
     if (p_.R > 0) {
       // The semicircular feet: the half circle on the tip's side of the leg.
       auto foot = [&](const Eigen::Vector2d& c, double th, const char* role) {
-        const double down = std::atan2(-std::cos(th), -std::sin(th)) * 180.0 / M_PI;
+        const double down = std::atan2(-std::cos(th), -std::sin(th)) * 180.0 / std::numbers::pi;
         out.push_back({Shape::Kind::kCircle, c[0], c[1], 0, 0, p_.R, down - 90.0, down + 90.0, role});
       };
       foot(c1, x[0], "stance_foot");

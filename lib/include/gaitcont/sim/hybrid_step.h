@@ -15,17 +15,17 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <type_traits>
 
 #include <ceres/jet.h>
 #include <fmt/format.h>
-#include <boost/math/tools/minima.hpp>
-#include <boost/math/tools/toms748_solve.hpp>
 
 #include "gaitcont/model/hybrid_model.h"
 #include "gaitcont/sim/dop853.h"
 #include "gaitcont/sim/integrator_options.h"
 #include "gaitcont/common/interrupt.h"
 #include "gaitcont/sim/odeint_dopri5.h"
+#include "gaitcont/sim/stance_loop.h"
 #include "gaitcont/sim/step_extras.h"
 #include "gaitcont/model/step_record.h"
 
@@ -40,12 +40,6 @@ struct NoSampler {
 };
 
 namespace internal {
-
-inline constexpr long kMaxIntegrationSteps = 200000;
-// How close in time (relative to max(1, t)) a failure function must extrapolate to 0 for an
-// integrator breakdown to count as that failure: the step size collapses to round-off
-// (~1e-14 t) a few steps before a singular failure's zero, far inside this window.
-inline constexpr double kSingularFailureWindow = 1e-9;
 
 template <class T, int N>
 using Vec = Eigen::Matrix<T, N, 1>;
@@ -95,234 +89,6 @@ struct VariationalSystem {
   }
 };
 
-template <int N, class S>
-bool AllFinite(const S& s) {
-  for (int i = 0; i < N; ++i) {
-    if (!std::isfinite(s[i])) return false;
-  }
-  return true;
-}
-
-// What the stance loop found.
-struct StanceEnd {
-  StepOutcome outcome = StepOutcome::kHeelStrike;
-  int failure_index = -1;
-  double t = 0.0;
-  long steps = 0;
-  long rhs = 0;
-  double invariant_drift = 0.0;
-  double min_monitor = std::numeric_limits<double>::infinity();
-  long min_monitor_step = 0;
-};
-
-// The stance loop shared by both flavours. `s0` is the augmented initial state; on return
-// `s_end` holds the augmented state at the end (landed exactly on the event).
-template <class M, class Stepper, class Sys, class Sampler>
-StanceEnd RunStance(const M& model, Sys& sys, Stepper& stepper, const typename Sys::S& s0,
-                    const IntegratorOptions& options, const StepExtras& extras,
-                    std::optional<long> refine_step, Sampler& sampler,
-                    typename Sys::S* s_end) {
-  constexpr int N = M::kStateDim;
-  constexpr int F = M::kNumFailures;
-  using S = typename Sys::S;
-  using State = typename M::State;
-  auto state_of = [](const S& s) { return State(Eigen::Map<const State>(s.data())); };
-
-  StanceEnd end;
-  stepper.Initialize(sys, 0.0, s0);
-  const State x0 = state_of(s0);
-  const double inv0 = extras.track_invariant ? model.Invariant(x0) : 0.0;
-  const double inv_scale = std::max(1.0, std::abs(inv0));
-  double g_prev = model.Guard(x0);
-  end.min_monitor = model.Monitor(x0);
-  // A start on a failure's zero (e.g. thetadot_H = 0, where the seed's flow is 0/0) has failed
-  // before the first step.
-  {
-    const std::array<double, F> fv = model.FailureValues(x0);
-    for (int k = 0; k < F; ++k) {
-      if (fv[k] <= 0.0) {
-        end.outcome = model.FailureOutcome(k);
-        end.failure_index = k;
-        end.rhs = stepper.rhs_evaluations();
-        *s_end = s0;
-        return end;
-      }
-    }
-  }
-
-  S s_tmp;
-  for (;;) {
-    const bool stepped = stepper.Step(sys);
-    ++end.steps;
-    if (!stepped || end.steps > kMaxIntegrationSteps) {
-      // The stepper stays at its last accepted state (x(), t()).
-      const bool finite = AllFinite<N>(stepper.x());
-      end.outcome = finite ? StepOutcome::kIntegratorFailure : StepOutcome::kNonFinite;
-      end.t = finite ? stepper.t() : stepper.t_prev();
-      *s_end = finite ? stepper.x() : stepper.x_prev();
-      if (finite) {
-        // A failure that makes the vector field singular (the seed's UVPDW law at
-        // thetadot_H = 0) collapses the step size just before its function reaches 0: it is
-        // the cause when, extrapolated along the last accepted step, it reaches 0 within
-        // kSingularFailureWindow. Reported at the time reached (that close to the zero).
-        const std::array<double, F> fv = model.FailureValues(state_of(stepper.x()));
-        const std::array<double, F> fv0 = model.FailureValues(state_of(stepper.x_prev()));
-        const double dt = stepper.t() - stepper.t_prev();
-        const double window = kSingularFailureWindow * std::max(1.0, std::abs(stepper.t()));
-        for (int k = 0; k < F; ++k) {
-          const double drop = fv0[k] - fv[k];
-          if (fv[k] > 0.0 && drop > 0.0 && fv[k] * dt <= drop * window) {
-            end.outcome = model.FailureOutcome(k);
-            end.failure_index = k;
-            break;
-          }
-        }
-      }
-      break;
-    }
-    if (InterruptRequested()) {
-      end.outcome = StepOutcome::kInterrupted;
-      end.t = stepper.t();
-      *s_end = stepper.x();
-      break;
-    }
-    const S& s = stepper.x();
-    if (!AllFinite<Sys::kDim>(s)) {
-      end.outcome = StepOutcome::kNonFinite;
-      end.t = stepper.t_prev();
-      *s_end = stepper.x_prev();
-      break;
-    }
-    const double t0 = stepper.t_prev(), t1 = stepper.t();
-    const State x = state_of(s);
-
-    // Candidate events in this step: the first root among the failures and the guard.
-    double t_event = std::numeric_limits<double>::infinity();
-    int event = -2;  // -1: guard, k >= 0: failure k
-    auto locate = [&](auto&& fun, double fa, double fb) {
-      // A step too short to advance t in floating point (odeint's DOPRI5 next to a singular
-      // vector field) has its event at t0; toms748 would throw on the empty bracket.
-      if (!(t1 > t0)) return t0;
-      boost::uintmax_t iters = 100;
-      const double tol = options.event_time_tolerance;
-      auto r = boost::math::tools::toms748_solve(
-          fun, t0, t1, fa, fb, [tol](double a, double b) { return std::abs(b - a) <= tol; },
-          iters);
-      return 0.5 * (r.first + r.second);
-    };
-    const std::array<double, F> fv = model.FailureValues(x);
-    for (int k = 0; k < F; ++k) {
-      if (fv[k] > 0.0) continue;
-      const std::array<double, F> fv0 = model.FailureValues(state_of(stepper.x_prev()));
-      double tk = t0;
-      if (fv0[k] > 0.0) {
-        tk = locate(
-            [&](double t) {
-              stepper.Interpolate(sys, t, s_tmp);
-              return model.FailureValues(state_of(s_tmp))[k];
-            },
-            fv0[k], fv[k]);
-      }
-      if (tk < t_event) {
-        t_event = tk;
-        event = k;
-      }
-    }
-    const double g = model.Guard(x);
-    if (g_prev < 0.0 && g >= 0.0) {
-      const double tg = locate(
-          [&](double t) {
-            stepper.Interpolate(sys, t, s_tmp);
-            return model.Guard(state_of(s_tmp));
-          },
-          g_prev, g);
-      stepper.Interpolate(sys, tg, s_tmp);
-      if (tg <= t_event && model.GuardArmed(state_of(s_tmp))) {
-        t_event = tg;
-        event = -1;
-      }
-    }
-    g_prev = g;
-    // Nothing after the time limit counts: the step then ends at max_time (below).
-    if (t_event > options.max_time) event = -2;
-
-    // Monitor minimum: at the step's end, or on the dense output in the refined steps.
-    const long step_index = end.steps;
-    if (refine_step && (step_index == *refine_step || step_index == *refine_step + 1)) {
-      const double t_hi = std::min(t1, t_event);
-      auto r = boost::math::tools::brent_find_minima(
-          [&](double t) {
-            stepper.Interpolate(sys, t, s_tmp);
-            return model.Monitor(state_of(s_tmp));
-          },
-          t0, t_hi, 40);
-      if (r.second < end.min_monitor) end.min_monitor = r.second;
-    }
-
-    if (event != -2) {
-      // Land on the event with one exact step from the step's start (the interpolant is of
-      // lower order than the step), then polish the heel-strike time by Newton on the guard.
-      double te = t_event;
-      stepper.SingleStep(sys, t0, stepper.x_prev(), te - t0, *s_end);
-      if (event == -1) {
-        for (int it = 0; it < 3; ++it) {
-          const State xe = state_of(*s_end);
-          const double gdot = model.GuardGradient(xe).dot(model.template Flow<double>(xe));
-          const double dt = -model.Guard(xe) / gdot;
-          if (!std::isfinite(dt) || std::abs(dt) > 1e-8 * std::max(1.0, te)) break;
-          te += dt;
-          stepper.SingleStep(sys, t0, stepper.x_prev(), te - t0, *s_end);
-          if (std::abs(dt) <= options.event_time_tolerance) break;
-        }
-        end.outcome = StepOutcome::kHeelStrike;
-      } else {
-        end.outcome = model.FailureOutcome(event);
-        end.failure_index = event;
-      }
-      end.t = te;
-      while (sampler.next() < te) {
-        const double ts = sampler.next();
-        stepper.Interpolate(sys, ts, s_tmp);
-        sampler(ts, state_of(s_tmp));
-      }
-      const double mon = model.Monitor(state_of(*s_end));
-      if (mon < end.min_monitor) {
-        end.min_monitor = mon;
-        end.min_monitor_step = step_index;
-      }
-      break;
-    }
-
-    while (sampler.next() <= std::min(t1, options.max_time)) {
-      const double ts = sampler.next();
-      stepper.Interpolate(sys, ts, s_tmp);
-      sampler(ts, state_of(s_tmp));
-    }
-    const double mon = model.Monitor(x);
-    if (mon < end.min_monitor) {
-      end.min_monitor = mon;
-      end.min_monitor_step = step_index;
-    }
-    if (extras.track_invariant) {
-      end.invariant_drift =
-          std::max(end.invariant_drift, std::abs(model.Invariant(x) - inv0) / inv_scale);
-    }
-    if (t1 >= options.max_time) {
-      // Land on the limit with one exact step, as on an event.
-      end.outcome = StepOutcome::kNoHeelStrike;
-      end.t = options.max_time;
-      if (t1 > options.max_time) {
-        stepper.SingleStep(sys, t0, stepper.x_prev(), options.max_time - t0, *s_end);
-      } else {
-        *s_end = s;
-      }
-      break;
-    }
-  }
-  end.rhs = stepper.rhs_evaluations();
-  return end;
-}
-
 template <int Dim>
 struct Steppers {
   static sim::Dop853<Dim> MakeDop853(const IntegratorOptions& o) {
@@ -345,12 +111,16 @@ StanceEnd RunStanceWithMethod(const M& model, Sys& sys, const typename Sys::S& s
                               const IntegratorOptions& options, const StepExtras& extras,
                               std::optional<long> refine_step, Sampler& sampler,
                               typename Sys::S* s_end) {
+  auto run = [&](auto& stepper) {
+    using Loop = StanceLoop<M, std::remove_reference_t<decltype(stepper)>, Sys, Sampler>;
+    return Loop(model, sys, stepper, options, extras, refine_step, sampler).Run(s0, s_end);
+  };
   if (options.method == IntegrationMethod::kDop853) {
     auto stepper = Steppers<Sys::kDim>::MakeDop853(options);
-    return RunStance(model, sys, stepper, s0, options, extras, refine_step, sampler, s_end);
+    return run(stepper);
   }
   auto stepper = Steppers<Sys::kDim>::MakeDopri5(options);
-  return RunStance(model, sys, stepper, s0, options, extras, refine_step, sampler, s_end);
+  return run(stepper);
 }
 
 template <class M>

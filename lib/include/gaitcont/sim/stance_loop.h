@@ -1,0 +1,324 @@
+// The stance loop of one step, shared by SimulateStep and SimulateStepWithJacobian
+// (sim/hybrid_step.h): integrator steps until the guard is crossed, a failure function
+// reaches zero, the integrator gives up, an interrupt is requested or time runs out.
+//
+// Each integrator step is checked in the order of its named parts: the stepper's own
+// failure, an interrupt, non-finite states, then the first event inside the step (located on
+// the dense output), on which the loop lands with one exact step.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include <boost/math/tools/minima.hpp>
+#include <boost/math/tools/toms748_solve.hpp>
+
+#include "gaitcont/common/interrupt.h"
+#include "gaitcont/model/step_outcome.h"
+#include "gaitcont/sim/integrator_options.h"
+#include "gaitcont/sim/step_extras.h"
+
+namespace gaitcont::internal {
+
+inline constexpr long kMaxIntegrationSteps = 200000;
+// How close in time (relative to max(1, t)) a failure function must extrapolate to 0 for an
+// integrator breakdown to count as that failure: the step size collapses to round-off
+// (~1e-14 t) a few steps before a singular failure's zero, far inside this window.
+inline constexpr double kSingularFailureWindow = 1e-9;
+
+template <int N, class S>
+bool AllFinite(const S& s) {
+  for (int i = 0; i < N; ++i) {
+    if (!std::isfinite(s[i])) return false;
+  }
+  return true;
+}
+
+// What the stance loop found.
+struct StanceEnd {
+  StepOutcome outcome = StepOutcome::kHeelStrike;
+  int failure_index = -1;
+  double t = 0.0;
+  long steps = 0;
+  long rhs = 0;
+  double invariant_drift = 0.0;
+  double min_monitor = std::numeric_limits<double>::infinity();
+  long min_monitor_step = 0;
+};
+
+// What ends the stance inside one integrator step.
+enum class StanceEvent {
+  kNone,     // nothing: the stance goes on
+  kGuard,    // heel strike: the guard crossed upwards while armed
+  kFailure,  // a failure function of the model reached zero
+};
+
+struct StepEvent {
+  StanceEvent kind = StanceEvent::kNone;
+  int failure = -1;  // for kFailure: which failure function
+  // The earliest root found in the step; kept when it lies past the time limit (kind then
+  // kNone), where it still bounds the monitor's refined search.
+  double t = std::numeric_limits<double>::infinity();
+};
+
+template <class M, class Stepper, class Sys, class Sampler>
+class StanceLoop {
+ public:
+  using S = typename Sys::S;
+  using State = typename M::State;
+
+  StanceLoop(const M& model, Sys& sys, Stepper& stepper, const IntegratorOptions& options,
+             const StepExtras& extras, std::optional<long> refine_step, Sampler& sampler)
+      : model_(model),
+        sys_(sys),
+        stepper_(stepper),
+        options_(options),
+        extras_(extras),
+        refine_step_(refine_step),
+        sampler_(sampler) {}
+
+  // Runs the stance from the augmented state s0; on return *s_end holds the augmented state
+  // at the end (landed exactly on the event or the time limit).
+  StanceEnd Run(const S& s0, S* s_end) {
+    stepper_.Initialize(sys_, 0.0, s0);
+    const State x0 = StateOf(s0);
+    inv0_ = extras_.track_invariant ? model_.Invariant(x0) : 0.0;
+    inv_scale_ = std::max(1.0, std::abs(inv0_));
+    g_prev_ = model_.Guard(x0);
+    end_.min_monitor = model_.Monitor(x0);
+    if (FailedAtStart(x0)) {
+      *s_end = s0;
+    } else {
+      while (!Advance(s_end)) {
+      }
+    }
+    end_.rhs = stepper_.rhs_evaluations();
+    return end_;
+  }
+
+ private:
+  static constexpr int N = M::kStateDim;
+  static constexpr int F = M::kNumFailures;
+
+  static State StateOf(const S& s) { return State(Eigen::Map<const State>(s.data())); }
+
+  // A start on a failure's zero (e.g. thetadot_H = 0, where the seed's flow is 0/0) has
+  // failed before the first step.
+  bool FailedAtStart(const State& x0) {
+    const std::array<double, F> fv = model_.FailureValues(x0);
+    for (int k = 0; k < F; ++k) {
+      if (fv[k] <= 0.0) {
+        end_.outcome = model_.FailureOutcome(k);
+        end_.failure_index = k;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // One integrator step and what it ended; true when the stance is over.
+  bool Advance(S* s_end) {
+    const bool stepped = stepper_.Step(sys_);
+    ++end_.steps;
+    if (!stepped || end_.steps > kMaxIntegrationSteps) {
+      EndOnStepperFailure(s_end);
+      return true;
+    }
+    if (InterruptRequested()) {
+      end_.outcome = StepOutcome::kInterrupted;
+      end_.t = stepper_.t();
+      *s_end = stepper_.x();
+      return true;
+    }
+    const S& s = stepper_.x();
+    if (!AllFinite<Sys::kDim>(s)) {
+      end_.outcome = StepOutcome::kNonFinite;
+      end_.t = stepper_.t_prev();
+      *s_end = stepper_.x_prev();
+      return true;
+    }
+    const double t0 = stepper_.t_prev(), t1 = stepper_.t();
+    const State x = StateOf(s);
+    const StepEvent event = FirstEventIn(t0, t1, x);
+    const long step_index = end_.steps;
+    // Monitor minimum: at the step's end, or on the dense output in the refined steps.
+    if (refine_step_ && (step_index == *refine_step_ || step_index == *refine_step_ + 1)) {
+      RefineMonitorMin(t0, std::min(t1, event.t));
+    }
+    if (event.kind != StanceEvent::kNone) {
+      LandOnEvent(event, t0, step_index, s_end);
+      return true;
+    }
+    while (sampler_.next() <= std::min(t1, options_.max_time)) Sample(sampler_.next());
+    RecordMonitor(model_.Monitor(x), step_index);
+    if (extras_.track_invariant) {
+      end_.invariant_drift =
+          std::max(end_.invariant_drift, std::abs(model_.Invariant(x) - inv0_) / inv_scale_);
+    }
+    if (t1 >= options_.max_time) {
+      EndAtTimeLimit(t0, t1, s, s_end);
+      return true;
+    }
+    return false;
+  }
+
+  // The stepper gave up (or took too many steps); it stays at its last accepted state.
+  void EndOnStepperFailure(S* s_end) {
+    const bool finite = AllFinite<N>(stepper_.x());
+    end_.outcome = finite ? StepOutcome::kIntegratorFailure : StepOutcome::kNonFinite;
+    end_.t = finite ? stepper_.t() : stepper_.t_prev();
+    *s_end = finite ? stepper_.x() : stepper_.x_prev();
+    if (!finite) return;
+    // A failure that makes the vector field singular (the seed's UVPDW law at
+    // thetadot_H = 0) collapses the step size just before its function reaches 0: it is the
+    // cause when, extrapolated along the last accepted step, it reaches 0 within
+    // kSingularFailureWindow. Reported at the time reached (that close to the zero).
+    const std::array<double, F> fv = model_.FailureValues(StateOf(stepper_.x()));
+    const std::array<double, F> fv0 = model_.FailureValues(StateOf(stepper_.x_prev()));
+    const double dt = stepper_.t() - stepper_.t_prev();
+    const double window = kSingularFailureWindow * std::max(1.0, std::abs(stepper_.t()));
+    for (int k = 0; k < F; ++k) {
+      const double drop = fv0[k] - fv[k];
+      if (fv[k] > 0.0 && drop > 0.0 && fv[k] * dt <= drop * window) {
+        end_.outcome = model_.FailureOutcome(k);
+        end_.failure_index = k;
+        return;
+      }
+    }
+  }
+
+  // The root of fun on [t0, t1] (fa, fb of opposite signs) by TOMS 748 to the event time
+  // tolerance.
+  template <class Fun>
+  double Locate(Fun&& fun, double t0, double t1, double fa, double fb) const {
+    // A step too short to advance t in floating point (odeint's DOPRI5 next to a singular
+    // vector field) has its event at t0; toms748 would throw on the empty bracket.
+    if (!(t1 > t0)) return t0;
+    boost::uintmax_t iters = 100;
+    const double tol = options_.event_time_tolerance;
+    auto r = boost::math::tools::toms748_solve(
+        fun, t0, t1, fa, fb, [tol](double a, double b) { return std::abs(b - a) <= tol; },
+        iters);
+    return 0.5 * (r.first + r.second);
+  }
+
+  // The first root in the step among the failures and the guard, x the state at t1.
+  StepEvent FirstEventIn(double t0, double t1, const State& x) {
+    StepEvent e;
+    const std::array<double, F> fv = model_.FailureValues(x);
+    for (int k = 0; k < F; ++k) {
+      if (fv[k] > 0.0) continue;
+      const std::array<double, F> fv0 = model_.FailureValues(StateOf(stepper_.x_prev()));
+      double tk = t0;
+      if (fv0[k] > 0.0) {
+        tk = Locate(
+            [&](double t) {
+              stepper_.Interpolate(sys_, t, s_tmp_);
+              return model_.FailureValues(StateOf(s_tmp_))[k];
+            },
+            t0, t1, fv0[k], fv[k]);
+      }
+      if (tk < e.t) {
+        e.t = tk;
+        e.kind = StanceEvent::kFailure;
+        e.failure = k;
+      }
+    }
+    const double g = model_.Guard(x);
+    if (g_prev_ < 0.0 && g >= 0.0) {
+      const double tg = Locate(
+          [&](double t) {
+            stepper_.Interpolate(sys_, t, s_tmp_);
+            return model_.Guard(StateOf(s_tmp_));
+          },
+          t0, t1, g_prev_, g);
+      stepper_.Interpolate(sys_, tg, s_tmp_);
+      if (tg <= e.t && model_.GuardArmed(StateOf(s_tmp_))) {
+        e.t = tg;
+        e.kind = StanceEvent::kGuard;
+        e.failure = -1;
+      }
+    }
+    g_prev_ = g;
+    // Nothing after the time limit counts: the step then ends at max_time.
+    if (e.t > options_.max_time) e.kind = StanceEvent::kNone;
+    return e;
+  }
+
+  void RefineMonitorMin(double t0, double t_hi) {
+    auto r = boost::math::tools::brent_find_minima(
+        [&](double t) {
+          stepper_.Interpolate(sys_, t, s_tmp_);
+          return model_.Monitor(StateOf(s_tmp_));
+        },
+        t0, t_hi, 40);
+    if (r.second < end_.min_monitor) end_.min_monitor = r.second;
+  }
+
+  // Lands on the event with one exact step from the step's start (the interpolant is of
+  // lower order than the step), then polishes the heel-strike time by Newton on the guard.
+  void LandOnEvent(const StepEvent& e, double t0, long step_index, S* s_end) {
+    double te = e.t;
+    stepper_.SingleStep(sys_, t0, stepper_.x_prev(), te - t0, *s_end);
+    if (e.kind == StanceEvent::kGuard) {
+      for (int it = 0; it < 3; ++it) {
+        const State xe = StateOf(*s_end);
+        const double gdot = model_.GuardGradient(xe).dot(model_.template Flow<double>(xe));
+        const double dt = -model_.Guard(xe) / gdot;
+        if (!std::isfinite(dt) || std::abs(dt) > 1e-8 * std::max(1.0, te)) break;
+        te += dt;
+        stepper_.SingleStep(sys_, t0, stepper_.x_prev(), te - t0, *s_end);
+        if (std::abs(dt) <= options_.event_time_tolerance) break;
+      }
+      end_.outcome = StepOutcome::kHeelStrike;
+    } else {
+      end_.outcome = model_.FailureOutcome(e.failure);
+      end_.failure_index = e.failure;
+    }
+    end_.t = te;
+    while (sampler_.next() < te) Sample(sampler_.next());
+    RecordMonitor(model_.Monitor(StateOf(*s_end)), step_index);
+  }
+
+  // Lands on the time limit with one exact step, as on an event.
+  void EndAtTimeLimit(double t0, double t1, const S& s, S* s_end) {
+    end_.outcome = StepOutcome::kNoHeelStrike;
+    end_.t = options_.max_time;
+    if (t1 > options_.max_time) {
+      stepper_.SingleStep(sys_, t0, stepper_.x_prev(), options_.max_time - t0, *s_end);
+    } else {
+      *s_end = s;
+    }
+  }
+
+  void Sample(double ts) {
+    stepper_.Interpolate(sys_, ts, s_tmp_);
+    sampler_(ts, StateOf(s_tmp_));
+  }
+
+  void RecordMonitor(double mon, long step_index) {
+    if (mon < end_.min_monitor) {
+      end_.min_monitor = mon;
+      end_.min_monitor_step = step_index;
+    }
+  }
+
+  const M& model_;
+  Sys& sys_;
+  Stepper& stepper_;
+  const IntegratorOptions& options_;
+  const StepExtras& extras_;
+  const std::optional<long> refine_step_;
+  Sampler& sampler_;
+
+  StanceEnd end_;
+  double inv0_ = 0.0;
+  double inv_scale_ = 1.0;
+  double g_prev_ = 0.0;
+  S s_tmp_;
+};
+
+}  // namespace gaitcont::internal
