@@ -75,11 +75,13 @@ TEST(StopTokenTest, AnotherThreadsStoppedCallLeavesThisThreadsGaitAlone) {
       if (!TableIGait().converged) ++stopped_runs;
     }
   });
+  // This thread computes until thread A has run stopped calls meanwhile (bounded, so that a
+  // thread that never starts fails the test rather than hanging it).
   std::vector<GaitResult> mine;
-  for (int k = 0; k < 5; ++k) mine.push_back(TableIGait());
+  while ((mine.size() < 5 || stopped_runs < 3) && mine.size() < 2000) mine.push_back(TableIGait());
   done = true;
   a.join();
-  EXPECT_GT(stopped_runs.load(), 0);
+  EXPECT_GE(stopped_runs.load(), 3);
   for (const GaitResult& g : mine) {
     ASSERT_TRUE(g.converged);
     EXPECT_EQ(g.fixed_point.z, reference.fixed_point.z);
