@@ -109,6 +109,9 @@ Command AddScanCommand(CLI::App& app) {
       sub, [args, sub]() {
         const Args& a = *args;
         MpiSession session;
+        // An error that ends this rank alone aborts the whole job in ~MpiSession, before
+        // main() could print it: it is printed here first, naming the rank.
+        auto body = [&]() -> int {
         const MpiWorld& world = session.world();
         const bool root = world.rank == 0;
         // Everything that can be wrong with the input is found before any work, on every
@@ -187,8 +190,13 @@ Command AddScanCommand(CLI::App& app) {
         if (root) {
           if (checkpoint) {
             lines = checkpoint->resumed();
-            if (!lines.empty() || !a.quiet) std::cerr << fmt::format("scan: resumed {} of {} lines from {}\n", lines.size(),
-                                     grid.lines(), o.checkpoint);
+            if (!lines.empty()) {
+              std::cerr << fmt::format("scan: resumed {} of {} lines from {}\n", lines.size(),
+                                       grid.lines(), o.checkpoint);
+            } else if (!a.quiet) {
+              std::cerr << fmt::format("scan: checkpoint {} (finished lines are kept there until "
+                                       "the CSV is written)\n", o.checkpoint);
+            }
           }
           for (long k = 0; k < grid.lines(); ++k) {
             if (!lines.count(k)) todo.push_back(k);
@@ -251,6 +259,13 @@ Command AddScanCommand(CLI::App& app) {
           for (const auto& f : RenderScanFigures(a.csv, fo)) std::cout << "wrote " << f << "\n";
         }
         return kExitOk;
+        };
+        try {
+          return body();
+        } catch (const std::exception& e) {
+          session.ReportAbort(e.what());
+          throw;
+        }
       }};
 }
 

@@ -19,6 +19,7 @@
 #include <cstring>
 #include <exception>
 #include <functional>
+#include <iostream>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -233,5 +234,10 @@ MpiRun MpiComputeLines(const MpiWorld&, const ScanSetup&, const std::vector<long
 }
 
 #endif  // GAITCONT_HAVE_MPI
+
+void MpiSession::ReportAbort(std::string_view what) const {
+  if (!world_.active || together_ || world_.size <= 1) return;
+  std::cerr << fmt::format("gaitcont: failed on MPI rank {}: {}\n", world_.rank, what) << std::flush;
+}
 
 }  // namespace gaitcont::cli

@@ -3,6 +3,8 @@
 // between ranks.
 #pragma once
 
+#include <string_view>
+
 #include <functional>
 #include <map>
 #include <string>
@@ -31,6 +33,10 @@ class MpiSession {
   // All ranks leave together from here on (bad input agreed on): an exception then finalises
   // MPI; otherwise an exception leaving a rank aborts the job (the others would wait).
   void ExitTogether() { together_ = true; }
+  // Before an exception leaves a rank that will abort the job: prints
+  // "gaitcont: failed on MPI rank R: WHAT" to stderr (nothing when the ranks leave together
+  // or no job runs, where main() reports the error itself).
+  void ReportAbort(std::string_view what) const;
 
  private:
   MpiWorld world_;

@@ -12,8 +12,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cli/cli_test_util.h"
@@ -23,14 +25,8 @@ namespace {
 
 using testing::CliResult;
 
-// Runs gaitcont ARGS with the soft limit of `resource` set to `value` for the child only.
-CliResult RunWithLimit(int resource, rlim_t value, const std::vector<std::string>& args) {
-  rlimit old {};
-  ::getrlimit(resource, &old);
-  rlimit limit = old;
-  limit.rlim_cur = value;
-  if (limit.rlim_max != RLIM_INFINITY && limit.rlim_max < limit.rlim_cur) limit.rlim_cur = limit.rlim_max;
-  ::setrlimit(resource, &limit);
+// Runs `all` (all[0] looked up in PATH), stdout and stderr captured together.
+CliResult Spawn(std::vector<std::string> all) {
   int fds[2];
   CliResult r;
   if (::pipe(fds) == 0) {
@@ -41,13 +37,11 @@ CliResult RunWithLimit(int resource, rlim_t value, const std::vector<std::string
     posix_spawn_file_actions_adddup2(&actions, fds[1], 2);
     posix_spawn_file_actions_addclose(&actions, fds[0]);
     posix_spawn_file_actions_addclose(&actions, fds[1]);
-    std::vector<std::string> all = {GAITCONT_CLI};
-    all.insert(all.end(), args.begin(), args.end());
     std::vector<char*> argv;
     for (auto& a : all) argv.push_back(a.data());
     argv.push_back(nullptr);
     pid_t pid = -1;
-    const int err = ::posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+    const int err = ::posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
     ::close(fds[1]);
     if (err == 0) {
@@ -60,6 +54,20 @@ CliResult RunWithLimit(int resource, rlim_t value, const std::vector<std::string
     }
     ::close(fds[0]);
   }
+  return r;
+}
+
+// Runs gaitcont ARGS with the soft limit of `resource` set to `value` for the child only.
+CliResult RunWithLimit(int resource, rlim_t value, const std::vector<std::string>& args) {
+  rlimit old {};
+  ::getrlimit(resource, &old);
+  rlimit limit = old;
+  limit.rlim_cur = value;
+  if (limit.rlim_max != RLIM_INFINITY && limit.rlim_max < limit.rlim_cur) limit.rlim_cur = limit.rlim_max;
+  ::setrlimit(resource, &limit);
+  std::vector<std::string> all = {GAITCONT_CLI};
+  all.insert(all.end(), args.begin(), args.end());
+  const CliResult r = Spawn(std::move(all));
   ::setrlimit(resource, &old);
   return r;
 }
@@ -103,6 +111,28 @@ TEST(Threads, ScanWhoseCheckpointWriteFailsWhileWorkersRunEndsCleanly) {
   EXPECT_NE(r.out.find("File too large"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("terminate called"), std::string::npos) << r.out;
   EXPECT_FALSE(std::filesystem::exists(dir + "/map.csv"));  // no partial result as the result
+}
+
+TEST(Threads, MpiScanWhoseCheckpointWriteFailsEndsTheJobNamingTheError) {
+  // The same full disk under `mpirun -n 2`: rank 0's checkpoint append fails while its worker
+  // thread computes and rank 1 sends lines. The job must end with the error named (before
+  // MPI_Abort ends the other rank), not with "terminate called" or a silent exit 1. The
+  // shared-memory transport is left out (it needs files larger than the limit).
+  if (std::system("command -v mpirun > /dev/null 2>&1") != 0) GTEST_SKIP() << "no mpirun";
+  const std::string dir = testing::TempDir("threads_mpi_fsize");
+  std::vector<std::string> args = {"mpirun", "--allow-run-as-root", "--oversubscribe", "--mca",
+                                   "btl", "self,tcp", "-n", "2", GAITCONT_WITH_FILE_LIMIT, "2000",
+                                   GAITCONT_CLI, "scan", "--grid", "psi=-0.1:0.1:40,R=0.1:0.4:4",
+                                   "--csv", dir + "/map.csv"};
+  const CliResult r = Spawn(args);
+  EXPECT_GT(r.exit_code, 0) << r.out;
+  EXPECT_LT(r.exit_code, 128) << r.out;
+  EXPECT_NE(r.out.find("gaitcont: failed on MPI rank 0: cannot append to the checkpoint"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("File too large"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("terminate called"), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/map.csv"));
 }
 
 }  // namespace

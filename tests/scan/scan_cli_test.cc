@@ -105,7 +105,8 @@ TEST(ScanCliTest, StoppedRunResumesToTheSameBytesWithoutRecomputing) {
       RunCli("scan --params " + TableOneFile() +
              " --grid psi=-0.06:0.06:5,R=0.2:0.35:3 --fresh --csv " + csv);
   EXPECT_EQ(fresh.exit_code, 0) << fresh.out;
-  EXPECT_NE(fresh.out.find("resumed 0 of 5 lines"), std::string::npos) << fresh.out;
+  EXPECT_EQ(fresh.out.find("resumed"), std::string::npos) << fresh.out;  // none kept
+  EXPECT_NE(fresh.out.find("scan: 15/15 points"), std::string::npos) << fresh.out;
 }
 
 TEST(ScanCliTest, InterruptedRunKeepsAConsistentCheckpointAndResumes) {

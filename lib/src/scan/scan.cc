@@ -616,7 +616,7 @@ ScanResult RunScan(const ReturnMap& map, const ScanOptions& options,
     checkpoint = std::make_unique<ScanCheckpoint>(options.checkpoint, setup, options.fresh);
     lines = checkpoint->resumed();
     result.lines_resumed = static_cast<long>(lines.size());
-    if (log) {
+    if (log && result.lines_resumed > 0) {
       log(fmt::format("scan: resumed {} of {} lines from {}", result.lines_resumed,
                       result.lines_total, checkpoint->path()));
     }
