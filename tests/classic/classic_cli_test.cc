@@ -25,7 +25,7 @@ using ::gaitcont::testing::RunCli;
 using ::gaitcont::testing::TempDir;
 
 // The CLI's default integration tolerance rtol = 1e-11 and Newton's residual 1e-12: the
-// brief's 1e-9 for the published simplest-walker fixed point holds with two decades of margin.
+// 1e-9 asked for the published simplest-walker fixed point holds with two decades of margin.
 constexpr double kCliTolerance = 1e-9;
 
 // The block of `gaitcont models` output that describes one model (up to the blank line).

@@ -42,7 +42,7 @@ constexpr double kRtol = 1e-12;
 constexpr double kAtol = 1e-14;
 // Two codings of the same equations agree to round-off: |qdd| ~ 10 rad/s^2 at 1e-15 relative.
 constexpr double kEquationTolerance = 1e-12;
-// The brief's tolerance between the seed model and the independent compass gait (both
+// The tolerance asked between the seed model and the independent compass gait (both
 // integrated at kRtol; measured 1e-13 in the fixed points).
 constexpr double kIndependentTolerance = 1e-9;
 // Newton stops at ||P(z) - z|| <= 1e-12 (rates ~1 rad/s); with |1 - mu| >= 0.8 the fixed

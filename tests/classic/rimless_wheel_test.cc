@@ -30,7 +30,7 @@ using Map = ModelReturnMap<RimlessWheel>;
 
 // Integration tolerance of these tests: local relative error 1e-13 per step. At 1e-12 the
 // exact multiplier errs by 1.0e-12 (the variational equations near the slow top of the
-// stance), at the brief's limit; at 1e-13 by 1e-13 (docs/validation.md).
+// stance), at the 1e-12 asked of the validation (docs/validation.md); at 1e-13 by 1e-13 (docs/validation.md).
 constexpr double kRtol = 1e-13;
 constexpr double kAtol = 1e-15;
 // One step of the return map (and its exact derivative) is accurate to a few rtol: measured
@@ -38,11 +38,11 @@ constexpr double kAtol = 1e-15;
 // vault threshold, where the stance is slowest) over 0.99..4 rad/s.
 constexpr double kMapTolerance = 20 * kRtol;
 // The Newton iteration stops at ||P(z) - z|| <= 1e-14; the fixed point then errs by the map's
-// error divided by 1 - multiplier (= 2 at multiplier 1/2): well inside the brief's 1e-12.
+// error divided by 1 - multiplier (= 2 at multiplier 1/2): well inside the 1e-12 asked of it.
 constexpr double kResidualTolerance = 1e-14;
 constexpr double kFixedPointTolerance = 1e-12;
 // The exact multiplier comes from the variational equations, integrated at kRtol with the
-// state: the brief requires 1e-12 (measured 1e-13).
+// state: 1e-12 asked of it (measured 1e-13).
 constexpr double kExactMultiplierTolerance = 1e-12;
 // Central differences with h = 0.05 cbrt(rtol) = 2.3e-6 relative: the truncation error
 // h^2 |P^(3)| / 6 is 3e-13 (measured 6.3e-10 at h = 1e-4, scaling as h^2), but the map's
@@ -51,7 +51,7 @@ constexpr double kExactMultiplierTolerance = 1e-12;
 // asserted at 5e-10, 3.5x the worst measured (docs/validation.md).
 constexpr double kFdMultiplierTolerance = 5e-10;
 // Ridders' extrapolation of the central differences (poincare/ridders_jacobian.h) from
-// h = 0.1 (relative): the brief's 1e-12 for the finite-difference method too (measured
+// h = 0.1 (relative): the exact multiplier's 1e-12 for the finite-difference method too (measured
 // 7e-14 and 1.9e-13 at the two slopes).
 constexpr double kRiddersMultiplierTolerance = 1e-12;
 
@@ -184,7 +184,7 @@ void CheckTedrakeExample(const std::string& name) {
   EXPECT_NEAR(exact.multipliers[0].re, cf.Multiplier(), kExactMultiplierTolerance);
   EXPECT_NEAR(exact.multipliers[0].re, v["multiplier"].as<double>(), kExactMultiplierTolerance);
   EXPECT_NEAR(fd.multipliers[0].re, cf.Multiplier(), kFdMultiplierTolerance);
-  // Finite differences extrapolated by Ridders' tableau reach the brief's 1e-12.
+  // Finite differences extrapolated by Ridders' tableau reach the 1e-12 of the exact multipliers.
   for (double h0 : {3e-3, 1e-2, 3e-2, 1e-1, 3e-1}) {
     const FloquetResult f = ComputeFloquetRidders(map, s.z, h0);
     std::printf("[ measured ] ridders h0 = %.0e: |mu_fd - cos^2 2a| = %.1e (%ld maps)\n", h0,

@@ -33,13 +33,13 @@ using ::gaitcont::testing::Doubles;
 using ::gaitcont::testing::MultiplierError;
 using Map = ModelReturnMap<SimplestWalker>;
 
-// Integration tolerance of these tests (the brief: "our integrator at rtol 1e-12 or so").
+// Integration tolerance of these tests (the benchmark values are matched with the integrator at rtol 1e-12).
 constexpr double kRtol = 1e-12;
 constexpr double kAtol = 1e-14;
 // Newton stops at ||P(z) - z|| <= 1e-13, a few times the map's own error at kRtol (measured
 // ~1e-14 over a step of 3.9 time units); the fixed point errs by that over |1 - mu| >= 0.8.
 constexpr double kResidualTolerance = 1e-13;
-// The brief's tolerance for Bhounsule's 15-digit values, fixed points and exact multipliers.
+// The tolerance asked for Bhounsule's 15-digit values, fixed points and exact multipliers.
 // Those of 2014 were reproduced independently to 8e-14 / 3.5e-12 (yaml), the 2013 code's
 // differ from them by 2e-11 (its fsolve tolerance 1e-12), so 1e-10 holds with margin.
 constexpr double kPublishedTolerance = 1e-10;
@@ -57,7 +57,7 @@ constexpr double kFourDigits = 5e-4;
 // (stable) and 8.3e-7 (unstable). Asserted at the DP truncation bound's 5e-6.
 constexpr double kFdMultiplierTolerance = 5e-6;
 // Ridders' extrapolated differences from h = 0.1: measured 1.8e-11 on the stable gait
-// (against 1.7e-7 for plain differences); asserted at 1e-10, the brief's bound for the
+// (against 1.7e-7 for plain differences); asserted at 1e-10, the bound for the
 // exact multipliers, a margin of 5.
 constexpr double kRiddersMultiplierTolerance = 1e-10;
 // The post-strike phidot is (1 - cos 2theta) thetadot exactly, so DP has rank 2 and its third

@@ -102,7 +102,7 @@ Eigen::Matrix<T, N, 1> Lift(const Eigen::Matrix<double, N, 1>& x) {
 
 // How a flavour differentiates a function f: R^N -> R^M given as a generic lambda that takes
 // Eigen::Matrix<S, N, 1> and returns Eigen::Matrix<S, M, 1> for any scalar S.
-//  - double: central differences, the oracle the brief asks for;
+//  - double: central differences, an oracle independent of the templates' derivatives;
 //  - Jet: forward-mode automatic differentiation through the same templates.
 template <class T>
 struct Flavour;

@@ -35,7 +35,7 @@ struct BadValue {
   std::string range;  // as the message must state it
 };
 
-// The brief's list: m <= 0, m_T < 0, I < 0, a <= 0, R >= l, |psi| >= pi/2, phi < 0,
+// The inadmissible values: m <= 0, m_T < 0, I < 0, a <= 0, R >= l, |psi| >= pi/2, phi < 0,
 // phi >= pi/2, g <= 0, and the other fields' bounds, plus NaN and inf everywhere.
 std::vector<BadValue> BadValues() {
   std::vector<BadValue> v = {

@@ -22,7 +22,7 @@ namespace {
 using test_util::MatricesNear;
 using State = TorsoBiped::State;
 
-// The brief's bound for the invariants; the integration runs at rtol 1e-11 (IntegratorOptions
+// The bound asked for the invariants; the integration runs at rtol 1e-11 (IntegratorOptions
 // default), so a drift above 1e-10 means the equations, not the integrator, are off.
 constexpr double kInvariantTolerance = 1e-10;
 // Eq. (43) integrates the same vector field as Eq. (42) through different code paths.

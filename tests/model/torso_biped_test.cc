@@ -1,5 +1,5 @@
 // The equations of the seed walker [UVPDW] (model/torso_biped.h) against oracles written here:
-// the body positions of shared/MODEL.md, their velocities, the kinetic energy they give, the
+// the body positions of docs/model.md, their velocities, the kinetic energy they give, the
 // Christoffel symbols of M by differentiation, the potential's gradient, and the constrained
 // 3-DOF form of Eqs. (6)-(9). Typed over double (derivatives by central differences) and
 // ceres::Jet (the same templates differentiated exactly, as the variational equations do).
@@ -36,7 +36,7 @@ constexpr double kAccelerationTolerance = 1e-12;
 constexpr int kSamples = 25;
 
 // ---------------------------------------------------------------------------------------------
-// The oracle: bodies of shared/MODEL.md, written out here, with their velocity Jacobians
+// The oracle: bodies of docs/model.md, written out here, with their velocity Jacobians
 // d(velocity)/d(thetadot) by hand (checked against the positions' derivatives below).
 
 template <class S>

@@ -1,4 +1,6 @@
-// The scan's checkpoint file (scan/scan.h, ScanCheckpoint).
+// The scan's checkpoint file (scan/checkpoint.h).
+#include "gaitcont/scan/checkpoint.h"
+
 #include <fcntl.h>
 #include <sys/file.h>
 #include <sys/stat.h>
@@ -15,7 +17,6 @@
 
 #include "gaitcont/common/input_file.h"
 #include "gaitcont/common/output_file.h"
-#include "gaitcont/scan/scan.h"
 
 namespace gaitcont {
 

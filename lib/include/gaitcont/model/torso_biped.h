@@ -14,7 +14,7 @@
 // State of the flow: x = [theta1 theta2 thetadot1 thetadot2]; theta3 follows from the BHM,
 // theta3 = (theta1 + theta2)/2 + psi (Eq. 3), thetadot3 = (thetadot1 + thetadot2)/2 (Eq. 4).
 //
-// Where the derivation differs from the printed text (see shared/MODEL.md):
+// Where the derivation differs from the printed text (see docs/model.md):
 //  - the CoM Jacobian is derived from Eqs. (33)-(34) rather than copied from Eq. (38), whose
 //    `M R sin(theta1)` term has the wrong sign; tests check it against finite differences;
 //  - gravity is written for a ground sloped by gamma (our extension): in the slope-aligned
@@ -110,7 +110,7 @@ Vec3<T> Bias(const TorsoBipedParams& p, const Vec3<T>& th, const Vec3<T>& thd) {
   const T s12 = sin(th[0] - th[1]), s13 = sin(th[0] - th[2]);
   const T w1 = thd[0] * thd[0], w2 = thd[1] * thd[1], w3 = thd[2] * thd[2];
   Vec3<T> h;
-  // Christoffel terms (shared/MODEL.md, checked there symbolically and here by energy).
+  // Christoffel terms (docs/model.md, checked there symbolically and here by energy).
   h[0] = -R * K * s1 * w1 + mb * (R * s2 - lR * s12) * w2 + mTlT * (lR * s13 - R * s3) * w3;
   h[1] = mb * lR * s12 * w1;
   h[2] = -mTlT * lR * s13 * w1;

@@ -4,7 +4,7 @@
 // Extended coordinates q = [x1 z1 th1  x2 z2 th2  x3 z3 th3] (Eq. 10): for leg i, (x_i, z_i)
 // is the centre of its foot circle; (x3, z3) is the hip and th3 the torso. Mbar is block
 // diagonal, each body's mass matrix written at its reference point (the paper never gives
-// Mbar; this is our choice, documented in shared/MODEL.md). The seven rows of J_I are those
+// Mbar; this is our choice, documented in docs/model.md). The seven rows of J_I are those
 // of Eq. (19) (its 4th row is garbled in the text): hips coincide (Eqs. 12-15), leg 2 rolls
 // (Eqs. 16-17), the BHM holds (Eq. 18).
 #pragma once

@@ -66,7 +66,7 @@ class TorsoBiped {
     return torso_biped::StanceFlow<T>(k_, x);
   }
 
-  // Heel strike (shared/MODEL.md): theta1 + theta2 crosses 0 upwards after mid-stance.
+  // Heel strike (docs/model.md): theta1 + theta2 crosses 0 upwards after mid-stance.
   double Guard(const State& x) const { return x[0] + x[1]; }
   Eigen::Matrix<double, 1, 4> GuardGradient(const State&) const { return {1.0, 1.0, 0.0, 0.0}; }
   // The root theta1 = -theta2 counts only after mid-stance, the legs apart (theta_H > 0);

@@ -1,5 +1,5 @@
 # Table I of [UVPDW] (Asano, "Underactuated virtual passive dynamic walking with an upper
-# body"), as read back in shared/MODEL.md; psi is not stated in the paper (0 here) and
+# body"), as read back in docs/model.md; psi is not stated in the paper (0 here) and
 # phi = 0.01 rad is the virtual slope of Fig. 8. Units: kg, m, kg m^2, rad, m/s^2.
 model: torso_biped
 m: 5.0        # leg mass

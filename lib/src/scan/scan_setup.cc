@@ -1,0 +1,487 @@
+#include "gaitcont/scan/scan_setup.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <stdexcept>
+
+#include "gaitcont/common/demand.h"
+#include "gaitcont/common/interrupt.h"
+#include "gaitcont/continuation/gait_finder.h"
+
+namespace gaitcont {
+
+std::uint64_t Fnv1a64(std::string_view text) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+namespace {
+
+// Numbers round-trip (continuation/branch_output.cc's convention); no value, no text.
+std::string Num(double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string(); }
+
+std::vector<std::pair<std::string, double>> Settings(const Grid& grid,
+                                                     const std::vector<double>& x) {
+  std::vector<std::pair<std::string, double>> s;
+  for (std::size_t k = 0; k < grid.axes.size(); ++k) s.emplace_back(grid.axes[k].name, x[k]);
+  return s;
+}
+
+std::string GaitFailure(const GaitResult& g) {
+  const FixedPointSummary& f = g.fixed_point;
+  if (!g.converged && !g.attempts.empty()) {
+    // The gait finder: what ended the first homotopy that located an end (the branch of the
+    // neighbour or the reference stops before this cell: a fold, or a physical end), else
+    // no gait found by any strategy.
+    for (const auto& a : g.attempts) {
+      if (!a.end.empty()) return a.end == "fold" ? "beyond_fold" : a.end;
+    }
+    return "no_gait_found";
+  }
+  if (!g.converged) {
+    if ((f.termination == FixedPointTermination::kStepFailed ||
+         f.termination == FixedPointTermination::kWarmupFailed) &&
+        !f.record.ok()) {
+      return std::string(ToString(f.record.outcome));
+    }
+    return std::string(ToString(f.termination));
+  }
+  if (!g.record.ok()) return std::string(ToString(g.record.outcome));
+  const FloquetResult* fl = g.floquet();
+  if (fl == nullptr || !fl->ok) return "floquet_failed";
+  return "ok";
+}
+
+// A gait cell at grid index `index`, the work map set to its parameters; status
+// invalid_parameters (and false) when the model refuses the set.
+bool StartCell(const Grid& grid, ReturnMap* work, long index, ScanPoint* p) {
+  p->index = index;
+  p->coordinates = grid.Point(index);
+  try {
+    work->SetParameters(Settings(grid, p->coordinates), {});
+  } catch (const std::invalid_argument&) {
+    p->status = "invalid_parameters";
+    return false;
+  }
+  return true;
+}
+
+// The cell's status and, when it has a gait, the gait's numbers; `from` (optional) is the
+// solved cell it was reached from.
+void FinishCell(const GaitResult& g, const ScanPoint* from, ScanPoint* p) {
+  p->status = GaitFailure(g);
+  p->iterations = g.fixed_point.iterations;
+  if (!p->ok()) return;
+  p->z = g.fixed_point.z;
+  p->residual = g.fixed_point.residual;
+  p->figures = g.figures;
+  p->max_multiplier_abs = g.max_multiplier_abs();
+  p->stable = g.stable();
+  if (from != nullptr) p->step_change = (p->z - from->z).lpNorm<Eigen::Infinity>();
+}
+
+}  // namespace
+
+ScanSetup::ScanSetup(const ReturnMap& map, const ScanOptions& options)
+    : options_(options), map_(map.Clone()) {
+  options_.progress = nullptr;
+  std::string why;
+  if (!options_.IsValid(&why)) throw std::invalid_argument(why);
+  const Grid& g = options_.grid;
+  if (options_.kind == ScanKind::kGait) {
+    const auto info = map_->parameter_info();
+    for (const auto& a : g.axes) {
+      const auto it = std::find_if(info.begin(), info.end(),
+                                   [&](const ParameterInfo& p) { return p.name == a.name; });
+      if (it == info.end()) {
+        std::string names;
+        for (const auto& p : info) {
+          if (!names.empty()) names += ", ";
+          names += p.name;
+        }
+        throw std::invalid_argument(
+            fmt::format("--grid: '{}' is not a parameter of model {}: allowed {}", a.name,
+                        map_->model_name(), names));
+      }
+      // Each end of each axis on its own must be admitted (ranges such as R >= 0); whether
+      // a combination is (R < a + b) is the point's business: invalid_parameters.
+      for (double v : {a.lo, a.hi}) {
+        auto m = map_->Clone();
+        try {
+          m->SetParameter(a.name, v);
+        } catch (const std::invalid_argument& e) {
+          throw std::invalid_argument(fmt::format("--grid: axis {}: {}", a.name, e.what()));
+        }
+      }
+    }
+    return;
+  }
+  // Basin: the axes are section coordinates.
+  const auto names = map_->section_names();
+  std::string list;
+  for (const auto& n : names) {
+    if (!list.empty()) list += ", ";
+    list += n;
+  }
+  for (const auto& a : g.axes) {
+    const auto it = std::find(names.begin(), names.end(), a.name);
+    if (it == names.end()) {
+      throw std::invalid_argument(
+          fmt::format("--grid: '{}' is not a section coordinate of model {}: allowed {}", a.name,
+                      map_->model_name(), list));
+    }
+    section_axis_.push_back(static_cast<int>(it - names.begin()));
+  }
+  GaitFinderOptions fo;
+  fo.gait = options_.gait;
+  const GaitResult gr = FindGait(*map_, fo);
+  const std::string f = GaitFailure(gr);
+  if (f != "ok") {
+    failure_ = fmt::format("no gait at the model's parameters ({}): {}", f, gr.fixed_point.message);
+    return;
+  }
+  z_star_ = gr.fixed_point.z;
+}
+
+std::string ScanSetup::Header() const {
+  std::string h = "index";
+  for (const auto& a : grid().axes) {
+    h += ',';
+    h += a.name;
+  }
+  if (options_.kind == ScanKind::kGait) {
+    h += ",status,speed,period,step_length,max_multiplier_abs,stable";
+    for (const auto& n : map_->section_names()) {
+      h += ',';
+      h += n;
+    }
+    h += ",residual,iterations,warm_start,found_by,branch_switch";
+    if (options_.all_gaits) h += ",gaits,other_gaits";
+  } else {
+    h += ",status,steps,distance";
+  }
+  h += '\n';
+  return h;
+}
+
+std::string ScanSetup::Signature() const {
+  const ReturnMap& m = *map_;
+  std::string s = fmt::format("kind={}\nmodel={}\ngrid={}\n", ToString(options_.kind),
+                              m.model_name(), grid().Spec());
+  for (const auto& p : m.parameter_info())
+    s += fmt::format("{}={}\n", p.name, Num(m.GetParameter(p.name)));
+  for (const auto& c : m.choice_info()) s += fmt::format("{}={}\n", c.name, m.GetChoice(c.name));
+  const IntegratorOptions& io = m.integrator();
+  s += fmt::format("integrator={} rtol={} atol={} max_time={} event_tol={}\n", ToString(io.method),
+                   io.rtol, io.atol, io.max_time, io.event_time_tolerance);
+  const FixedPointOptions& f = options_.gait.fixed_point;
+  s += fmt::format(
+      "solver={} jacobian={} warmup={} warmup_tol={} max_iter={} residual_tol={} fd_step={} "
+      "floquet_exact={} floquet_fd={} warm_start={} all_gaits={}\n",
+      ToString(f.solver), ToString(f.jacobian), f.warmup_steps, f.warmup_tolerance,
+      f.max_iterations, f.residual_tolerance, f.fd_relative_step, options_.gait.floquet_exact,
+      options_.gait.floquet_fd, options_.warm_start, options_.all_gaits);
+  if (f.initial_guess) s += fmt::format("guess={}\n", fmt::join(*f.initial_guess, ","));
+  if (options_.kind == ScanKind::kBasin) {
+    s += fmt::format("max_steps={} tol={}\n", options_.max_steps, options_.tolerance);
+  }
+  return s;
+}
+
+std::uint64_t ScanSetup::SignatureHash() const { return Fnv1a64(Signature()); }
+
+ScanPoint ScanSetup::SolveGaitPoint(ReturnMap* work, long index, const ScanPoint* previous,
+                                    bool* interrupted) const {
+  ScanPoint p;
+  if (!StartCell(grid(), work, index, &p)) return p;
+  const bool have_previous = previous != nullptr && previous->ok() && options_.warm_start;
+  GaitResult g;
+  bool solved = false;
+  if (have_previous) {
+    // Warm: Newton from the previous cell's gait.
+    GaitOptions go = options_.gait;
+    go.fixed_point.initial_guess = previous->z;
+    g = SolveGait(*work, go);
+    solved = GaitFailure(g) == "ok";
+    // Newton from a neighbour can land on another gait where two coexist (near a fold): a
+    // change of stability, or a jump of z* much larger than the previous cell's, is checked
+    // by following the neighbour's gait to this cell (homotopy), which stays on its branch.
+    if (solved) {
+      const double jump = (g.fixed_point.z - previous->z).lpNorm<Eigen::Infinity>();
+      const bool suspicious = g.stable() != previous->stable ||
+                              (previous->step_change > 0 && jump > 4.0 * previous->step_change);
+      if (suspicious) {
+        GaitFinderOptions fo;
+        fo.gait = options_.gait;
+        fo.gait.fixed_point.initial_guess.reset();
+        fo.warmup = fo.multistart = false;
+        fo.source = Source(*work, *previous);
+        fo.references = false;  // only the neighbour's branch
+        fo.max_homotopy_points = 60;
+        GaitResult h = FindGait(*work, fo);
+        if (h.converged) {
+          if ((h.fixed_point.z - g.fixed_point.z).lpNorm<Eigen::Infinity>() > 1e-6) g = std::move(h);
+          p.found_by = "homotopy";
+        } else {
+          p.branch_switch = true;  // the neighbour's branch does not reach this cell
+        }
+      }
+      if (p.found_by.empty()) p.found_by = "warm_start";
+    }
+    p.warm_start = solved;
+  }
+  if (!solved) {
+    // Cold, first pass: walking from the model's default start (and the multi-start). The
+    // homotopies come in the second pass (FollowToPoint), from the nearest solved cell.
+    GaitFinderOptions fo;
+    fo.gait = options_.gait;
+    fo.homotopy = false;
+    g = FindGait(*work, fo);
+    if (const GaitAttempt* by = g.found_by()) {
+      p.found_by = std::string(ToString(by->strategy));
+      // Found, but not from the previous cell's gait: maybe another branch.
+      p.branch_switch = have_previous;
+    }
+  }
+  if (options_.all_gaits && !InterruptRequested()) {
+    // Every strategy, and the cell's gait (found above) counted with the ones they find.
+    GaitFinderOptions fo;
+    fo.gait = options_.gait;
+    fo.all_gaits = true;
+    if (have_previous) fo.source = Source(*work, *previous);
+    const GaitResult all = FindGait(*work, fo);
+    std::vector<const GaitResult*> found;
+    if (all.converged) found.push_back(&all);
+    for (const auto& o : all.other_gaits) found.push_back(&o);
+    const bool have = GaitFailure(g) == "ok";
+    p.gaits = have ? 1 : 0;
+    for (const GaitResult* f : found) {
+      if (have && (f->fixed_point.z - g.fixed_point.z).lpNorm<Eigen::Infinity>() < 1e-7) continue;
+      ++p.gaits;
+      p.other_gaits += fmt::format("{}{}/{}/{}", p.other_gaits.empty() ? "" : ";",
+                                   Num(f->figures.speed), Num(f->max_multiplier_abs()),
+                                   f->stable() ? 1 : 0);
+    }
+    if (!have && all.converged) g = all;  // the finder's first gait is the cell's
+  }
+  if (InterruptRequested()) {
+    *interrupted = true;
+    return p;
+  }
+  FinishCell(g, have_previous ? previous : nullptr, &p);
+  return p;
+}
+
+HomotopySource ScanSetup::Source(const ReturnMap& work, const ScanPoint& point) const {
+  HomotopySource src;
+  auto at = work.Clone();
+  at->SetParameters(Settings(grid(), point.coordinates), {});
+  for (const auto& info : at->parameter_info()) {
+    src.values.emplace_back(info.name, at->GetParameter(info.name));
+  }
+  std::string name;
+  for (std::size_t k = 0; k < grid().axes.size(); ++k) {
+    name += fmt::format("{}{} = {}", k ? ", " : "", grid().axes[k].name,
+                        FormatDouble(point.coordinates[k]));
+  }
+  src.name = "the neighbouring cell " + name;
+  src.z = point.z;
+  return src;
+}
+
+ScanPoint ScanSetup::WalkBasinPoint(const ReturnMap& work, long index, bool* interrupted) const {
+  ScanPoint p;
+  p.index = index;
+  p.coordinates = grid().Point(index);
+  SectionVector z = z_star_;
+  for (std::size_t k = 0; k < section_axis_.size(); ++k) z[section_axis_[k]] = p.coordinates[k];
+  p.distance = (z - z_star_).lpNorm<Eigen::Infinity>();
+  if (p.distance < options_.tolerance) {
+    p.steps = 0;
+    return p;
+  }
+  // Step by step rather than poincare/walk.h's Walk: the walk ends as soon as it arrives,
+  // which Walk (a fixed number of steps) cannot tell.
+  for (int k = 1; k <= options_.max_steps; ++k) {
+    const StepRecord r = work.Evaluate(z);
+    if (r.outcome == StepOutcome::kInterrupted || InterruptRequested()) {
+      *interrupted = true;
+      return p;
+    }
+    if (!r.ok()) {
+      p.status = std::string(ToString(r.outcome));
+      p.steps = k;  // the step that failed (not reported: the row's steps field is empty)
+      return p;
+    }
+    z = r.z_next;
+    p.distance = (z - z_star_).lpNorm<Eigen::Infinity>();
+    if (!std::isfinite(p.distance)) {
+      p.status = "non_finite";
+      return p;
+    }
+    if (p.distance < options_.tolerance) {
+      p.steps = k;
+      return p;
+    }
+  }
+  p.status = "not_converged";
+  return p;
+}
+
+ScanPoint ScanSetup::FollowToPoint(ReturnMap* work, long index, const ScanPoint* source,
+                                   bool* end_located) const {
+  ScanPoint p;
+  *end_located = false;
+  if (!StartCell(grid(), work, index, &p)) return p;
+  GaitFinderOptions fo;
+  fo.gait = options_.gait;
+  fo.warmup = fo.multistart = false;  // walked in the first pass
+  if (source != nullptr) {
+    fo.source = Source(*work, *source);
+    fo.references = false;  // the solved cell's branch only
+  }
+  const GaitResult g = FindGait(*work, fo);
+  for (const auto& a : g.attempts) *end_located = *end_located || !a.end.empty();
+  FinishCell(g, source, &p);
+  if (p.ok()) p.found_by = "homotopy";
+  return p;
+}
+
+// A line in two passes. First, in order, each cell by Newton from the previous solved cell,
+// else by walking (the cheap strategies). Second, each cell left without a gait, nearest to a
+// solved cell first: that cell's gait followed to it by homotopy (a line without a solved
+// cell: the gait finder from the model's references). Where the branch followed from a
+// solved cell ends before a cell (a fold, a physical end), every cell farther along the
+// line on that side lies on the same ray from the solved cell and shares that end: it is
+// not followed again. Each line is computed alone, so the CSV does not depend on threads or
+// ranks.
+std::vector<ScanPoint> ScanSetup::SolveGaitLine(ReturnMap* work, long line,
+                                               bool* interrupted) const {
+  const int n = grid().line_length();
+  std::vector<ScanPoint> out;
+  out.reserve(n);
+  std::optional<ScanPoint> previous;  // the line's last solved cell
+  for (int i = 0; i < n; ++i) {
+    out.push_back(SolveGaitPoint(work, line * n + i, previous ? &*previous : nullptr, interrupted));
+    if (*interrupted) return {};
+    if (out.back().ok()) previous = out.back();
+  }
+  if (!options_.warm_start) return out;
+  std::vector<bool> tried(n, false);
+  // (source cell, side) -> the status of the end its branch reaches on that side.
+  std::map<std::pair<int, int>, std::string> ends;
+  for (;;) {
+    // The untried cell without a gait nearest to a solved one (ties: the lower index).
+    int best = -1, best_source = -1, best_distance = n + 1;
+    for (int i = 0; i < n; ++i) {
+      if (out[i].ok() || tried[i]) continue;
+      int source = -1, distance = n + 1;
+      for (int j = 0; j < n; ++j) {
+        if (out[j].ok() && std::abs(i - j) < distance) {
+          distance = std::abs(i - j);
+          source = j;
+        }
+      }
+      if (distance < best_distance) {
+        best = i;
+        best_source = source;
+        best_distance = distance;
+      }
+    }
+    if (best < 0) break;
+    tried[best] = true;
+    const ScanPoint first_pass = out[best];
+    const int side = best_source < 0 ? 0 : (best > best_source ? 1 : -1);
+    if (const auto it = ends.find({best_source, side}); best_source >= 0 && it != ends.end()) {
+      out[best].status = it->second;  // beyond the end already located on this side
+      continue;
+    }
+    bool end_located = false;
+    ScanPoint p = FollowToPoint(work, line * n + best,
+                                best_source >= 0 ? &out[best_source] : nullptr, &end_located);
+    if (InterruptRequested()) {
+      *interrupted = true;
+      return {};
+    }
+    if (p.ok() || end_located || p.status == "invalid_parameters") {
+      p.iterations = p.ok() ? p.iterations : first_pass.iterations;
+      out[best] = std::move(p);
+      if (end_located && best_source >= 0) ends[{best_source, side}] = out[best].status;
+    } else {
+      out[best].status = "no_gait_found";
+    }
+  }
+  return out;
+}
+
+std::vector<ScanPoint> ScanSetup::SolveLine(ReturnMap* work, long line, bool* interrupted) const {
+  *interrupted = false;
+  if (options_.kind == ScanKind::kGait) return SolveGaitLine(work, line, interrupted);
+  std::vector<ScanPoint> out;
+  const int n = grid().line_length();
+  out.reserve(n);
+  for (int i = 0; i < n; ++i) {
+    out.push_back(WalkBasinPoint(*work, line * n + i, interrupted));
+    if (*interrupted) return {};
+  }
+  return out;
+}
+
+std::string ScanSetup::LineCsv(const std::vector<ScanPoint>& points) const {
+  std::string s;
+  const int dim = map_->dim();
+  for (const auto& p : points) {
+    s += fmt::format("{}", p.index);
+    for (double c : p.coordinates) {
+      s += ',';
+      s += Num(c);
+    }
+    s += ',';
+    s += p.status;
+    if (options_.kind == ScanKind::kGait) {
+      if (p.ok()) {
+        s += fmt::format(",{},{},{},{},{}", Num(p.figures.speed), Num(p.figures.period),
+                         Num(p.figures.step_length), Num(p.max_multiplier_abs), p.stable ? 1 : 0);
+        for (int i = 0; i < dim; ++i) {
+          s += ',';
+          s += Num(p.z[i]);
+        }
+        s += fmt::format(",{},{},{},{},{}", Num(p.residual), p.iterations, p.warm_start ? 1 : 0,
+                         p.found_by, p.branch_switch ? 1 : 0);
+        if (options_.all_gaits) s += fmt::format(",{},{}", p.gaits, p.other_gaits);
+      } else {
+        s += ",,,,,";
+        for (int i = 0; i < dim; ++i) s += ",";
+        s += fmt::format(",,{},{},,{}", p.iterations, p.warm_start ? 1 : 0,
+                         p.branch_switch ? 1 : 0);
+        if (options_.all_gaits) s += fmt::format(",{},{}", p.gaits, p.other_gaits);
+      }
+    } else {
+      s += fmt::format(",{},{}", p.ok() ? fmt::format("{}", p.steps) : std::string(),
+                       Num(p.distance));
+    }
+    s += "\n";
+  }
+  return s;
+}
+
+std::string ScanSetup::Csv(const std::map<long, std::string>& lines) const {
+  std::string s = Header();
+  const long n = grid().lines();
+  for (long k = 0; k < n; ++k) {
+    const auto it = lines.find(k);
+    GAITCONT_DEMAND(it != lines.end(), fmt::format("scan CSV: line {} is missing", k));
+    s += it->second;
+  }
+  return s;
+}
+
+}  // namespace gaitcont
