@@ -1,4 +1,4 @@
-# Sources by folder, one folder per layer (scripts/check-layers.py has their order); a glob per
+# Sources by folder, one folder per layer (scripts/check-architecture.py has their order); a glob per
 # folder (CONFIGURE_DEPENDS) so that new model, continuation and optimisation files are picked
 # up without editing this list.
 file(GLOB GAITCONT_SOURCES CONFIGURE_DEPENDS
@@ -46,4 +46,5 @@ target_link_libraries(gaitcont_studies PUBLIC gaitcont PRIVATE nlohmann_json::nl
 # The figure helpers shared with io/ (CSV records, gnuplot scripts) are private to the library.
 target_include_directories(gaitcont_studies PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/io)
 gaitcont_set_warnings(gaitcont_studies)
-gaitcont_pch(gaitcont_studies lib ${GAITCONT_PCH_COMMON} <nlohmann/json.hpp>)
+# No precompiled header: the library group's is built with the core's private definitions
+# (NLopt's), which differ, and two sources do not pay for one of their own.

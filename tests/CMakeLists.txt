@@ -37,6 +37,11 @@ function(gaitcont_add_test name)
   endif()
 endfunction()
 
+# The architecture's rules (layers include one way; small files): scripts/check-architecture.py.
+add_test(NAME architecture_check
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check-architecture.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(architecture_check PROPERTIES LABELS fast)
+
 add_subdirectory(model)
 add_subdirectory(sim)
 add_subdirectory(poincare)

@@ -3,6 +3,8 @@
 // Christoffel symbols of M by differentiation, the potential's gradient, and the constrained
 // 3-DOF form of Eqs. (6)-(9). Typed over double (derivatives by central differences) and
 // ceres::Jet (the same templates differentiated exactly, as the variational equations do).
+// The file is longer than 500 lines: the oracles of every term of Eq. (1) are written out
+// beside the tests that use them.
 
 #include "gaitcont/model/torso_biped.h"
 

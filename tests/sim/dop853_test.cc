@@ -2,6 +2,8 @@
 // 2nd ed., Sec. II.5 and II.6]: tableau order conditions, exactness on
 // polynomials, convergence order, agreement with Boost.Odeint and closed
 // forms, dense output, efficiency and failure modes.
+// The file is longer than 500 lines: one integrator's tests (order conditions, convergence,
+// dense output, failure modes) with the problems they integrate.
 
 #include "gaitcont/sim/dop853.h"
 

@@ -25,6 +25,7 @@ using internal::ChoiceValues;
 using internal::Choices;
 using internal::Followed;
 using internal::FollowPath;
+using internal::HomotopyOptions;
 using internal::IsLowerPeriod;
 using internal::NumericValues;
 using internal::Paths;

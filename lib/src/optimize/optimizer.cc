@@ -1,3 +1,5 @@
+// This file is longer than 500 lines: the NLopt driver (one Run shared by the penalised and
+// the native-constraint phases, their C callbacks and the phase loop) reads as one unit.
 #include "gaitcont/optimize/optimizer.h"
 
 #include "gaitcont/common/demand.h"

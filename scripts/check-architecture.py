@@ -1,12 +1,16 @@
 #!/usr/bin/env python3
-"""Checks that the library's layers include one way only.
+"""Checks two rules of the code's architecture (docs/architecture.md).
 
-Every `#include "gaitcont/..."` in lib/, apps/ and python/src/ is checked against the layer
-of the including file. A file may include headers of its own directory and of lower layers;
-directories of the same rank (optimize and scan) may not include each other. Exit status 1
-and one line per offending include when the rule is broken.
+1. Layers include one way only. Every `#include "gaitcont/..."` in lib/, apps/ and
+   python/src/ is checked against the layer of the including file: a file may include
+   headers of its own directory and of lower layers; directories of the same rank (optimize
+   and scan) may not include each other.
+2. Files stay small: a source file (lib/, apps/, python/src/, tests/, bench/) over 500 lines
+   says why in a comment containing "longer than 500 lines".
 
-    python3 scripts/check-layers.py [REPO_ROOT]
+Exit status 1 and one line per offence when a rule is broken.
+
+    python3 scripts/check-architecture.py [REPO_ROOT]
 """
 import pathlib
 import re
@@ -49,6 +53,25 @@ def layer_of_file(root, f):
     return None
 
 
+MAX_LINES = 500
+LONG_FILE_REASON = re.compile(r"//.*longer than 500 lines", re.I)
+
+
+def long_files(root):
+    """Source files over MAX_LINES lines without a comment saying why."""
+    bad = []
+    for top in ("lib", "apps", "python/src", "tests", "bench"):
+        for f in sorted((root / top).rglob("*")):
+            if f.suffix not in (".h", ".cc") or not f.is_file():
+                continue
+            text = f.read_text(errors="replace")
+            n = text.count("\n")
+            if n > MAX_LINES and not LONG_FILE_REASON.search(text):
+                bad.append(f"{f.relative_to(root)}: {n} lines, and no comment says why it is "
+                           f"longer than {MAX_LINES} lines")
+    return bad
+
+
 def main():
     root = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else pathlib.Path(__file__).parent.parent)
     bad = []
@@ -62,7 +85,7 @@ def main():
                 continue
             if layer not in RANK:
                 bad.append(f"{f.relative_to(root)}: directory '{layer}' has no layer in "
-                           "scripts/check-layers.py")
+                           "scripts/check-architecture.py")
                 continue
             for m in INCLUDE.finditer(f.read_text(errors="replace")):
                 checked += 1
@@ -77,12 +100,14 @@ def main():
                     bad.append(f"{f.relative_to(root)}: layer '{layer}' includes "
                                f"gaitcont/{m.group(1)} of layer '{target}' "
                                f"({'higher' if RANK[target] > RANK[layer] else 'a peer'})")
+    bad += long_files(root)
     for line in bad:
         print(line)
     if checked == 0:
         print("no includes found: wrong repository root?")
         return 1
-    print(f"check-layers: {checked} includes, {len(bad)} against the layer order")
+    print(f"check-architecture: {checked} includes checked against the layer order; "
+          f"{len(bad)} offences")
     return 1 if bad else 0
 
 
