@@ -5,6 +5,7 @@
 #include "gaitcont/model/torso_biped_model.h"
 #include "gaitcont/models.h"
 #include "gaitcont/poincare/gait.h"
+#include "gaitcont/poincare/model_return_map.h"
 
 namespace {
 
