@@ -1,6 +1,7 @@
 // The hot path: one return map of the Table I walker, its exact Jacobian, one right-hand side,
 // and the whole gait solve. Figures go to docs/performance.md.
 #include <benchmark/benchmark.h>
+#include <ceres/jet.h>
 
 #include "gaitcont/model/torso_biped_model.h"
 #include "gaitcont/models.h"

@@ -6,6 +6,7 @@
 
 #include <thread>
 
+#include "gaitcont/io/specs.h"
 #include "gaitcont/models.h"
 #include "gaitcont/scan/scan.h"
 

@@ -19,10 +19,11 @@ target_include_directories(gaitcont PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_compile_features(gaitcont PUBLIC cxx_std_20)
-# Model and simulation headers use Eigen, ceres/jet.h, odeint and fmt: public dependencies.
+# Model and simulation headers use Eigen, ceres/jet.h, odeint and fmt, and io/json.h names
+# nlohmann-json's types (json_fwd.hpp): public dependencies.
 target_link_libraries(gaitcont
-  PUBLIC Eigen3::Eigen Ceres::ceres Boost::headers fmt::fmt
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json NLopt::nlopt_cxx)
+  PUBLIC Eigen3::Eigen Ceres::ceres Boost::headers fmt::fmt nlohmann_json::nlohmann_json
+  PRIVATE yaml-cpp NLopt::nlopt_cxx)
 target_compile_definitions(gaitcont PUBLIC GAITCONT_VERSION="${PROJECT_VERSION}")
 gaitcont_set_warnings(gaitcont)
 gaitcont_pch(gaitcont lib ${GAITCONT_PCH_COMMON} <nlohmann/json.hpp>)
@@ -46,4 +47,6 @@ target_link_libraries(gaitcont_studies PUBLIC gaitcont PRIVATE nlohmann_json::nl
 # The figure helpers shared with io/ (CSV records, gnuplot scripts) are private to the library.
 target_include_directories(gaitcont_studies PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/io)
 gaitcont_set_warnings(gaitcont_studies)
-gaitcont_pch(gaitcont_studies lib ${GAITCONT_PCH_COMMON} <nlohmann/json.hpp>)
+# Its own group of precompiled headers: the core's compile definitions include NLopt's
+# (NLOPT_DLL, a private dependency of the core), so its header would not be used here.
+gaitcont_pch(gaitcont_studies studies ${GAITCONT_PCH_COMMON} <nlohmann/json.hpp>)

@@ -29,7 +29,7 @@ target_link_libraries(gaitcont_python PRIVATE gaitcont::gaitcont)
 # the project's warnings apply to our sources only.
 gaitcont_set_warnings(gaitcont_python)
 gaitcont_pch(gaitcont_python python ${GAITCONT_PCH_COMMON} <pybind11/pybind11.h> <pybind11/stl.h> <pybind11/complex.h>
-             <pybind11/numpy.h>)
+             <pybind11/numpy.h> <nlohmann/json.hpp>)
 
 # The pure-Python part of the package, copied next to the extension (re-copied when changed).
 foreach(file __init__.py _types.py)

@@ -11,6 +11,7 @@
 #include "gaitcont/continuation/branch_output.h"
 #include "gaitcont/continuation/gait_finder.h"
 #include "gaitcont/common/output_file.h"
+#include "gaitcont/io/json.h"
 #include "gaitcont/io/parameter_settings.h"
 
 namespace gaitcont::cli {

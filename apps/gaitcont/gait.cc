@@ -6,6 +6,7 @@
 #include "common.h"
 #include "gaitcont/continuation/gait_finder.h"
 #include "gaitcont/common/output_file.h"
+#include "gaitcont/io/json.h"
 #include "gaitcont/io/report.h"
 #include "gaitcont/poincare/gait.h"
 #include "gaitcont/poincare/walk.h"

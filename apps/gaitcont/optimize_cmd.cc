@@ -6,6 +6,7 @@
 #include "common.h"
 #include "gaitcont/common/output_file.h"
 #include "gaitcont/optimize/gait_optimizer.h"
+#include "gaitcont/io/json.h"
 #include "gaitcont/io/specs.h"
 
 namespace gaitcont::cli {

@@ -2,9 +2,12 @@
 //
 // The bindings hold no numerics: every function builds the library's Options from keyword
 // arguments named as the command line's options (apps/gaitcont/*.cc), makes one library call
-// and converts the returned structs to plain Python objects (gaitcont/_types.py) holding
-// numpy arrays. Numbers are copied, never recomputed, so that they equal the command line's
-// JSON to the last digit.
+// and converts the returned structs to plain Python objects (gaitcont/_types.py). A result's
+// fields come from its JSON form (io/json.h, the command line's --json) through one generic
+// converter (ToPython); the bindings then add what JSON does not carry: numpy arrays for
+// vectors and matrices, complex multipliers, Table / Trajectory objects, timings and reports.
+// Numbers are copied, never recomputed, so that they equal the command line's JSON to the
+// last digit.
 #pragma once
 
 #include <pybind11/complex.h>
@@ -20,6 +23,7 @@
 #include <utility>
 #include <vector>
 
+#include "gaitcont/io/json.h"
 #include "gaitcont/poincare/floquet.h"
 #include "gaitcont/poincare/gait.h"
 #include "gaitcont/poincare/return_map.h"
@@ -83,9 +87,14 @@ py::array_t<double> Array2(std::size_t rows, std::size_t cols, const std::vector
 // Multipliers as a complex array (re, im copied) and their moduli as computed in C++.
 py::array_t<std::complex<double>> ComplexArray(const std::vector<Multiplier>& ms);
 py::array_t<double> AbsArray(const std::vector<Multiplier>& ms);
-// A double, or None when not finite (as the JSON's null).
-py::object Num(double v);
-// The map's parameters as {name: value} (numbers and choices).
+// A JSON value as Python objects: null -> None, booleans -> bool, integers -> int, other
+// numbers -> float, strings -> str, arrays -> list, objects -> dict (keys in order).
+py::object ToPython(const OrderedJson& j);
+// A JSON object as a dict (std::invalid_argument if `j` is not an object).
+py::dict ToPythonDict(const OrderedJson& j);
+// Removes `key` from `d` and returns its value (None when absent).
+py::object Pop(py::dict& d, const char* key);
+// The map's parameters as {name: value} (numbers and choices), as the JSON's params.
 py::dict ParamsDict(const ReturnMap& map);
 // A Gait result object from a solved gait (the map supplies names and the report).
 py::object GaitObject(const ReturnMap& map, const GaitResult& g, const std::string& solver,

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "bindings.h"
@@ -26,37 +27,39 @@ const std::vector<std::string>& PointColumns() {
   return columns;
 }
 
-py::object EventObject(const BranchEvent& e) {
-  py::dict d;
-  d["event"] = std::string(ToString(e.type));
-  d["value"] = Num(e.parameter);
-  d["bracket"] = Num(e.bracket);
-  d["located"] = e.located;
-  d["after_point"] = e.after_point;
-  const bool has_gait = e.z.size() > 0 && !e.multipliers.empty();
-  auto fig = [&](double v) { return has_gait ? Num(v) : py::object(py::none()); };
+// A gaitcont.BranchEvent: the event's JSON (`je`, to_json(BranchEvent)) with its figures
+// flattened, and the arrays of `e`.
+py::object EventObject(const OrderedJson& je, const BranchEvent& e) {
+  py::dict d = ToPythonDict(je);
+  // The figures as attributes of the event (the keys of their JSON form); None for each when
+  // the event carries no gait.
+  const py::object figures = Pop(d, "figures");
+  const OrderedJson figure_keys = GaitFigures{};
+  for (const auto& item : figure_keys.items()) {
+    const py::str key(item.key());
+    d[key] = figures.is_none() ? py::object(py::none()) : py::object(figures[key]);
+  }
+  const bool has_gait = d.contains("z");
   d["z"] = has_gait ? py::object(Array(e.z)) : py::object(py::none());
-  d["speed"] = fig(e.figures.speed);
-  d["period"] = fig(e.figures.period);
-  d["step_length"] = fig(e.figures.step_length);
-  d["specific_resistance"] = fig(e.figures.specific_resistance);
-  d["alpha"] = fig(e.figures.alpha);
-  d["monitor_min"] = fig(e.figures.thetaH_dot_min);
   d["multipliers"] = has_gait ? py::object(ComplexArray(e.multipliers)) : py::object(py::none());
   d["multipliers_abs"] = has_gait ? py::object(AbsArray(e.multipliers)) : py::object(py::none());
-  d["stable"] = has_gait ? py::object(py::bool_(e.stable)) : py::object(py::none());
-  const bool bif = IsBifurcation(e.type);
-  d["critical"] = bif ? py::object(py::cast(std::complex<double>(e.critical.re, e.critical.im)))
-                      : py::object(py::none());
-  d["critical_abs"] = bif ? Num(e.critical.abs) : py::object(py::none());
-  d["test_value"] = bif ? Num(e.test_value) : py::object(py::none());
-  d["termination"] = bif ? py::object(py::none()) : py::object(py::str(std::string(ToString(e.termination))));
-  d["outcome"] = bif ? py::object(py::none()) : py::object(py::str(std::string(ToString(e.outcome))));
-  d["message"] = e.message;
+  if (!has_gait) d["stable"] = py::none();
+  // A bifurcation's critical multiplier as a complex number and its modulus.
+  const py::object critical = Pop(d, "critical");
+  d["critical"] = critical.is_none()
+                      ? py::object(py::none())
+                      : py::object(py::cast(std::complex<double>(e.critical.re, e.critical.im)));
+  d["critical_abs"] = critical.is_none() ? py::object(py::none()) : py::object(critical["abs"]);
+  // What the JSON writes for one kind of event only is None for the other.
+  for (const char* key : {"test_value", "termination", "outcome"}) {
+    if (!d.contains(key)) d[key] = py::none();
+  }
   return MakeResult("BranchEvent", d);
 }
 
-py::object BranchObject(const BranchSummary& b, const ReturnMap& map) {
+// A gaitcont.Branch: the branch's JSON (`jb`, to_json(BranchSummary)) with the points as a
+// table and arrays and the events as objects, from `b`.
+py::object BranchObject(const OrderedJson& jb, const BranchSummary& b, const ReturnMap& map) {
   const std::size_t dim = static_cast<std::size_t>(map.dim());
   const double nan = std::numeric_limits<double>::quiet_NaN();
   std::vector<double> table, z, abs;
@@ -96,36 +99,27 @@ py::object BranchObject(const BranchSummary& b, const ReturnMap& map) {
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < dim; ++j)
       r(static_cast<py::ssize_t>(i), static_cast<py::ssize_t>(j)) = mu[i * dim + j];
-  py::list events;
-  for (const auto& e : b.events) events.append(EventObject(e));
-  py::dict settings;
-  for (const auto& [name, value] : b.settings) settings[py::str(name)] = value;
 
-  py::dict d;
-  d["label"] = b.label;
-  d["parameter"] = b.parameter;
-  d["from_"] = b.from;
-  d["to"] = b.to;
-  d["start"] = b.start;
-  d["steps"] = b.period;
-  d["settings"] = settings;
-  d["origin"] = b.origin;
-  d["method"] = std::string(ToString(b.method));
-  d["section"] = map.section_names();
+  py::dict d = ToPythonDict(jb);
+  // `from` is a Python keyword; the start solve's two fields as attributes of their own.
+  d["from_"] = Pop(d, "from");
+  const py::dict start_solve = Pop(d, "start_solve").cast<py::dict>();
+  d["start_converged"] = py::object(start_solve["converged"]);
+  d["start_message"] = py::object(start_solve["message"]);
+  // The points' list becomes a table and arrays; the events become objects.
   d["points"] = MakeTable("Table", PointColumns(), table);
   d["z"] = Array2(n, dim, z);
   d["multipliers"] = mu_array;
   d["multipliers_abs"] = Array2(n, dim, abs);
+  py::list events;
+  const OrderedJson& je = jb.at("events");
+  for (std::size_t i = 0; i < b.events.size(); ++i) {
+    events.append(EventObject(je.at(i), b.events[i]));
+  }
   d["events"] = events;
-  d["start_converged"] = b.start_solve.IsSolutionUsable();
-  d["start_message"] = b.start_solve.message;
-  d["termination"] = std::string(ToString(b.termination));
-  d["message"] = b.message;
-  d["backward_termination"] = std::string(ToString(b.backward_termination));
-  d["backward_message"] = b.backward_message;
-  d["map_evaluations"] = b.map_evaluations;
-  d["jacobian_evaluations"] = b.jacobian_evaluations;
-  d["rejected_steps"] = b.rejected_steps;
+  // Beyond the JSON.
+  d["method"] = std::string(ToString(b.method));
+  d["section"] = map.section_names();
   d["seconds"] = b.seconds;
   d["usable"] = b.IsSolutionUsable();
   d["brief"] = b.BriefReport();
@@ -276,15 +270,21 @@ py::object RunContinuation(const ContinueArgs& a, bool single) {
   UseGaitFinder(map, o, guess, &jobs);
   const auto branches = RunInterruptible<std::vector<BranchSummary>>(
       [&] { return RunBranches(map, jobs, a.threads); });
-  if (single) return BranchObject(branches.front(), map);
+  // `gaitcont continue --json`: the branches one by one, and the run's model, parameters and
+  // section (less the version and the options echoed, but for the continued parameter).
+  OrderedJson j = BranchesView{map, branches, o};
+  const OrderedJson jbranches = std::move(j.at("branches"));
+  j.erase("branches");
+  if (single) return BranchObject(jbranches.at(0), branches.front(), map);
   py::list list;
-  for (const auto& b : branches) list.append(BranchObject(b, map));
-  py::dict d;
+  for (std::size_t i = 0; i < branches.size(); ++i) {
+    list.append(BranchObject(jbranches.at(i), branches[i], map));
+  }
+  py::dict d = ToPythonDict(j);
+  Pop(d, "gaitcont");
+  d["params"] = Pop(d, "parameters");
+  d["parameter"] = py::object(Pop(d, "options")["parameter"]);
   d["branches"] = list;
-  d["model"] = std::string(map.model_name());
-  d["params"] = ParamsDict(map);
-  d["section"] = map.section_names();
-  d["parameter"] = a.param;
   d["usable"] = std::all_of(branches.begin(), branches.end(),
                             [](const BranchSummary& b) { return b.IsSolutionUsable(); });
   d["report"] = fmt::format("gaitcont {} — continuation of model {} in {}\n\n", GAITCONT_VERSION,

@@ -1,11 +1,14 @@
-// Conversions, the interruptible runner and the result objects shared by the bindings.
+// Conversions (JSON and numpy), the interruptible runner and the result objects shared by the
+// bindings.
 #include <fmt/format.h>
 
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstdint>
 #include <exception>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <stop_token>
 #include <thread>
@@ -126,14 +129,49 @@ py::array_t<double> AbsArray(const std::vector<Multiplier>& ms) {
   return Array(v);
 }
 
-py::object Num(double v) { return std::isfinite(v) ? py::object(py::float_(v)) : py::none(); }
-
-py::dict ParamsDict(const ReturnMap& map) {
-  py::dict d;
-  for (const auto& info : map.parameter_info()) d[py::str(info.name)] = map.GetParameter(info.name);
-  for (const auto& c : map.choice_info()) d[py::str(c.name)] = map.GetChoice(c.name);
-  return d;
+py::object ToPython(const OrderedJson& j) {
+  using Type = OrderedJson::value_t;
+  switch (j.type()) {
+    case Type::null:
+      return py::none();
+    case Type::boolean:
+      return py::bool_(j.get<bool>());
+    case Type::number_integer:
+      return py::int_(j.get<std::int64_t>());
+    case Type::number_unsigned:
+      return py::int_(j.get<std::uint64_t>());
+    case Type::number_float:
+      return py::float_(j.get<double>());
+    case Type::string:
+      return py::str(j.get_ref<const std::string&>());
+    case Type::array: {
+      py::list list;
+      for (const auto& item : j) list.append(ToPython(item));
+      return list;
+    }
+    case Type::object: {
+      py::dict dict;
+      for (const auto& [key, value] : j.items()) dict[py::str(key)] = ToPython(value);
+      return dict;
+    }
+    case Type::binary:
+    case Type::discarded:
+      break;
+  }
+  throw std::invalid_argument(
+      fmt::format("a JSON value of type {} has no Python form", j.type_name()));
 }
+
+py::dict ToPythonDict(const OrderedJson& j) {
+  if (!j.is_object()) {
+    throw std::invalid_argument(fmt::format("expected a JSON object, not {}", j.type_name()));
+  }
+  return ToPython(j).cast<py::dict>();
+}
+
+py::object Pop(py::dict& d, const char* key) { return d.attr("pop")(key, py::none()); }
+
+py::dict ParamsDict(const ReturnMap& map) { return ToPythonDict(JsonParams(map)); }
 
 bool AsNumber(const py::handle& value, double* out, std::string* why) {
   const std::string type = py::str(value.get_type().attr("__name__"));

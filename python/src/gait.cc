@@ -2,6 +2,7 @@
 // `gaitcont gait` (apps/gaitcont/gait.cc).
 #include <fmt/format.h>
 
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "bindings.h"
@@ -13,6 +14,7 @@ namespace gaitcont::python {
 
 namespace {
 
+// The arrays of one Floquet computation (None when it was not made or failed).
 void AddFloquet(py::dict& d, const char* suffix, const std::optional<FloquetResult>& f) {
   const bool ok = f.has_value() && f->ok;
   d[py::str(fmt::format("multipliers_{}", suffix))] =
@@ -27,60 +29,33 @@ void AddFloquet(py::dict& d, const char* suffix, const std::optional<FloquetResu
 
 py::object GaitObject(const ReturnMap& map, const GaitResult& g, const std::string& solver,
                       const std::string& floquet, py::object trajectory) {
-  py::dict d;
+  const GaitRunInfo info{solver, floquet};
+  // The fields of `gaitcont gait --json`, less the version (the module's __version__).
+  py::dict d = ToPythonDict(GaitView{map, g, info});
+  Pop(d, "version");
   const bool ok = g.converged;
-  const GaitFigures& f = g.figures;
-  d["model"] = std::string(map.model_name());
-  d["params"] = ParamsDict(map);
-  d["section"] = map.section_names();
-  d["converged"] = ok;
-  // A failure has no fixed point or residual (None), only the reasons in `attempts`.
+  // The JSON writes these only for a gait; here they are always there, None without one.
+  for (const char* key : {"input_work", "invariant_drift"}) {
+    if (!d.contains(key)) d[key] = py::none();
+  }
+  // Arrays where the JSON has lists.
   d["fixed_point"] = ok ? py::object(Array(g.fixed_point.z)) : py::object(py::none());
-  d["residual"] = ok ? Num(g.fixed_point.residual) : py::object(py::none());
-  d["iterations"] = g.fixed_point.iterations;
-  auto fig = [&](double v) { return ok ? Num(v) : py::object(py::none()); };
-  d["period"] = fig(f.period);
-  d["step_length"] = fig(f.step_length);
-  d["speed"] = fig(f.speed);
-  d["specific_resistance"] = fig(f.specific_resistance);
-  d["alpha"] = fig(f.alpha);
-  d["thetaH_dot_min"] = fig(f.thetaH_dot_min);
-  d["impact_energy_loss"] = fig(f.impact_energy_loss);
-  d["input_work"] = fig(f.input_work);
-  d["invariant_drift"] = fig(f.invariant_drift);
+  d["residual_history"] = Array(ok ? g.fixed_point.residual_history : std::vector<double>{});
   const FloquetResult* fl = g.floquet();
   const bool have = ok && fl != nullptr && fl->ok;
-  std::vector<Multiplier> none;
+  const std::vector<Multiplier> none;
   d["multipliers"] = ComplexArray(have ? fl->multipliers : none);
   d["multipliers_abs"] = AbsArray(have ? fl->multipliers : none);
-  d["max_multiplier_abs"] = have ? Num(fl->max_abs) : py::object(py::none());
-  d["stable"] = have ? py::object(py::bool_(g.stable())) : py::object(py::none());
   AddFloquet(d, "exact", g.floquet_exact);
   AddFloquet(d, "fd", g.floquet_fd);
-  d["solver"] = solver;
-  d["floquet"] = floquet;
-  d["termination"] = std::string(ToString(g.fixed_point.termination));
-  d["message"] = g.fixed_point.message;
-  d["map_evaluations"] = g.fixed_point.map_evaluations;
-  d["solve_seconds"] = g.fixed_point.seconds;
-  d["residual_history"] = Array(ok ? g.fixed_point.residual_history : std::vector<double>{});
-  d["period_steps"] = g.period;
-  d["found_by"] = g.found_by() != nullptr
-                      ? py::object(py::str(std::string(ToString(g.found_by()->strategy))))
-                      : py::object(py::none());
-  py::list attempts;
-  for (const auto& t : g.attempts) {
-    attempts.append(py::dict(py::arg("strategy") = std::string(ToString(t.strategy)),
-                             py::arg("detail") = t.detail, py::arg("found") = t.found,
-                             py::arg("message") = t.message, py::arg("end") = t.end,
-                             py::arg("map_evaluations") = t.map_evaluations));
+  // Beyond the JSON: what ended a homotopy attempt's branch, the solve time, the trajectory
+  // and the reports.
+  const py::list attempts = d["attempts"].cast<py::list>();
+  for (std::size_t i = 0; i < g.attempts.size(); ++i) {
+    attempts[i].cast<py::dict>()["end"] = g.attempts[i].end;
   }
-  d["attempts"] = attempts;
+  d["solve_seconds"] = g.fixed_point.seconds;
   d["trajectory"] = std::move(trajectory);
-  d["integrator"] = py::dict(py::arg("method") = std::string(ToString(map.integrator().method)),
-                             py::arg("rtol") = map.integrator().rtol,
-                             py::arg("atol") = map.integrator().atol);
-  const GaitRunInfo info{solver, floquet};
   d["report"] = GaitReportText(map, g, info);
   d["solver_report"] = g.fixed_point.FullReport();
   return MakeResult("Gait", d);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "bindings.h"
@@ -58,12 +59,6 @@ std::vector<OptimizationVariable> Bounds(const py::object& bounds) {
   return out;
 }
 
-py::dict Point(const std::vector<OptimizationVariable>& vars, const std::vector<double>& x) {
-  py::dict d;
-  for (std::size_t i = 0; i < vars.size() && i < x.size(); ++i) d[py::str(vars[i].name)] = x[i];
-  return d;
-}
-
 bool HasMultipliers(const GaitResult& g) {
   const FloquetResult* f = g.floquet();
   return g.converged && f != nullptr && f->ok;
@@ -117,72 +112,31 @@ void BindOptimize(py::module_& m) {
         const GaitOptimizationSummary s = RunInterruptible<GaitOptimizationSummary>(
             [&] { return OptimizeGait(map, o); });
 
+        // The fields of `gaitcont optimize --json`, less the version (the module's
+        // __version__) and the integrator (the keyword arguments).
+        py::dict d = ToPythonDict(GaitOptimizationView{map, s});
+        Pop(d, "version");
+        Pop(d, "integrator");
         const bool ok = s.feasible_found && s.gait.converged;
-        py::dict d;
-        d["model"] = s.model;
-        py::list var_names;
-        py::dict var_bounds;
-        for (const auto& v : s.variables) {
-          var_names.append(v.name);
-          var_bounds[py::str(v.name)] = py::make_tuple(v.lower, v.upper);
+        // Bounds as (lower, upper) pairs; arrays where the JSON has lists.
+        py::dict pairs;
+        for (const auto& [name, pair] : d["bounds"].cast<py::dict>()) {
+          pairs[name] = py::tuple(py::reinterpret_borrow<py::object>(pair));
         }
-        d["vars"] = var_names;
-        d["bounds"] = var_bounds;
-        d["algorithm"] = std::string(ToString(s.optimizer.algorithm));
-        d["seed"] = s.seed;
-        d["margin"] = s.margin;
-        d["min_thetaH_dot"] = Num(s.min_thetaH_dot);
-        d["usable"] = s.IsSolutionUsable();
-        d["termination"] = std::string(ToString(s.termination));
-        d["message"] = s.message;
-        d["optimum"] = ok ? py::object(Point(s.variables, s.optimum)) : py::object(py::none());
+        d["bounds"] = pairs;
         d["x"] = ok ? py::object(Array(s.optimum)) : py::object(py::none());
-        auto fig = [&](double v) { return ok ? Num(v) : py::object(py::none()); };
-        d["speed"] = fig(s.gait.figures.speed);
-        d["max_multiplier_abs"] =
-            ok && HasMultipliers(s.gait) ? Num(s.gait.max_multiplier_abs()) : py::object(py::none());
-        d["stable"] = ok && s.gait.stable();
-        std::vector<Multiplier> none;
+        const std::vector<Multiplier> none;
         const std::vector<Multiplier>& mus =
             ok && HasMultipliers(s.gait) ? s.gait.floquet()->multipliers : none;
         d["multipliers"] = ComplexArray(mus);
         d["multipliers_abs"] = AbsArray(mus);
-        d["thetaH_dot_min"] = fig(s.gait.figures.thetaH_dot_min);
-        d["period"] = fig(s.gait.figures.period);
-        d["step_length"] = fig(s.gait.figures.step_length);
-        d["specific_resistance"] = fig(s.gait.figures.specific_resistance);
         d["fixed_point"] = ok ? py::object(Array(s.gait.fixed_point.z)) : py::object(py::none());
-        d["start"] = Point(s.variables, s.start);
-        d["start_clamped"] = s.start_clamped;
-        d["start_converged"] = s.start_gait.converged;
-        d["start_feasible"] = s.start_feasible;
-        d["start_speed"] =
-            s.start_gait.converged ? Num(s.start_gait.figures.speed) : py::object(py::none());
-        d["start_max_multiplier_abs"] = HasMultipliers(s.start_gait)
-                                            ? Num(s.start_gait.max_multiplier_abs())
-                                            : py::object(py::none());
-        d["gain"] = ok && s.start_gait.converged ? Num(s.gain()) : py::object(py::none());
-        d["evaluations"] = s.optimizer.evaluations;
-        d["feasible_evaluations"] = s.optimizer.feasible_evaluations;
-        d["undefined_evaluations"] = s.optimizer.undefined_evaluations;
-        d["gait_solves"] = s.gait_solves;
-        d["warm_starts"] = s.warm_starts;
-        d["warm_start_failures"] = s.warm_start_failures;
-        d["cold_starts"] = s.cold_starts;
-        d["inadmissible_points"] = s.inadmissible_points;
-        d["map_evaluations"] = s.map_evaluations;
-        py::list phases;
-        for (const auto& ph : s.optimizer.phases) {
-          phases.append(py::dict(py::arg("name") = ph.name,
-                                 py::arg("nlopt_algorithm") = ph.nlopt_algorithm,
-                                 py::arg("nlopt_result") = ph.nlopt_result,
-                                 py::arg("evaluations") = ph.evaluations,
-                                 py::arg("seconds") = ph.seconds));
+        // Beyond the JSON: timings, the gaits as objects and the reports.
+        const py::list phases = d["phases"].cast<py::list>();
+        for (std::size_t i = 0; i < s.optimizer.phases.size(); ++i) {
+          phases[i].cast<py::dict>()["seconds"] = s.optimizer.phases[i].seconds;
         }
-        d["phases"] = phases;
         d["seconds"] = s.seconds;
-        d["notes"] = s.notes;
-        d["params"] = ParamsDict(map);
         // The optimum's gait as a gaitcont.Gait, reported with the optimum's parameters.
         if (ok) {
           auto at = map.Clone();

@@ -2,6 +2,7 @@
 // (apps/gaitcont/simulate.cc).
 #include <cmath>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "bindings.h"
@@ -79,13 +80,11 @@ void BindSimulate(py::module_& m) {
           outcomes.append(std::string(ToString(r.outcome)));
           messages.append(r.message);
         }
-        py::dict d;
-        d["model"] = std::string(map.model_name());
-        d["params"] = ParamsDict(map);
-        d["section"] = map.section_names();
+        // The fields of `gaitcont simulate --json`, less the version (the module's
+        // __version__); its list of step records becomes the arrays and the table below.
+        py::dict d = ToPythonDict(WalkView{map, z0, w});
+        Pop(d, "version");
         d["initial"] = Array(z0);
-        d["completed"] = w.completed;
-        d["total_time"] = w.total_time;
         d["outcomes"] = outcomes;
         d["messages"] = messages;
         d["z_before"] = Array2(n, dim, before);

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "gaitcont/io/json.h"
 #include "gaitcont/models.h"
 #include "gaitcont/poincare/gait.h"
 

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "gaitcont/io/figures.h"
+#include "gaitcont/io/json.h"
 #include "gaitcont/io/report.h"
 #include "gaitcont/models.h"
 #include "gaitcont/poincare/gait.h"

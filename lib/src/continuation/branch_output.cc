@@ -1,20 +1,17 @@
+// Branches as CSV and text (continuation/branch_output.h); the JSON form is io/json.h's.
 #include "gaitcont/continuation/branch_output.h"
 
 #include <fmt/format.h>
 
 #include <cmath>
-#include <nlohmann/json.hpp>
 
 namespace gaitcont {
 
 namespace {
 
-using Json = nlohmann::ordered_json;
-
 // Finite numbers in the shortest form that reads back to the same double; anything else as
 // an empty field.
 std::string Num(double v) { return std::isfinite(v) ? fmt::format("{}", v) : ""; }
-Json JNum(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 
 // RFC 4180 quoting where a field needs it.
 std::string Quote(const std::string& s) {
@@ -102,27 +99,6 @@ Row EventRow(const BranchEvent& e, int n) {
   return r;
 }
 
-Json FiguresJson(const GaitFigures& f) {
-  return {{"period", JNum(f.period)},
-          {"step_length", JNum(f.step_length)},
-          {"speed", JNum(f.speed)},
-          {"specific_resistance", JNum(f.specific_resistance)},
-          {"alpha", JNum(f.alpha)},
-          {"monitor_min", JNum(f.thetaH_dot_min)}};
-}
-
-Json VectorJson(const SectionVector& z) {
-  Json a = Json::array();
-  for (int i = 0; i < z.size(); ++i) a.push_back(JNum(z[i]));
-  return a;
-}
-
-Json MultipliersJson(const std::vector<Multiplier>& ms) {
-  Json a = Json::array();
-  for (const auto& m : ms) a.push_back({{"re", JNum(m.re)}, {"im", JNum(m.im)}, {"abs", JNum(m.abs)}});
-  return a;
-}
-
 }  // namespace
 
 std::string BranchesCsv(const std::vector<BranchSummary>& branches, const ReturnMap& map) {
@@ -149,95 +125,6 @@ std::string BranchesCsv(const std::vector<BranchSummary>& branches, const Return
     }
   }
   return out;
-}
-
-std::string BranchesJson(const std::vector<BranchSummary>& branches, const ReturnMap& map,
-                         const ContinuationOptions& o) {
-  Json j;
-  j["gaitcont"] = GAITCONT_VERSION;
-  j["model"] = std::string(map.model_name());
-  Json params = Json::object();
-  for (const auto& info : map.parameter_info()) params[info.name] = JNum(map.GetParameter(info.name));
-  for (const auto& c : map.choice_info()) params[c.name] = map.GetChoice(c.name);
-  j["parameters"] = params;
-  j["section"] = map.section_names();
-  j["options"] = {{"parameter", o.parameter},
-                  {"from", JNum(o.from)},
-                  {"to", JNum(o.to)},
-                  {"start", JNum(std::isnan(o.start) ? o.from : o.start)},
-                  {"method", std::string(ToString(o.method))},
-                  {"initial_step", JNum(o.initial_step)},
-                  {"max_step", JNum(o.max_step)},
-                  {"min_step", JNum(o.min_step)},
-                  {"residual_tolerance", JNum(o.residual_tolerance)},
-                  {"event_tolerance", JNum(o.event_tolerance)},
-                  {"rtol", JNum(map.integrator().rtol)},
-                  {"atol", JNum(map.integrator().atol)},
-                  {"max_time", JNum(map.integrator().max_time)}};
-  Json list = Json::array();
-  for (const auto& b : branches) {
-    Json jb;
-    jb["label"] = b.label;
-    Json settings = Json::object();
-    for (const auto& [name, value] : b.settings) settings[name] = JNum(value);
-    jb["settings"] = settings;
-    jb["steps"] = b.period;
-    jb["origin"] = b.origin;
-    jb["parameter"] = b.parameter;
-    jb["from"] = JNum(b.from);
-    jb["to"] = JNum(b.to);
-    jb["start"] = JNum(b.start);
-    jb["start_solve"] = {{"converged", b.start_solve.IsSolutionUsable()},
-                         {"message", b.start_solve.message}};
-    jb["termination"] = std::string(ToString(b.termination));
-    jb["message"] = b.message;
-    jb["backward_termination"] = std::string(ToString(b.backward_termination));
-    jb["backward_message"] = b.backward_message;
-    Json points = Json::array();
-    for (const auto& p : b.points) {
-      points.push_back({{"value", JNum(p.parameter)},
-                        {"z", VectorJson(p.z)},
-                        {"figures", FiguresJson(p.figures)},
-                        {"multipliers", MultipliersJson(p.multipliers)},
-                        {"max_multiplier_abs", JNum(p.max_multiplier_abs)},
-                        {"stable", p.stable},
-                        {"residual", JNum(p.residual)},
-                        {"arclength", JNum(p.arclength)},
-                        {"corrector_iterations", p.corrector_iterations}});
-    }
-    jb["points"] = points;
-    Json events = Json::array();
-    for (const auto& e : b.events) {
-      Json je = {{"event", std::string(ToString(e.type))},
-                 {"value", JNum(e.parameter)},
-                 {"bracket", JNum(e.bracket)},
-                 {"located", e.located},
-                 {"after_point", e.after_point}};
-      if (e.z.size() > 0 && !e.multipliers.empty()) {
-        je["z"] = VectorJson(e.z);
-        je["figures"] = FiguresJson(e.figures);
-        je["multipliers"] = MultipliersJson(e.multipliers);
-        je["stable"] = e.stable;
-      }
-      if (IsBifurcation(e.type)) {
-        je["critical"] = {{"re", JNum(e.critical.re)}, {"im", JNum(e.critical.im)},
-                          {"abs", JNum(e.critical.abs)}};
-        je["test_value"] = JNum(e.test_value);
-      } else {
-        je["termination"] = std::string(ToString(e.termination));
-        je["outcome"] = std::string(ToString(e.outcome));
-      }
-      je["message"] = e.message;
-      events.push_back(std::move(je));
-    }
-    jb["events"] = events;
-    jb["map_evaluations"] = b.map_evaluations;
-    jb["jacobian_evaluations"] = b.jacobian_evaluations;
-    jb["rejected_steps"] = b.rejected_steps;  // (no timings: the file is reproducible)
-    list.push_back(std::move(jb));
-  }
-  j["branches"] = list;
-  return j.dump(2) + "\n";
 }
 
 std::string BranchesText(const std::vector<BranchSummary>& branches) {

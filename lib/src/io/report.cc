@@ -1,37 +1,11 @@
+// Text reports of gaits and walks (io/report.h); their JSON forms are in io/json.cc.
 #include "gaitcont/io/report.h"
 
 #include <fmt/format.h>
 
-#include <cmath>
-#include <nlohmann/json.hpp>
-
 namespace gaitcont {
 
 namespace {
-
-using Json = nlohmann::ordered_json;
-
-// Finite numbers as they are; anything else as null (never NaN in the output).
-Json Num(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
-
-Json ParamsJson(const ReturnMap& map) {
-  Json p = Json::object();
-  for (const auto& info : map.parameter_info()) p[info.name] = Num(map.GetParameter(info.name));
-  for (const auto& c : map.choice_info()) p[c.name] = map.GetChoice(c.name);
-  return p;
-}
-
-Json VectorJson(const SectionVector& z) {
-  Json a = Json::array();
-  for (int i = 0; i < z.size(); ++i) a.push_back(Num(z[i]));
-  return a;
-}
-
-Json MultipliersJson(const FloquetResult& f) {
-  Json a = Json::array();
-  for (const auto& m : f.multipliers) a.push_back({{"re", Num(m.re)}, {"im", Num(m.im)}, {"abs", Num(m.abs)}});
-  return a;
-}
 
 std::string MultipliersText(const FloquetResult& f) {
   if (!f.ok) return "  (not available: " + f.message + ")\n";
@@ -51,18 +25,6 @@ std::string SearchText(const GaitResult& g) {
                        a.detail, a.detail.empty() ? "" : ": ", a.message);
   }
   return out + "\n";
-}
-
-Json AttemptsJson(const GaitResult& g) {
-  Json a = Json::array();
-  for (const auto& t : g.attempts) {
-    a.push_back({{"strategy", std::string(ToString(t.strategy))},
-                 {"detail", t.detail},
-                 {"found", t.found},
-                 {"message", t.message},
-                 {"map_evaluations", t.map_evaluations}});
-  }
-  return a;
 }
 
 }  // namespace
@@ -137,73 +99,6 @@ std::string GaitReportText(const ReturnMap& map, const GaitResult& g, const Gait
   return out;
 }
 
-std::string GaitReportJson(const ReturnMap& map, const GaitResult& g, const GaitRunInfo& info) {
-  Json j;
-  j["model"] = std::string(map.model_name());
-  j["params"] = ParamsJson(map);
-  j["converged"] = g.converged;
-  const bool ok = g.converged;
-  // A failure carries no point, residual or figures that could be read as a gait.
-  j["fixed_point"] = ok ? VectorJson(g.fixed_point.z) : Json(nullptr);
-  j["residual"] = ok ? Num(g.fixed_point.residual) : Json(nullptr);
-  j["iterations"] = g.fixed_point.iterations;
-  const GaitFigures& f = g.figures;
-  j["period"] = ok ? Num(f.period) : Json(nullptr);
-  j["step_length"] = ok ? Num(f.step_length) : Json(nullptr);
-  j["speed"] = ok ? Num(f.speed) : Json(nullptr);
-  j["specific_resistance"] = ok ? Num(f.specific_resistance) : Json(nullptr);
-  j["alpha"] = ok ? Num(f.alpha) : Json(nullptr);
-  j["thetaH_dot_min"] = ok ? Num(f.thetaH_dot_min) : Json(nullptr);
-  j["impact_energy_loss"] = ok ? Num(f.impact_energy_loss) : Json(nullptr);
-  const FloquetResult* fl = g.floquet();
-  j["multipliers"] = (ok && fl != nullptr && fl->ok) ? MultipliersJson(*fl) : Json::array();
-  j["max_multiplier_abs"] = (ok && fl != nullptr && fl->ok) ? Num(fl->max_abs) : Json(nullptr);
-  // No gait, or no multipliers: stability is unknown, not "unstable".
-  j["stable"] = (ok && fl != nullptr && fl->ok) ? Json(g.stable()) : Json(nullptr);
-  j["solver"] = info.solver;
-  j["floquet"] = info.floquet;
-  // Beyond the documented keys:
-  j["version"] = GAITCONT_VERSION;
-  j["section"] = map.section_names();
-  j["termination"] = std::string(ToString(g.fixed_point.termination));
-  j["message"] = g.fixed_point.message;
-  j["map_evaluations"] = g.fixed_point.map_evaluations;
-  // No timings: the same input gives the same bytes (the text report has the time).
-  j["residual_history"] = Json::array();
-  if (ok) {
-    for (double r : g.fixed_point.residual_history) j["residual_history"].push_back(Num(r));
-  }
-  j["period_steps"] = g.period;
-  j["found_by"] = g.found_by() != nullptr ? Json(std::string(ToString(g.found_by()->strategy)))
-                                          : Json(nullptr);
-  j["attempts"] = AttemptsJson(g);
-  if (!g.other_gaits.empty()) {
-    Json others = Json::array();
-    for (const auto& o : g.other_gaits) {
-      const FloquetResult* of = o.floquet();
-      others.push_back({{"fixed_point", VectorJson(o.fixed_point.z)},
-                        {"residual", Num(o.fixed_point.residual)},
-                        {"period", Num(o.figures.period)},
-                        {"speed", Num(o.figures.speed)},
-                        {"step_length", Num(o.figures.step_length)},
-                        {"multipliers", (of != nullptr && of->ok) ? MultipliersJson(*of) : Json::array()},
-                        {"max_multiplier_abs", (of != nullptr && of->ok) ? Num(of->max_abs) : Json(nullptr)},
-                        {"stable", o.stable()}});
-    }
-    j["other_gaits"] = others;
-  }
-  if (g.floquet_exact && g.floquet_exact->ok) j["multipliers_exact"] = MultipliersJson(*g.floquet_exact);
-  if (g.floquet_fd && g.floquet_fd->ok) j["multipliers_fd"] = MultipliersJson(*g.floquet_fd);
-  if (ok) {
-    j["input_work"] = Num(f.input_work);
-    j["invariant_drift"] = Num(f.invariant_drift);
-  }
-  j["integrator"] = {{"method", std::string(ToString(map.integrator().method))},
-                     {"rtol", map.integrator().rtol},
-                     {"atol", map.integrator().atol}};
-  return j.dump(2) + "\n";
-}
-
 std::string WalkReportText(const ReturnMap& map, const WalkResult& w) {
   std::string out = fmt::format("gaitcont {} — walking model {}\n\nParameters\n{}\n", GAITCONT_VERSION,
                                 map.model_name(), ParametersText(map));
@@ -231,42 +126,6 @@ std::string WalkReportText(const ReturnMap& map, const WalkResult& w) {
   out += w.completed ? fmt::format("\nAll {} steps completed ({:.6f} s).\n", w.steps.size(), w.total_time)
                      : fmt::format("\nThe walker FAILED at step {}: {}\n", w.steps.size(), w.steps.back().message);
   return out;
-}
-
-std::string WalkReportJson(const ReturnMap& map, const SectionVector& z0, const WalkResult& w) {
-  Json j;
-  j["model"] = std::string(map.model_name());
-  j["version"] = GAITCONT_VERSION;
-  j["params"] = ParamsJson(map);
-  j["section"] = map.section_names();
-  j["initial"] = VectorJson(z0);
-  j["completed"] = w.completed;
-  j["total_time"] = Num(w.total_time);
-  Json steps = Json::array();
-  for (const auto& r : w.steps) {
-    Json s;
-    s["outcome"] = std::string(ToString(r.outcome));
-    if (!r.ok()) s["message"] = r.message;
-    s["z_before"] = VectorJson(r.z_start);
-    s["z_after"] = r.ok() ? VectorJson(r.z_next) : Json(nullptr);
-    s["period"] = Num(r.duration);
-    if (r.ok()) {
-      s["step_length"] = Num(r.figures.step_length);
-      s["contact_step_length"] = Num(r.figures.contact_step_length);
-      s["speed"] = Num(r.speed());
-      s["input_work"] = Num(r.input_work);
-      s["specific_resistance"] = Num(r.specific_resistance());
-      s["energy_before_impact"] = Num(r.figures.energy_minus);
-      s["energy_after_impact"] = Num(r.figures.energy_plus);
-      s["alpha"] = Num(r.figures.alpha);
-    }
-    s["invariant_drift"] = Num(r.invariant_drift);
-    s["thetaH_dot_min"] = Num(r.min_monitor);
-    s["rhs_evaluations"] = r.rhs_evaluations;
-    steps.push_back(s);
-  }
-  j["steps"] = steps;
-  return j.dump(2) + "\n";
 }
 
 }  // namespace gaitcont

@@ -1,4 +1,5 @@
-// Branches as text a person reads, CSV a spreadsheet reads and JSON a program parses.
+// Branches as text a person reads and CSV a spreadsheet reads (the JSON a program parses is
+// written by io/json.h).
 //
 // CSV: one row per branch point and one per event, in branch order (an event's row sits
 // between the points it lies between; the two ends of a branch are events too). Columns:
@@ -27,11 +28,8 @@
 
 namespace gaitcont {
 
-// `map` supplies the section names and the model's parameters (JSON).
+// `map` supplies the section names.
 std::string BranchesCsv(const std::vector<BranchSummary>& branches, const ReturnMap& map);
-// The run's options echoed, the model and its parameters, and every branch in full.
-std::string BranchesJson(const std::vector<BranchSummary>& branches, const ReturnMap& map,
-                         const ContinuationOptions& options);
 // One BriefReport line per branch, then each branch's events.
 std::string BranchesText(const std::vector<BranchSummary>& branches);
 

@@ -1,5 +1,5 @@
-// Reports of gaits and walks: text a person reads and JSON a program parses. NaN never
-// reaches the JSON: a quantity that does not exist (no gait) is null with the reason given.
+// Reports of gaits and walks as text a person reads. The JSON a program parses is written by
+// io/json.h from the same results.
 #pragma once
 
 #include <string>
@@ -9,16 +9,15 @@
 
 namespace gaitcont {
 
+// How a gait was computed, as echoed by its reports (text and JSON).
 struct GaitRunInfo {
   std::string solver;   // "newton" / "ceres"
   std::string floquet;  // "fd" / "exact" / "both"
 };
 
 std::string GaitReportText(const ReturnMap& map, const GaitResult& gait, const GaitRunInfo& info);
-std::string GaitReportJson(const ReturnMap& map, const GaitResult& gait, const GaitRunInfo& info);
 
 std::string WalkReportText(const ReturnMap& map, const WalkResult& walk);
-std::string WalkReportJson(const ReturnMap& map, const SectionVector& z0, const WalkResult& walk);
 
 // "name = value unit" lines of the map's parameters.
 std::string ParametersText(const ReturnMap& map);

@@ -138,8 +138,4 @@ std::vector<OptimizationVariable> ResolveVariables(const std::vector<std::string
                                                    const std::vector<OptimizationVariable>& bounds,
                                                    std::string_view bounds_field = "bounds");
 
-// A report a program parses (JSON; NaN never written: a missing quantity is null, with the
-// termination saying why). `map` supplies the parameters held fixed.
-std::string GaitOptimizationReportJson(const ReturnMap& map, const GaitOptimizationSummary& s);
-
 }  // namespace gaitcont

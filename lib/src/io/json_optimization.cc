@@ -1,0 +1,102 @@
+// The JSON form of a gait optimisation and `gaitcont optimize --json` (io/json.h).
+#include <nlohmann/json.hpp>
+
+#include "gaitcont/io/json.h"
+
+namespace gaitcont {
+
+namespace {
+
+// {name: value} of a point of the search, in the order of the variables.
+OrderedJson PointJson(const std::vector<OptimizationVariable>& vars, const std::vector<double>& x) {
+  OrderedJson j = OrderedJson::object();
+  for (std::size_t i = 0; i < vars.size() && i < x.size(); ++i) j[vars[i].name] = JsonNumber(x[i]);
+  return j;
+}
+
+bool HasMultipliers(const GaitResult& g) {
+  const FloquetResult* f = g.floquet();
+  return g.converged && f != nullptr && f->ok;
+}
+
+}  // namespace
+
+void to_json(OrderedJson& j, const OptimizerPhase& p) {
+  j = {{"name", p.name},
+       {"nlopt_algorithm", p.nlopt_algorithm},
+       {"nlopt_result", p.nlopt_result},
+       {"evaluations", p.evaluations}};
+}
+
+void to_json(OrderedJson& j, const GaitOptimizationSummary& s) {
+  j = OrderedJson::object();
+  j["model"] = s.model;
+  OrderedJson vars = OrderedJson::array();
+  OrderedJson bounds = OrderedJson::object();
+  for (const auto& v : s.variables) {
+    vars.push_back(v.name);
+    bounds[v.name] = OrderedJson::array({JsonNumber(v.lower), JsonNumber(v.upper)});
+  }
+  j["vars"] = std::move(vars);
+  j["bounds"] = std::move(bounds);
+  j["algorithm"] = std::string(ToString(s.optimizer.algorithm));
+  j["seed"] = s.seed;
+  j["margin"] = JsonNumber(s.margin);
+  j["min_thetaH_dot"] = JsonNumber(s.min_thetaH_dot);
+  j["usable"] = s.IsSolutionUsable();
+  j["termination"] = std::string(ToString(s.termination));
+  j["message"] = s.message;
+
+  // The optimum's figures, null when no feasible gait was found.
+  const bool ok = s.feasible_found && s.gait.converged;
+  const bool have = ok && HasMultipliers(s.gait);
+  auto if_ok = [ok](double v) { return ok ? JsonNumber(v) : OrderedJson(nullptr); };
+  j["optimum"] = ok ? PointJson(s.variables, s.optimum) : OrderedJson(nullptr);
+  j["speed"] = if_ok(s.gait.figures.speed);
+  j["max_multiplier_abs"] = have ? JsonNumber(s.gait.max_multiplier_abs()) : OrderedJson(nullptr);
+  j["stable"] = ok && s.gait.stable();
+  j["multipliers"] = have ? OrderedJson(*s.gait.floquet()) : OrderedJson::array();
+  j["thetaH_dot_min"] = if_ok(s.gait.figures.thetaH_dot_min);
+  j["period"] = if_ok(s.gait.figures.period);
+  j["step_length"] = if_ok(s.gait.figures.step_length);
+  j["specific_resistance"] = if_ok(s.gait.figures.specific_resistance);
+  j["fixed_point"] = ok ? JsonArray(s.gait.fixed_point.z) : OrderedJson(nullptr);
+
+  j["start"] = PointJson(s.variables, s.start);
+  j["start_clamped"] = s.start_clamped;
+  j["start_converged"] = s.start_gait.converged;
+  j["start_feasible"] = s.start_feasible;
+  j["start_speed"] =
+      s.start_gait.converged ? JsonNumber(s.start_gait.figures.speed) : OrderedJson(nullptr);
+  j["start_max_multiplier_abs"] = HasMultipliers(s.start_gait)
+                                      ? JsonNumber(s.start_gait.max_multiplier_abs())
+                                      : OrderedJson(nullptr);
+  j["gain"] = ok && s.start_gait.converged ? JsonNumber(s.gain()) : OrderedJson(nullptr);
+
+  j["evaluations"] = s.optimizer.evaluations;
+  j["feasible_evaluations"] = s.optimizer.feasible_evaluations;
+  j["undefined_evaluations"] = s.optimizer.undefined_evaluations;
+  j["gait_solves"] = s.gait_solves;
+  j["warm_starts"] = s.warm_starts;
+  j["warm_start_failures"] = s.warm_start_failures;
+  j["cold_starts"] = s.cold_starts;
+  j["inadmissible_points"] = s.inadmissible_points;
+  j["map_evaluations"] = s.map_evaluations;
+  j["phases"] = s.optimizer.phases;
+  // No timings (they are in the text report): the same input gives the same bytes.
+  j["notes"] = s.notes;
+}
+
+void to_json(OrderedJson& j, const GaitOptimizationView& v) {
+  j = OrderedJson::object();
+  j["version"] = GAITCONT_VERSION;
+  j.update(OrderedJson(v.summary));
+  j["params"] = JsonParams(v.map);
+  j["integrator"] = v.map.integrator();
+}
+
+std::string GaitOptimizationReportJson(const ReturnMap& map, const GaitOptimizationSummary& s) {
+  return JsonText(GaitOptimizationView{map, s});
+}
+
+}  // namespace gaitcont
