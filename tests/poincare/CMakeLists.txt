@@ -1,2 +1,3 @@
 gaitcont_add_test(gait_test gait_test.cc)
 gaitcont_add_test(model_registry_test model_registry_test.cc)
+gaitcont_add_test(ceres_fixed_point_test ceres_fixed_point_test.cc)

@@ -23,16 +23,23 @@ class ReturnMapResidual final : public ceres::CostFunction {
                 double** jacobians) const override {
     const int n = map_.dim();
     const SectionVector z = Eigen::Map<const Eigen::VectorXd>(parameters[0], n);
+    ++*evaluations_;
+    // Ceres asks for the residuals alone at every trial point (the cost decides the step) and
+    // for the Jacobian only where it linearises: the variational equations (about three times
+    // the cost of P) are integrated only then.
+    if (jacobians == nullptr || jacobians[0] == nullptr) {
+      const StepRecord r = map_.Evaluate(z);
+      if (!r.ok()) return false;
+      Eigen::Map<Eigen::VectorXd>(residuals, n) = r.z_next - z;
+      return true;
+    }
     SectionMatrix DP(n, n);
     const StepRecord r = map_.EvaluateWithJacobian(z, &DP);
-    ++*evaluations_;
     if (!r.ok()) return false;
     Eigen::Map<Eigen::VectorXd>(residuals, n) = r.z_next - z;
-    if (jacobians != nullptr && jacobians[0] != nullptr) {
-      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> J(
-          jacobians[0], n, n);
-      J = DP - SectionMatrix::Identity(n, n);
-    }
+    Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> J(
+        jacobians[0], n, n);
+    J = DP - SectionMatrix::Identity(n, n);
     return true;
   }
 
