@@ -103,5 +103,6 @@ Command AddOptimizeCommand(CLI::App& app);
 Command AddContinueCommand(CLI::App& app);
 Command AddStudyCommand(CLI::App& app);
 Command AddScanCommand(CLI::App& app);
+Command AddCurveCommand(CLI::App& app);
 
 }  // namespace gaitcont::cli

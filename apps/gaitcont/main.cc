@@ -37,6 +37,7 @@ int Main(int argc, char** argv) {
       AddContinueCommand(app),
       AddStudyCommand(app),
       AddScanCommand(app),
+      AddCurveCommand(app),
   };
   try {
     app.parse(argc, argv);

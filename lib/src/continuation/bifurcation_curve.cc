@@ -1,3 +1,6 @@
+// Two-parameter continuation of bifurcation curves (bifurcation_curve.h).
+// The file is longer than 500 lines: the Curve class (defining system, corrector, follower,
+// codimension-two tests) shares its state throughout and reads as one unit.
 #include "gaitcont/continuation/bifurcation_curve.h"
 
 #include <fmt/format.h>
@@ -15,94 +18,6 @@
 #include "gaitcont/model/parameter.h"
 
 namespace gaitcont {
-
-std::string_view ToString(CurveKind kind) {
-  switch (kind) {
-    case CurveKind::kFold: return "fold";
-    case CurveKind::kPeriodDoubling: return "pd";
-    case CurveKind::kNeimarkSacker: return "ns";
-  }
-  return "unknown";
-}
-
-CurveKind CurveKindFromString(std::string_view text, std::string_view field) {
-  if (text == "fold") return CurveKind::kFold;
-  if (text == "pd" || text == "period_doubling") return CurveKind::kPeriodDoubling;
-  if (text == "ns" || text == "neimark_sacker") return CurveKind::kNeimarkSacker;
-  throw std::invalid_argument(
-      fmt::format("{}: '{}' is not allowed: fold, pd or ns", field, std::string(text)));
-}
-
-BranchEventType EventTypeOf(CurveKind kind) {
-  switch (kind) {
-    case CurveKind::kFold: return BranchEventType::kFold;
-    case CurveKind::kPeriodDoubling: return BranchEventType::kPeriodDoubling;
-    case CurveKind::kNeimarkSacker: return BranchEventType::kNeimarkSacker;
-  }
-  return BranchEventType::kEnd;
-}
-
-std::string_view ToString(CurveTermination termination) {
-  switch (termination) {
-    case CurveTermination::kReachedBounds: return "reached_bounds";
-    case CurveTermination::kPhysicalEnd: return "physical_end";
-    case CurveTermination::kResonance: return "resonance";
-    case CurveTermination::kCorrectorFailed: return "corrector_failed";
-    case CurveTermination::kMaxPoints: return "max_points";
-    case CurveTermination::kStartFailed: return "start_failed";
-    case CurveTermination::kInterrupted: return "interrupted";
-  }
-  return "unknown";
-}
-
-bool CurveOptions::IsValid(std::string* why) const {
-  auto fail = [why](std::string m) {
-    if (why) *why = std::move(m);
-    return false;
-  };
-  if (parameter.empty() || parameter2.empty()) return fail("give two parameters");
-  if (parameter == parameter2) return fail("the two parameters must differ");
-  if (!(std::isfinite(from2) && std::isfinite(to2) && from2 < to2)) {
-    return fail(fmt::format("the range of {} must be finite with from < to (got {} .. {})",
-                            parameter2, FormatDouble(from2), FormatDouble(to2)));
-  }
-  if (!(min1 < max1)) return fail("the range of the first parameter is empty");
-  if (!(min_step > 0 && initial_step >= min_step && max_step >= initial_step &&
-        std::isfinite(max_step))) {
-    return fail("steps must satisfy 0 < min_step <= initial_step <= max_step < inf");
-  }
-  if (max_points < 1 || max_points > 100000) return fail("max_points must be in 1..100000");
-  if (!(residual_tolerance > 0 && residual_tolerance < 1e-3)) {
-    return fail("residual_tolerance must be in (0, 1e-3)");
-  }
-  if (max_corrector_iterations < 1 || max_corrector_iterations > 100) {
-    return fail("max_corrector_iterations must be in 1..100");
-  }
-  if (!(difference_step > 0 && difference_step < 1e-2)) {
-    return fail("difference_step must be in (0, 1e-2)");
-  }
-  return true;
-}
-
-Eigen::MatrixXd BialternateSquare(const Eigen::MatrixXd& A) {
-  const Eigen::Index n = A.rows();
-  const Eigen::Index m = n * (n - 1) / 2;
-  Eigen::MatrixXd B(m, m);
-  // Rows and columns indexed by pairs (p, q), p > q, in the order (1,0), (2,0), (2,1), ...;
-  // entry = det [[a_pr, a_ps], [a_qr, a_qs]] for the column pair (r, s).
-  Eigen::Index row = 0;
-  for (Eigen::Index p = 1; p < n; ++p) {
-    for (Eigen::Index q = 0; q < p; ++q, ++row) {
-      Eigen::Index col = 0;
-      for (Eigen::Index r = 1; r < n; ++r) {
-        for (Eigen::Index s = 0; s < r; ++s, ++col) {
-          B(row, col) = A(p, r) * A(q, s) - A(p, s) * A(q, r);
-        }
-      }
-    }
-  }
-  return B;
-}
 
 namespace {
 
@@ -598,51 +513,6 @@ CurveSummary ContinueBifurcationCurve(const ReturnMap& map, const CurveStart& st
                       : s.backward.termination;
   s.message = fmt::format("backward: {}; forward: {}", s.backward.message, s.forward.message);
   return finish();
-}
-
-std::string CurveSummary::BriefReport() const {
-  if (points.empty()) return fmt::format("{} curve: {}", ToString(kind), message);
-  double lo1 = points.front().p1, hi1 = lo1, lo2 = points.front().p2, hi2 = lo2;
-  for (const CurvePoint& p : points) {
-    lo1 = std::min(lo1, p.p1);
-    hi1 = std::max(hi1, p.p1);
-    lo2 = std::min(lo2, p.p2);
-    hi2 = std::max(hi2, p.p2);
-  }
-  return fmt::format("{} curve in ({}, {}): {} points, {} in [{:.6g}, {:.6g}], {} in [{:.6g}, "
-                     "{:.6g}] ({})",
-                     ToString(kind), parameter, parameter2, points.size(), parameter, lo1, hi1,
-                     parameter2, lo2, hi2, ToString(termination));
-}
-
-std::string CurveSummary::FullReport() const {
-  std::string out = BriefReport() + "\n";
-  out += fmt::format("  {:>4} {:>12} {:>12} {:>10} {:>22} {}\n", "PT", parameter, parameter2,
-                     "speed", "critical multiplier", "label");
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const CurvePoint& p = points[i];
-    out += fmt::format("  {:>4} {:>12.7g} {:>12.7g} {:>10.6g} {:>+10.6f}{:>+10.6f}i  {}\n", i + 1,
-                       p.p1, p.p2, p.figures.speed, p.critical.re, p.critical.im, p.label);
-  }
-  out += fmt::format("  one end: {}\n  other end: {}\n", backward.message, forward.message);
-  out += fmt::format("  {} map evaluations with Jacobian, {:.2f} s\n", map_evaluations, seconds);
-  return out;
-}
-
-std::string CurveCsv(const CurveSummary& curve, const ReturnMap& map) {
-  auto num = [](double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string(); };
-  std::string out = fmt::format("index,kind,{},{}", curve.parameter, curve.parameter2);
-  for (const auto& name : map.section_names()) out += "," + name;
-  out += ",speed,period,step_length,mu_re,mu_im,mu_abs,label\n";
-  for (std::size_t i = 0; i < curve.points.size(); ++i) {
-    const CurvePoint& p = curve.points[i];
-    out += fmt::format("{},{},{},{}", i, ToString(curve.kind), num(p.p1), num(p.p2));
-    for (Eigen::Index k = 0; k < p.z.size(); ++k) out += "," + num(p.z[k]);
-    out += fmt::format(",{},{},{},{},{},{},{}\n", num(p.figures.speed), num(p.figures.period),
-                       num(p.figures.step_length), num(p.critical.re), num(p.critical.im),
-                       num(p.critical.abs), p.label);
-  }
-  return out;
 }
 
 }  // namespace gaitcont

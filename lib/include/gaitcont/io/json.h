@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "gaitcont/continuation/bifurcation_curve.h"
 #include "gaitcont/continuation/branch.h"
 #include "gaitcont/io/report.h"
 #include "gaitcont/optimize/gait_optimizer.h"
@@ -89,6 +90,13 @@ void to_json(OrderedJson& j, const BranchSummary& b);
 // (GaitOptimizationView for the whole report).
 void to_json(OrderedJson& j, const GaitOptimizationSummary& s);
 
+// One point of a two-parameter curve: {p1, p2, z, multipliers, critical, speed, period,
+// step_length, arclength, label}.
+void to_json(OrderedJson& j, const CurvePoint& p);
+// {kind, parameter, parameter2, termination, message, backward, forward, points,
+// map_evaluations} (no timings).
+void to_json(OrderedJson& j, const CurveSummary& c);
+
 // ---- Results with the map they were computed on (the command line's files) -----------------
 
 // `gaitcont gait --json`: the model and its parameters, the fixed point, figures,
@@ -131,5 +139,8 @@ std::string WalkReportJson(const ReturnMap& map, const SectionVector& z0, const 
 std::string BranchesJson(const std::vector<BranchSummary>& branches, const ReturnMap& map,
                          const ContinuationOptions& options);
 std::string GaitOptimizationReportJson(const ReturnMap& map, const GaitOptimizationSummary& s);
+
+// `gaitcont curve --json`: the model, its parameters, the curve.
+std::string CurveJson(const CurveSummary& curve, const ReturnMap& map);
 
 }  // namespace gaitcont

@@ -1,0 +1,172 @@
+// gaitcont curve: a fold, period-doubling or Neimark-Sacker curve in two parameters, started
+// from the event a one-parameter continuation locates (or from a gait near it).
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+
+#include "common.h"
+#include "gaitcont/common/output_file.h"
+#include "gaitcont/continuation/bifurcation_curve.h"
+#include "gaitcont/continuation/gait_finder.h"
+#include "gaitcont/io/json.h"
+
+namespace gaitcont::cli {
+
+namespace {
+
+// The start of the curve: the first event of its kind on the branch in --param over
+// [--from, --to] at the parameter set's value of --param2. Throws NoStart when there is none.
+struct NoStart {
+  std::string message;
+};
+
+CurveStart LocateStart(const ReturnMap& map, CurveKind kind, const std::string& param,
+                       double from, double to) {
+  ContinuationOptions o;
+  o.parameter = param;
+  o.from = from;
+  o.to = to;
+  o.start = WithFlag("--param", [&] { return DefaultBranchStart(map, param, from, to); });
+  o.stop_at = {EventTypeOf(kind)};
+  std::string why;
+  if (!o.IsValid(&why)) {
+    throw std::invalid_argument(NameFlag(why, {{"from", "--from"}, {"to", "--to"},
+                                               {"parameter", "--param"}}));
+  }
+  BranchJob job;
+  job.label = param;
+  job.options = o;
+  std::vector<BranchJob> jobs{job};
+  UseGaitFinder(map, o, std::nullopt, &jobs);
+  const std::vector<BranchSummary> branches = RunBranches(map, jobs, 1, {});
+  for (const BranchSummary& b : branches) {
+    for (const BranchEvent* e : b.EventsOf(EventTypeOf(kind))) {
+      if (e->z.size() == map.dim()) return CurveStart{e->parameter, e->z};
+    }
+  }
+  const BranchSummary& b = branches.front();
+  throw NoStart{fmt::format("no {} on the branch in {} over [{}, {}]: {}",
+                            ToString(EventTypeOf(kind)), param, from, to,
+                            b.IsSolutionUsable() ? b.BriefReport() : b.message)};
+}
+
+}  // namespace
+
+Command AddCurveCommand(CLI::App& app) {
+  struct Args {
+    ModelOptions model;
+    std::string event, param, param2, csv, json;
+    double from = std::nan(""), to = std::nan(""), start_at = std::nan("");
+    double from2 = std::nan(""), to2 = std::nan("");
+    double step = CurveOptions{}.initial_step, max_step = CurveOptions{}.max_step;
+    int max_points = CurveOptions{}.max_points;
+    bool quiet = false;
+  };
+  auto args = std::make_shared<Args>();
+  auto* sub = app.add_subcommand(
+      "curve", "Follow a fold, period-doubling or Neimark-Sacker point in two parameters");
+  args->model.Add(sub);
+  sub->add_option("--from-event", args->event, "The bifurcation followed: fold, pd or ns")
+      ->required();
+  sub->add_option("--param", args->param, "The first parameter (where the event is located)")
+      ->required();
+  sub->add_option("--from", args->from,
+                  "Start of the interval of --param searched for the event");
+  sub->add_option("--to", args->to, "End of that interval");
+  sub->add_option("--start-at", args->start_at,
+                  "Start from the gait at this value of --param instead (corrected onto the "
+                  "curve)");
+  sub->add_option("--param2", args->param2, "The second parameter")->required();
+  sub->add_option("--from2", args->from2, "Lower bound of --param2 along the curve")->required();
+  sub->add_option("--to2", args->to2, "Upper bound of --param2 along the curve")->required();
+  sub->add_option("--step", args->step, "Initial pseudo-arclength step in (z, p1, p2)")
+      ->capture_default_str();
+  sub->add_option("--max-step", args->max_step, "Largest step")->capture_default_str();
+  sub->add_option("--max-points", args->max_points, "Most points per direction")
+      ->capture_default_str();
+  sub->add_option("--csv", args->csv,
+                  "Write the curve as CSV: both parameters, the fixed point, speed, period, "
+                  "step length, the critical multiplier, codim-2 labels");
+  sub->add_option("--json", args->json, "Write the curve as JSON");
+  sub->add_flag("--quiet", args->quiet, "No progress on stderr");
+  sub->footer(
+      "The curve is followed both ways from its start until --param2 leaves [--from2, --to2],\n"
+      "the walker's step fails (singularity, fall, no heel strike) or a Neimark-Sacker pair\n"
+      "turns real. Exit status: 0 a curve, 3 no start (no event, or no convergence onto the\n"
+      "curve), 2 bad input.");
+  return {sub, [args, sub]() {
+            const Args& a = *args;
+            CheckFiles(*sub, {{"--csv", a.csv, FileUse::kOutput},
+                              {"--json", a.json, FileUse::kOutput},
+                              {"--params", a.model.params_file, FileUse::kInput}});
+            auto map = a.model.Build();
+            CurveOptions o;
+            o.kind = CurveKindFromString(a.event, "--from-event");
+            o.parameter = a.param;
+            o.parameter2 = a.param2;
+            o.from2 = a.from2;
+            o.to2 = a.to2;
+            o.initial_step = a.step;
+            o.max_step = std::max(a.max_step, a.step);
+            o.max_points = a.max_points;
+            WithFlag("--param", [&] { return map->GetParameter(a.param); });
+            WithFlag("--param2", [&] { return map->GetParameter(a.param2); });
+            std::string why;
+            if (!o.IsValid(&why)) throw std::invalid_argument("curve: " + why);
+            const bool at = std::isfinite(a.start_at);
+            if (!at && !(std::isfinite(a.from) && std::isfinite(a.to))) {
+              throw std::invalid_argument(
+                  "--from/--to: give the interval of --param where the event lies (or "
+                  "--start-at VALUE)");
+            }
+            const auto t0 = std::chrono::steady_clock::now();
+            CurveStart start;
+            try {
+              if (at) {
+                auto there = map->Clone();
+                WithFlag("--start-at", [&] {
+                  there->SetParameter(a.param, a.start_at);
+                  return 0;
+                });
+                GaitFinderOptions fo;
+                fo.gait.floquet_fd = false;
+                const GaitResult g = FindGait(*there, fo);
+                if (!g.converged) {
+                  throw NoStart{fmt::format("no gait at {} = {}: {}", a.param, a.start_at,
+                                            g.fixed_point.message)};
+                }
+                start = CurveStart{a.start_at, g.fixed_point.z};
+              } else {
+                start = LocateStart(*map, o.kind, a.param, a.from, a.to);
+              }
+            } catch (const NoStart& e) {
+              std::cout << fmt::format("curve: {}\n", e.message);
+              return kExitNumericalFailure;
+            }
+            if (!a.quiet) {
+              std::cerr << fmt::format("curve: starting at {} = {:.9g}, {} = {:.9g}\n", a.param,
+                                       start.p1, a.param2, map->GetParameter(a.param2));
+              auto last = t0;
+              o.progress = [&last, t0](int points, double p1, double p2) {
+                const auto now = std::chrono::steady_clock::now();
+                if (now - last < std::chrono::milliseconds(500)) return;
+                last = now;
+                std::cerr << fmt::format("curve: {:.1f} s, {} points, at ({:.6g}, {:.6g})\n",
+                                         std::chrono::duration<double>(now - t0).count(), points,
+                                         p1, p2);
+              };
+            }
+            const CurveSummary c = ContinueBifurcationCurve(*map, start, o);
+            std::cout << fmt::format("gaitcont {} — {} curve of model {} in ({}, {})\n\n",
+                                     GAITCONT_VERSION, ToString(o.kind), map->model_name(),
+                                     a.param, a.param2);
+            std::cout << c.FullReport();
+            if (!a.csv.empty()) WriteFileAtomically(a.csv, CurveCsv(c, *map));
+            if (!a.json.empty()) WriteFileAtomically(a.json, CurveJson(c, *map));
+            return c.IsSolutionUsable() ? kExitOk : kExitNumericalFailure;
+          }};
+}
+
+}  // namespace gaitcont::cli
