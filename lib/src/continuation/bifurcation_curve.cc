@@ -122,14 +122,25 @@ class Curve {
   // dH/du: the fixed-point rows' z-columns exact (DP - I), the rest by central differences.
   bool Jacobian(const Vector& u, const SectionMatrix& DP, Matrix* J) {
     J->setZero(n_ + 1, n_ + 2);
+    std::optional<Vector> H0;  // H(u), for a one-sided difference next to a parameter bound
     for (int j = 0; j < n_ + 2; ++j) {
       const double h = o_.difference_step * std::max(1.0, std::abs(u[j]));
       Vector up = u, um = u;
       up[j] += h;
       um[j] -= h;
       Vector Hp, Hm;
-      if (!System(up, &Hp) || !System(um, &Hm)) return false;
-      J->col(j) = (Hp - Hm) / (2 * h);
+      const bool plus = System(up, &Hp), minus = plus ? System(um, &Hm) : false;
+      if (plus && minus) {
+        J->col(j) = (Hp - Hm) / (2 * h);
+        continue;
+      }
+      // One side refused (e.g. R = 0 minus h): the other side's difference, first order.
+      if (!plus && !System(um, &Hm)) return false;
+      if (!H0) {
+        H0.emplace();
+        if (!System(u, &*H0)) return false;
+      }
+      J->col(j) = plus ? Vector((Hp - *H0) / h) : Vector((*H0 - Hm) / h);
     }
     J->topLeftCorner(n_, n_) = Matrix(DP) - Matrix::Identity(n_, n_);
     return true;
@@ -288,7 +299,22 @@ class Curve {
       if (pred[n_ + 1] < o_.from2) bound = std::pair{n_ + 1, o_.from2};
       if (!bound && pred[n_] > o_.max1) bound = std::pair{n_, o_.max1};
       if (!bound && pred[n_] < o_.min1) bound = std::pair{n_, o_.min1};
-      next = Correct(pred, pred, t, bound, &iterations);
+      if (bound) {
+        // From the predictor moved onto the bound (beyond it the model may refuse the
+        // parameters, e.g. R < 0).
+        Vector start = pred;
+        start[bound->first] = bound->second;
+        next = Correct(start, pred, t, bound, &iterations);
+      } else {
+        next = Correct(pred, pred, t, bound, &iterations);
+      }
+      if (!next && parameters_refused_ && !bound && t[n_ + 1] != 0) {
+        // The corrector stepped out of the model's admissible range (R < 0 next to R = 0):
+        // land on the bound of p2 ahead instead, when it is the one in the way.
+        bound = std::pair{n_ + 1, t[n_ + 1] < 0 ? o_.from2 : o_.to2};
+        next = Correct(u, u, t, bound, &iterations);
+        if (!next) bound.reset();
+      }
       if (!next) {
         if (InterruptRequested()) continue;  // reported at the top of the loop
         h *= 0.5;
