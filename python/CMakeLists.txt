@@ -20,6 +20,7 @@ pybind11_add_module(gaitcont_python MODULE NO_EXTRAS
   src/gait.cc
   src/branch.cc
   src/optimize.cc
+  src/curve.cc
 )
 set_target_properties(gaitcont_python PROPERTIES
   OUTPUT_NAME _gaitcont

@@ -9,50 +9,9 @@
 #include "common.h"
 #include "gaitcont/common/output_file.h"
 #include "gaitcont/continuation/bifurcation_curve.h"
-#include "gaitcont/continuation/gait_finder.h"
 #include "gaitcont/io/json.h"
 
 namespace gaitcont::cli {
-
-namespace {
-
-// The start of the curve: the first event of its kind on the branch in --param over
-// [--from, --to] at the parameter set's value of --param2. Throws NoStart when there is none.
-struct NoStart {
-  std::string message;
-};
-
-CurveStart LocateStart(const ReturnMap& map, CurveKind kind, const std::string& param,
-                       double from, double to) {
-  ContinuationOptions o;
-  o.parameter = param;
-  o.from = from;
-  o.to = to;
-  o.start = WithFlag("--param", [&] { return DefaultBranchStart(map, param, from, to); });
-  o.stop_at = {EventTypeOf(kind)};
-  std::string why;
-  if (!o.IsValid(&why)) {
-    throw std::invalid_argument(NameFlag(why, {{"from", "--from"}, {"to", "--to"},
-                                               {"parameter", "--param"}}));
-  }
-  BranchJob job;
-  job.label = param;
-  job.options = o;
-  std::vector<BranchJob> jobs{job};
-  UseGaitFinder(map, o, std::nullopt, &jobs);
-  const std::vector<BranchSummary> branches = RunBranches(map, jobs, 1, {});
-  for (const BranchSummary& b : branches) {
-    for (const BranchEvent* e : b.EventsOf(EventTypeOf(kind))) {
-      if (e->z.size() == map.dim()) return CurveStart{e->parameter, e->z};
-    }
-  }
-  const BranchSummary& b = branches.front();
-  throw NoStart{fmt::format("no {} on the branch in {} over [{}, {}]: {}",
-                            ToString(EventTypeOf(kind)), param, from, to,
-                            b.IsSolutionUsable() ? b.BriefReport() : b.message)};
-}
-
-}  // namespace
 
 Command AddCurveCommand(CLI::App& app) {
   struct Args {
@@ -122,29 +81,17 @@ Command AddCurveCommand(CLI::App& app) {
                   "--start-at VALUE)");
             }
             const auto t0 = std::chrono::steady_clock::now();
-            CurveStart start;
-            try {
-              if (at) {
-                auto there = map->Clone();
-                WithFlag("--start-at", [&] {
-                  there->SetParameter(a.param, a.start_at);
-                  return 0;
-                });
-                GaitFinderOptions fo;
-                fo.gait.floquet_fd = false;
-                const GaitResult g = FindGait(*there, fo);
-                if (!g.converged) {
-                  throw NoStart{fmt::format("no gait at {} = {}: {}", a.param, a.start_at,
-                                            g.fixed_point.message)};
-                }
-                start = CurveStart{a.start_at, g.fixed_point.z};
-              } else {
-                start = LocateStart(*map, o.kind, a.param, a.from, a.to);
-              }
-            } catch (const NoStart& e) {
-              std::cout << fmt::format("curve: {}\n", e.message);
+            std::string no_start;
+            const std::optional<CurveStart> found = WithFlag("--param", [&] {
+              return LocateCurveStart(*map, o.kind, a.param, a.from, a.to,
+                                      at ? std::optional<double>(a.start_at) : std::nullopt,
+                                      &no_start);
+            });
+            if (!found) {
+              std::cout << fmt::format("curve: {}\n", no_start);
               return kExitNumericalFailure;
             }
+            const CurveStart start = *found;
             if (!a.quiet) {
               std::cerr << fmt::format("curve: starting at {} = {:.9g}, {} = {:.9g}\n", a.param,
                                        start.p1, a.param2, map->GetParameter(a.param2));

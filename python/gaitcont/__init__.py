@@ -8,17 +8,19 @@ The C++ library is the only implementation; this package exposes it (docs/python
     w = gaitcont.simulate(p, steps=20)          # per-step table and dense trajectory
     b = gaitcont.branch(p, param="l_T", from_=0.0, to=1.0, start=0.3)
     o = gaitcont.optimize(p, algorithm="cobyla")
+    c = gaitcont.curve(p, from_event="pd", param="l_T", from_=0.0, to=1.0,
+                       param2="R", from2=0.0, to2=0.45)   # a bifurcation in two parameters
 
 Options are keyword arguments named as the command line's; results are plain objects
 with numpy arrays; bad input raises ValueError naming the field; the GIL is released
 during computations and Ctrl-C (KeyboardInterrupt) stops them.
 """
 
-from ._gaitcont import (Params, __version__, branch, continue_, gait, models,  # noqa: F401
-                        optimize, simulate)
-from ._types import (Branch, BranchEvent, Continuation, Gait, Optimization,  # noqa: F401
-                     Result, Table, Trajectory, Walk)
+from ._gaitcont import (Params, __version__, branch, continue_, curve, gait,  # noqa: F401
+                        models, optimize, simulate)
+from ._types import (Branch, BranchEvent, Continuation, Curve, Gait,  # noqa: F401
+                     Optimization, Result, Table, Trajectory, Walk)
 
-__all__ = ["Params", "models", "simulate", "gait", "branch", "continue_", "optimize",
+__all__ = ["Params", "models", "simulate", "gait", "branch", "continue_", "curve", "optimize",
            "Result", "Table", "Trajectory", "Gait", "Walk", "Branch", "BranchEvent",
-           "Continuation", "Optimization", "__version__"]
+           "Continuation", "Curve", "Optimization", "__version__"]

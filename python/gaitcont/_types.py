@@ -111,5 +111,9 @@ class Continuation(Result):
         return self.branches[index]
 
 
+class Curve(Result):
+    """A bifurcation curve in two parameters (gaitcont.curve)."""
+
+
 class Optimization(Result):
     """The fastest stable gait found (gaitcont.optimize)."""

@@ -113,5 +113,6 @@ void BindSimulate(py::module_& m);
 void BindGait(py::module_& m);
 void BindBranch(py::module_& m);
 void BindOptimize(py::module_& m);
+void BindCurve(py::module_& m);
 
 }  // namespace gaitcont::python

@@ -12,4 +12,5 @@ PYBIND11_MODULE(_gaitcont, m) {
   gp::BindGait(m);
   gp::BindBranch(m);
   gp::BindOptimize(m);
+  gp::BindCurve(m);
 }

@@ -42,6 +42,7 @@
 
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -138,6 +139,14 @@ struct [[nodiscard]] CurveSummary {
   std::string BriefReport() const;
   std::string FullReport() const;
 };
+
+// The start of a curve of `kind`: the first event of that kind on the branch in `parameter`
+// over [from, to] at the map's parameters (the branch's first gait from the gait finder), or,
+// when `start_at` is given, the gait at parameter = start_at. Empty, with `why` saying why,
+// when there is no such event or gait; bad arguments throw std::invalid_argument.
+std::optional<CurveStart> LocateCurveStart(const ReturnMap& map, CurveKind kind,
+                                           const std::string& parameter, double from, double to,
+                                           std::optional<double> start_at, std::string* why);
 
 // Follows the curve of `options.kind` through `start`. Bad options throw
 // std::invalid_argument naming the field; numerical failures are reported in the summary.
