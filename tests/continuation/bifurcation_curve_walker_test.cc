@@ -1,6 +1,7 @@
-// Two-parameter curves of the seed walker: every point of the period-doubling curve in
-// (l_T, R) and of the fold curve in (psi, R) is the bifurcation that a one-parameter
-// continuation in the first parameter locates at that value of R.
+// Two-parameter curves of the seed walker for R from 0 to 0.45: every point of the
+// period-doubling curve in (l_T, R), and every eighth of the fold curve in (psi, R) (each
+// check of a fold costs a psi branch, seconds), is the bifurcation that a one-parameter
+// continuation in the first parameter locates at that value of R, to 1e-8.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -14,10 +15,10 @@
 namespace gaitcont {
 namespace {
 
-// A one-parameter event is located to the continuation's event tolerance in the parameter
-// (1e-8 relative by default) and the curve's points solve their system to 1e-10; the two
-// agree to well within 1e-6, the bound used (a wrong curve would be off by the step, 1e-2).
-constexpr double kSameEvent = 1e-6;
+// A one-parameter event is located to the continuation's event tolerance (1e-10 in the
+// parameter) and the curve's points solve their system to 1e-10; the two agree to 1e-8 in
+// the first parameter (a wrong curve would be off by the step, 1e-2).
+constexpr double kSameEvent = 1e-8;
 
 // The first event of `type` on the branch in `param` over [from, to] at R = `r`.
 const BranchEvent* Locate(const std::string& param, double from, double to, double r,
@@ -42,8 +43,9 @@ const BranchEvent* Locate(const std::string& param, double from, double to, doub
   return nullptr;
 }
 
+// `every`: the one-parameter check at every so many points of the curve (its ends included).
 void CheckCurve(CurveKind kind, const std::string& param, double from, double to, double r0,
-                double from2, double to2) {
+                double from2, double to2, std::size_t every) {
   std::vector<BranchSummary> keep;
   const BranchEvent* e = Locate(param, from, to, r0, EventTypeOf(kind), &keep);
   ASSERT_NE(e, nullptr) << "no " << ToString(kind) << " in " << param;
@@ -67,11 +69,14 @@ void CheckCurve(CurveKind kind, const std::string& param, double from, double to
     }
   }
   EXPECT_TRUE(start_seen) << c.FullReport();
-  // Two other points, near the ends: the one-parameter continuation at their R finds the
-  // same bifurcation.
-  for (const CurvePoint* p : {&c.points[1], &c.points[c.points.size() - 2]}) {
+  // Points along the curve: the one-parameter continuation at their R finds the same
+  // bifurcation.
+  for (std::size_t i = 0; i < c.points.size(); ++i) {
+    if (i % every != 0 && i + 1 != c.points.size()) continue;
+    const CurvePoint* p = &c.points[i];
     std::vector<BranchSummary> k;
-    const double lo = std::max(from, p->p1 - 0.1), hi = std::min(to, p->p1 + 0.1);
+    // (Not clamped to [from, to] above: the curve may leave it, l_T = 1.015 at R = 0.45.)
+    const double lo = std::max(from, p->p1 - 0.1), hi = p->p1 + 0.1;
     const BranchEvent* f = Locate(param, lo, hi, p->p2, EventTypeOf(kind), &k);
     ASSERT_NE(f, nullptr) << "no " << ToString(kind) << " in " << param << " at R = " << p->p2
                           << "\n" << c.FullReport();
@@ -80,11 +85,11 @@ void CheckCurve(CurveKind kind, const std::string& param, double from, double to
 }
 
 TEST(BifurcationCurveWalkerTest, PeriodDoublingCurveInTorsoLengthAndFootRadius) {
-  CheckCurve(CurveKind::kPeriodDoubling, "l_T", 0.0, 1.0, 0.3, 0.25, 0.35);
+  CheckCurve(CurveKind::kPeriodDoubling, "l_T", 0.0, 1.0, 0.3, 0.0, 0.45, 1);
 }
 
 TEST(BifurcationCurveWalkerTest, FoldCurveInTorsoOffsetAndFootRadius) {
-  CheckCurve(CurveKind::kFold, "psi", -0.2, 0.3, 0.3, 0.25, 0.35);
+  CheckCurve(CurveKind::kFold, "psi", -0.2, 0.3, 0.3, 0.0, 0.45, 8);
 }
 
 }  // namespace
