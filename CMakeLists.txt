@@ -1,12 +1,12 @@
 cmake_minimum_required(VERSION 3.25)
-project(gaitcont VERSION 0.1.0
+project(gaitcont VERSION 0.2.0
         DESCRIPTION "Limit cycles, stability and continuation of walking robots with impacts"
         LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
@@ -18,6 +18,7 @@ option(GAITCONT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(GAITCONT_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; make fuzz)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
 include(GaitcontWarnings)
 include(GaitcontDependencies)
 include(GaitcontPch)
@@ -56,3 +57,17 @@ endif()
 if(GAITCONT_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# The package for find_package(gaitcont 0.2 CONFIG) (docs/plugins.md): gaitcont::gaitcont and
+# gaitcont::studies, their dependencies found again by find_dependency.
+include(CMakePackageConfigHelpers)
+set(GAITCONT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/gaitcont)
+install(EXPORT gaitcontTargets NAMESPACE gaitcont:: DESTINATION ${GAITCONT_CMAKE_DIR})
+configure_package_config_file(cmake/gaitcontConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/gaitcontConfig.cmake INSTALL_DESTINATION ${GAITCONT_CMAKE_DIR})
+# 0.x: a minor version may change the interface (and the plugin ABI).
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/gaitcontConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/gaitcontConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/gaitcontConfigVersion.cmake
+        DESTINATION ${GAITCONT_CMAKE_DIR})

@@ -9,3 +9,8 @@ gaitcont_pch(gaitcont_cli cli ${GAITCONT_PCH_COMMON} <CLI/CLI.hpp>)
 # MPI for `gaitcont scan` under mpirun (optional; cmake/GaitcontMPI.cmake).
 include(${PROJECT_SOURCE_DIR}/cmake/GaitcontMPI.cmake)
 gaitcont_link_mpi(gaitcont_cli)
+
+# Installed next to the library: found through a relative RPATH, so that a prefix can be moved.
+file(RELATIVE_PATH GAITCONT_BIN_TO_LIB /prefix/${CMAKE_INSTALL_BINDIR} /prefix/${CMAKE_INSTALL_LIBDIR})
+set_target_properties(gaitcont_cli PROPERTIES INSTALL_RPATH "$ORIGIN/${GAITCONT_BIN_TO_LIB}")
+install(TARGETS gaitcont_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

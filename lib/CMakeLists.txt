@@ -11,20 +11,29 @@ file(GLOB GAITCONT_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/optimize/*.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/src/scan/*.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cc)
-add_library(gaitcont ${GAITCONT_SOURCES})
+# A shared library: the command line, the Python module and every model plugin
+# (docs/plugins.md) then share one copy of the process-wide state (the model registry, the
+# stop flag of common/interrupt.h), and a plugin links gaitcont::gaitcont as any consumer does.
+# -fno-semantic-interposition: calls inside the library bind locally (as in the static
+# library), nothing interposes the library's own functions.
+add_library(gaitcont SHARED ${GAITCONT_SOURCES})
 add_library(gaitcont::gaitcont ALIAS gaitcont)
-# Position-independent so that the Python module (python/) can link the same static library.
-set_target_properties(gaitcont PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(gaitcont PROPERTIES VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+target_compile_options(gaitcont PRIVATE -fno-semantic-interposition)
+# The header with the version (no compile definition leaks to consumers).
+configure_file(include/gaitcont/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/gaitcont/version.h
+               @ONLY)
 target_include_directories(gaitcont PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(gaitcont PUBLIC cxx_std_20)
 # Model and simulation headers use Eigen, ceres/jet.h, odeint and fmt, and io/json.h names
 # nlohmann-json's types (json_fwd.hpp): public dependencies.
 target_link_libraries(gaitcont
   PUBLIC Eigen3::Eigen Ceres::ceres Boost::headers fmt::fmt nlohmann_json::nlohmann_json
-  PRIVATE yaml-cpp NLopt::nlopt_cxx)
-target_compile_definitions(gaitcont PUBLIC GAITCONT_VERSION="${PROJECT_VERSION}")
+  PRIVATE yaml-cpp NLopt::nlopt_cxx ${CMAKE_DL_LIBS})
 gaitcont_set_warnings(gaitcont)
 gaitcont_pch(gaitcont lib ${GAITCONT_PCH_COMMON} <nlohmann/json.hpp>)
 if(GAITCONT_FUZZ)
@@ -42,10 +51,22 @@ endif()
 file(GLOB GAITCONT_STUDIES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/studies/*.cc)
 add_library(gaitcont_studies ${GAITCONT_STUDIES_SOURCES})
 add_library(gaitcont::studies ALIAS gaitcont_studies)
-set_target_properties(gaitcont_studies PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(gaitcont_studies PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME studies)
 target_link_libraries(gaitcont_studies PUBLIC gaitcont PRIVATE nlohmann_json::nlohmann_json)
 # The figure helpers shared with io/ (CSV records, gnuplot scripts) are private to the library.
 target_include_directories(gaitcont_studies PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/io)
 gaitcont_set_warnings(gaitcont_studies)
 # No precompiled header: the library group's is built with the core's private definitions
 # (NLopt's), which differ, and two sources do not pay for one of their own.
+
+# The installed package (cmake/gaitcontConfig.cmake.in): the libraries, the public headers (the
+# generated version.h among them) as gaitcont::gaitcont and gaitcont::studies.
+install(TARGETS gaitcont gaitcont_studies EXPORT gaitcontTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/gaitcont DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        FILES_MATCHING PATTERN "*.h")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/gaitcont/version.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaitcont)

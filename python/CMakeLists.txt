@@ -1,10 +1,11 @@
 # The Python module `gaitcont`: the package python/gaitcont/ (result types, re-exports) and the
-# pybind11 extension gaitcont._gaitcont built against the static library. Both land in
+# pybind11 extension gaitcont._gaitcont built against the shared library. Both land in
 # ${CMAKE_CURRENT_BINARY_DIR}/gaitcont, so that PYTHONPATH=<build>/python imports the package
-# (docs/python.md). The interpreter is pinned to Debian's /usr/bin/python3, which carries
-# numpy, pytest and matplotlib (a pyenv python3 on PATH would not).
+# (docs/python.md). The interpreter defaults to Debian's /usr/bin/python3, which carries
+# numpy, pytest and matplotlib (a pyenv python3 on PATH would not); -DPython_EXECUTABLE=...
+# chooses another.
 set(PYBIND11_FINDPYTHON ON)
-set(Python_EXECUTABLE /usr/bin/python3)
+set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python interpreter of the module")
 find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 CONFIG REQUIRED)
 
@@ -35,3 +36,21 @@ gaitcont_pch(gaitcont_python python ${GAITCONT_PCH_COMMON} <pybind11/pybind11.h>
 foreach(file __init__.py _types.py)
   configure_file(gaitcont/${file} ${GAITCONT_PYTHON_PACKAGE_DIR}/${file} COPYONLY)
 endforeach()
+
+# Installed into the interpreter's dist-packages under CMAKE_INSTALL_PREFIX, where Debian's
+# python3 looks: /usr/lib/python3/dist-packages for the prefix /usr, else
+# <prefix>/lib/python3.X/dist-packages (/usr/local/lib/python3.X/dist-packages by default).
+if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
+  set(gaitcont_python_dir lib/python3/dist-packages)
+else()
+  set(gaitcont_python_dir lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages)
+endif()
+set(GAITCONT_PYTHON_INSTALL_DIR ${gaitcont_python_dir} CACHE STRING
+    "Where the Python package is installed, relative to CMAKE_INSTALL_PREFIX")
+# The library through a relative RPATH, right for any prefix given at install time.
+file(RELATIVE_PATH gaitcont_python_to_lib /prefix/${GAITCONT_PYTHON_INSTALL_DIR}/gaitcont
+     /prefix/${CMAKE_INSTALL_LIBDIR})
+set_target_properties(gaitcont_python PROPERTIES INSTALL_RPATH "$ORIGIN/${gaitcont_python_to_lib}")
+install(TARGETS gaitcont_python LIBRARY DESTINATION ${GAITCONT_PYTHON_INSTALL_DIR}/gaitcont)
+install(FILES gaitcont/__init__.py gaitcont/_types.py
+        DESTINATION ${GAITCONT_PYTHON_INSTALL_DIR}/gaitcont)

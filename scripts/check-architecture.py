@@ -19,13 +19,13 @@ import sys
 # Lowest first. One rank may hold several directories; they are peers and may not include
 # each other, except at rank 0 (small shared utilities).
 LAYERS = [
-    ("internal", "common"),  # Eigen wrapper, worker pool; interrupts, safe files
+    ("internal", "common", "version.h"),  # Eigen wrapper, worker pool; interrupts, safe files
     ("model",),              # the walkers' equations, parameters, step records
     ("sim",),                # integration of one step of a hybrid model
     ("poincare",),           # return maps, fixed points, Floquet multipliers, walks
     ("continuation",),       # branches, bifurcations, the gait finder
     ("optimize", "scan"),    # design optimisation, design maps and basins
-    ("models.h",),           # the model registry (lib/src/models.cc)
+    ("models.h",),           # the model registry, plugins (models.h, register_model.h, plugin.h)
     ("io",),                 # parameter files, reports, JSON, figures
     ("studies",),            # the paper's studies built on all of the above
     ("apps", "python"),      # the command line and the Python module
@@ -34,10 +34,16 @@ RANK = {name: rank for rank, names in enumerate(LAYERS) for name in names}
 INCLUDE = re.compile(r'^\s*#\s*include\s+"gaitcont/([^"]+)"', re.M)
 
 
+# The files at the top level of gaitcont/ that make up the registry's layer.
+REGISTRY_FILES = ("models.h", "models.cc", "register_model.h", "plugin.h", "plugin.cc")
+
+
 def layer_of_header(path):
     """The layer of an included header, from its path under gaitcont/."""
     head = path.split("/", 1)[0]
-    return head if "/" in path else path  # "models.h" at the top level
+    if "/" in path:
+        return head
+    return "models.h" if path in REGISTRY_FILES else path  # e.g. "version.h"
 
 
 def layer_of_file(root, f):
@@ -48,7 +54,7 @@ def layer_of_file(root, f):
         # lib/include/gaitcont/<layer>/... or lib/src/<layer>/... or lib/src/models.cc
         parts = rel[3:] if rel[1] == "include" else rel[2:]
         if len(parts) == 1:
-            return "models.h" if parts[0] in ("models.h", "models.cc") else None
+            return "models.h" if parts[0] in REGISTRY_FILES else None
         return parts[0]
     return None
 

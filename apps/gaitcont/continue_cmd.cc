@@ -13,6 +13,7 @@
 #include "gaitcont/common/output_file.h"
 #include "gaitcont/io/json.h"
 #include "gaitcont/io/parameter_settings.h"
+#include "gaitcont/version.h"
 
 namespace gaitcont::cli {
 

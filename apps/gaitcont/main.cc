@@ -18,6 +18,8 @@
 #include "stdout_buffer.h"
 #include "gaitcont/common/output_file.h"
 #include "gaitcont/common/interrupt.h"
+#include "gaitcont/plugin.h"
+#include "gaitcont/version.h"
 
 namespace {
 
@@ -27,6 +29,12 @@ int Main(int argc, char** argv) {
   CLI::App app{"gaitcont: periodic gaits, stability and continuation of walking robots with impacts"};
   app.set_version_flag("--version", std::string("gaitcont ") + GAITCONT_VERSION);
   app.require_subcommand(1);
+  std::vector<std::string> plugins;
+  app.add_option("--plugin", plugins,
+                 "A model plugin (shared library, docs/plugins.md) to load before the "
+                 "subcommand runs; repeatable")
+      ->type_name("FILE")
+      ->allow_extra_args(false);
   const std::vector<Command> commands = {
       AddSimulateCommand(app),
       AddGaitCommand(app),
@@ -49,6 +57,9 @@ int Main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::cerr << "gaitcont: " << e.what() << "\n";
     return kExitBadInput;
+  }
+  for (const auto& path : plugins) {
+    WithFlag("--plugin", [&] { return gaitcont::LoadPlugin(path); });
   }
   for (const auto& c : commands) {
     if (c.app->parsed()) return c.run();

@@ -8,17 +8,18 @@ The C++ library is the only implementation; this package exposes it (docs/python
     w = gaitcont.simulate(p, steps=20)          # per-step table and dense trajectory
     b = gaitcont.branch(p, param="l_T", from_=0.0, to=1.0, start=0.3)
     o = gaitcont.optimize(p, algorithm="cobyla")
+    gaitcont.load_plugin("libmy_walker.so")     # a model plugin (docs/plugins.md)
 
 Options are keyword arguments named as the command line's; results are plain objects
 with numpy arrays; bad input raises ValueError naming the field; the GIL is released
 during computations and Ctrl-C (KeyboardInterrupt) stops them.
 """
 
-from ._gaitcont import (Params, __version__, branch, continue_, gait, models,  # noqa: F401
-                        optimize, simulate)
+from ._gaitcont import (Params, __version__, branch, continue_, gait,  # noqa: F401
+                        load_plugin, models, optimize, simulate)
 from ._types import (Branch, BranchEvent, Continuation, Gait, Optimization,  # noqa: F401
                      Result, Table, Trajectory, Walk)
 
-__all__ = ["Params", "models", "simulate", "gait", "branch", "continue_", "optimize",
+__all__ = ["Params", "models", "load_plugin", "simulate", "gait", "branch", "continue_", "optimize",
            "Result", "Table", "Trajectory", "Gait", "Walk", "Branch", "BranchEvent",
            "Continuation", "Optimization", "__version__"]

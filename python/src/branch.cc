@@ -13,6 +13,7 @@
 #include "gaitcont/continuation/branch_output.h"
 #include "gaitcont/continuation/gait_finder.h"
 #include "gaitcont/io/parameter_settings.h"
+#include "gaitcont/version.h"
 
 namespace gaitcont::python {
 

@@ -1,5 +1,6 @@
 // The extension module gaitcont._gaitcont; the package gaitcont (python/gaitcont/) re-exports it.
 #include "bindings.h"
+#include "gaitcont/version.h"
 
 PYBIND11_MODULE(_gaitcont, m) {
   namespace gp = gaitcont::python;

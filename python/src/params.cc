@@ -1,4 +1,5 @@
-// gaitcont.Params: parameter sets from a file, a dict or keyword overrides; gaitcont.models().
+// gaitcont.Params: parameter sets from a file, a dict or keyword overrides; gaitcont.models(),
+// gaitcont.load_plugin().
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -8,6 +9,7 @@
 #include "bindings.h"
 #include "gaitcont/io/parameter_settings.h"
 #include "gaitcont/models.h"
+#include "gaitcont/plugin.h"
 
 namespace gaitcont::python {
 
@@ -310,12 +312,19 @@ p.replace(**overrides) returns a modified copy; p.to_dict() gives {name: value}.
           for (const auto& p : info.parameters) params.append(p.name);
           for (const auto& c : info.choices) params.append(c.name);
           d["parameters"] = params;
+          d["origin"] = info.origin;
           out.append(d);
         }
         return out;
       },
       "The models of the registry: one dict each (name, description, section, section_names, "
-      "parameters).");
+      "parameters, origin: 'built-in' or the plugin's path).");
+
+  m.def(
+      "load_plugin", [](const std::string& path) { return LoadPlugin(path); }, py::arg("path"),
+      "Loads a model plugin (a shared library built with GAITCONT_PLUGIN, docs/plugins.md) and "
+      "returns the names of the models it added (none when it was loaded before); raises "
+      "ValueError naming the file when it cannot be loaded.");
 }
 
 }  // namespace gaitcont::python

@@ -9,3 +9,5 @@ gaitcont_add_test(compass_gait_test compass_gait_test.cc)
 target_link_libraries(compass_gait_test PRIVATE yaml-cpp)
 gaitcont_add_test(classic_cli_test classic_cli_test.cc)
 target_link_libraries(classic_cli_test PRIVATE yaml-cpp)
+# The compass gait's model is the plugin example's (examples/own_model/compass_gait.h).
+target_include_directories(compass_gait_test PRIVATE ${PROJECT_SOURCE_DIR})

@@ -8,6 +8,7 @@
 #include "gaitcont/models.h"
 #include "gaitcont/continuation/gait_finder.h"
 #include "gaitcont/poincare/gait.h"
+#include "gaitcont/version.h"
 
 namespace gaitcont {
 namespace {

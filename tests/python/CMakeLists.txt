@@ -11,3 +11,10 @@ add_test(NAME python_tests
 set_tests_properties(python_tests PROPERTIES
   ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:gaitcont_python>/..;GAITCONT_CLI=$<TARGET_FILE:gaitcont_cli>;GAITCONT_DATA_DIR=${PROJECT_SOURCE_DIR}/data;GAITCONT_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1"
   TIMEOUT 300 LABELS python)
+# The example's compass-gait plugin built in the tree (tests/plugin), for test_plugin.py.
+if(TARGET compass_gait_plugin)
+  add_dependencies(gaitcont_python compass_gait_plugin wrong_abi_plugin)
+  set_property(TEST python_tests APPEND PROPERTY ENVIRONMENT
+    "GAITCONT_TEST_PLUGIN=$<TARGET_FILE:compass_gait_plugin>"
+    "GAITCONT_WRONG_ABI_PLUGIN=$<TARGET_FILE:wrong_abi_plugin>")
+endif()

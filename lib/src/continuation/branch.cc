@@ -1,3 +1,8 @@
+// Continuation of gait branches (continuation/branch.h): natural and pseudo-arclength steps,
+// the test functions and the location of folds and bifurcations, period-doubling branch
+// switching, and the runs over a family. It is longer than 500 lines because one direction
+// of a branch (Leg), its corrector and its event location share the state of an anonymous
+// namespace that splitting the file would have to expose in a header.
 #include "gaitcont/continuation/branch.h"
 
 #include <fmt/format.h>

@@ -1,6 +1,7 @@
 // The JSON forms of the building blocks (numbers, parameters, multipliers, figures), of gaits
 // and of walks (io/json.h). Branches: json_branch.cc; optimisations: json_optimization.cc.
 #include "gaitcont/io/json.h"
+#include "gaitcont/version.h"
 
 #include <cmath>
 #include <nlohmann/json.hpp>

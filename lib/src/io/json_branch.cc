@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gaitcont/io/json.h"
+#include "gaitcont/version.h"
 
 namespace gaitcont {
 

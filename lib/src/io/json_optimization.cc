@@ -2,6 +2,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gaitcont/io/json.h"
+#include "gaitcont/version.h"
 
 namespace gaitcont {
 

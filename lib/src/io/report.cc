@@ -1,5 +1,6 @@
 // Text reports of gaits and walks (io/report.h); their JSON forms are in io/json.cc.
 #include "gaitcont/io/report.h"
+#include "gaitcont/version.h"
 
 #include <fmt/format.h>
 

@@ -10,6 +10,10 @@
 // every solver, continuation and optimiser above it winds down within a few map evaluations
 // without knowing about signals. Callers that see InterruptRequested() after a computation
 // discard its results.
+//
+// The flag and the token are defined once, in the library (common/interrupt.cc), not as inline
+// variables: a model plugin (register_model.h) that inlines these functions then refers to
+// the library's state instead of carrying a copy of its own that no signal handler sets.
 #pragma once
 
 #include <atomic>
@@ -19,9 +23,9 @@
 namespace gaitcont {
 
 namespace internal {
-inline std::atomic<bool> interrupt_requested{false};
+extern std::atomic<bool> interrupt_requested;
 // The stop token of the call running on this thread; empty (never stopped) outside a scope.
-inline thread_local std::stop_token call_stop_token;
+extern thread_local std::stop_token call_stop_token;
 }  // namespace internal
 
 // Async-signal-safe (a lock-free atomic store).

@@ -1,0 +1,75 @@
+// Registering a hybrid model by name: RegisterModel<M>(registry, description) for the
+// built-in models and for plugins, and GAITCONT_PLUGIN, the one entry point of a model plugin
+// (docs/plugins.md):
+//
+//   #include <gaitcont/register_model.h>
+//   GAITCONT_PLUGIN(registry) {
+//     gaitcont::RegisterModel<MyWalker>(registry, "my walker, one line");
+//   }
+//
+// built as a shared library (CMake: add_library(my_walker MODULE ...) linking
+// gaitcont::gaitcont) and loaded with `gaitcont --plugin libmy_walker.so ...` or
+// gaitcont.load_plugin(path). The macro defines two C functions: gaitcont_plugin_abi(),
+// which the loader compares with its own GAITCONT_PLUGIN_ABI before anything else, and
+// gaitcont_register_models(registry).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <utility>
+
+#include "gaitcont/model/hybrid_model.h"
+#include "gaitcont/models.h"
+#include "gaitcont/poincare/model_return_map.h"
+#include "gaitcont/version.h"
+
+// Bumped when ModelRegistry, ModelInfo, ReturnMap or the entry point change in a way that an
+// older plugin cannot follow. A plugin is loaded only when its string equals the host's: the
+// same plugin interface, the same gaitcont major.minor, the same C++ ABI (a std::string or a
+// std::function crosses the boundary).
+#define GAITCONT_PLUGIN_INTERFACE 1
+#define GAITCONT_PLUGIN_STRINGIFY_(x) #x
+#define GAITCONT_PLUGIN_STRINGIFY(x) GAITCONT_PLUGIN_STRINGIFY_(x)
+#define GAITCONT_PLUGIN_ABI                                                                 \
+  "gaitcont " GAITCONT_PLUGIN_STRINGIFY(GAITCONT_VERSION_MAJOR) "." GAITCONT_PLUGIN_STRINGIFY( \
+      GAITCONT_VERSION_MINOR) " plugin-interface " GAITCONT_PLUGIN_STRINGIFY(                  \
+      GAITCONT_PLUGIN_INTERFACE) " gxx-abi " GAITCONT_PLUGIN_STRINGIFY(__GXX_ABI_VERSION)   \
+      " cxx11-abi " GAITCONT_PLUGIN_STRINGIFY(_GLIBCXX_USE_CXX11_ABI)
+
+#define GAITCONT_PLUGIN_EXPORT __attribute__((visibility("default")))
+
+// The entry point of a plugin; the body that follows registers its models into `registry`.
+#define GAITCONT_PLUGIN(registry)                                                          \
+  extern "C" GAITCONT_PLUGIN_EXPORT const char* gaitcont_plugin_abi() {                    \
+    return GAITCONT_PLUGIN_ABI;                                                            \
+  }                                                                                        \
+  extern "C" GAITCONT_PLUGIN_EXPORT void gaitcont_register_models(                         \
+      ::gaitcont::ModelRegistry& registry)
+
+namespace gaitcont {
+
+// The ModelInfo of a hybrid model M (model/hybrid_model.h) whose Params offer Info() and
+// Choices().
+template <HybridModel M>
+ModelInfo InfoOf(std::string description) {
+  return {M::kName,           std::move(description), M::SectionDescription(),
+          M::SectionNames(),  M::Params::Info(),      M::Params::Choices(),
+          "built-in"};
+}
+
+// Adds M by its kName; its return map is ModelReturnMap<M> at default Params. Throws
+// std::invalid_argument when the name is taken.
+template <HybridModel M>
+void RegisterModel(ModelRegistry& registry, std::string description) {
+  registry.Add(InfoOf<M>(std::move(description)), []() -> std::unique_ptr<ReturnMap> {
+    return std::make_unique<ModelReturnMap<M>>(typename M::Params{});
+  });
+}
+
+// Adds M to the process's registry (Models()).
+template <HybridModel M>
+void RegisterModel(std::string description) {
+  RegisterModel<M>(Models(), std::move(description));
+}
+
+}  // namespace gaitcont
