@@ -10,6 +10,7 @@
 #include "gaitcont/common/output_file.h"
 #include "gaitcont/continuation/bifurcation_curve.h"
 #include "gaitcont/io/json.h"
+#include "gaitcont/version.h"
 
 namespace gaitcont::cli {
 

@@ -10,6 +10,7 @@ The C++ library is the only implementation; this package exposes it (docs/python
     o = gaitcont.optimize(p, algorithm="cobyla")
     c = gaitcont.curve(p, from_event="pd", param="l_T", from_=0.0, to=1.0,
                        param2="R", from2=0.0, to2=0.45)   # a bifurcation in two parameters
+    gaitcont.load_plugin("libmy_walker.so")     # a model plugin (docs/plugins.md)
 
 Options are keyword arguments named as the command line's; results are plain objects
 with numpy arrays; bad input raises ValueError naming the field; the GIL is released
@@ -17,10 +18,11 @@ during computations and Ctrl-C (KeyboardInterrupt) stops them.
 """
 
 from ._gaitcont import (Params, __version__, branch, continue_, curve, gait,  # noqa: F401
-                        models, optimize, simulate)
+                        load_plugin, models, optimize, simulate)
 from ._types import (Branch, BranchEvent, Continuation, Curve, Gait,  # noqa: F401
                      Optimization, Result, Table, Trajectory, Walk)
 
-__all__ = ["Params", "models", "simulate", "gait", "branch", "continue_", "curve", "optimize",
+__all__ = ["Params", "models", "load_plugin", "simulate", "gait", "branch", "continue_", "curve",
+           "optimize",
            "Result", "Table", "Trajectory", "Gait", "Walk", "Branch", "BranchEvent",
            "Continuation", "Curve", "Optimization", "__version__"]
