@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 
+#include "gaitcont/model/kneed_walker.h"
 #include "gaitcont/model/rimless_wheel.h"
 #include "gaitcont/model/simplest_walker.h"
 #include "gaitcont/model/torso_biped_model.h"
@@ -29,6 +30,8 @@ std::vector<ModelInfo> ListModels() {
                            "or hub inertia m r^2 [Tedrake, The Rimless Wheel; McGeer 1990]"),
       InfoOf<SimplestWalker>("simplest walking model: point-mass hip, massless legs and feet, "
                              "nondimensional (tau = t sqrt(g/l)) [Garcia et al. 1998]"),
+      InfoOf<KneedWalker>("passive walker with knees, point feet: free-knee swing, knee strike, "
+                          "locked-knee swing, heel strike [McGeer 1990; Hsu Chen 2007]"),
   };
 }
 
@@ -59,6 +62,9 @@ std::unique_ptr<ReturnMap> MakeReturnMap(std::string_view model) {
   }
   if (model == SimplestWalker::kName) {
     return std::make_unique<ModelReturnMap<SimplestWalker>>(SimplestWalkerParams{});
+  }
+  if (model == KneedWalker::kName) {
+    return std::make_unique<ModelReturnMap<KneedWalker>>(KneedWalkerParams{});
   }
   UnknownModel(model);
 }

@@ -23,8 +23,12 @@
 namespace gaitcont {
 
 // Wraps a hybrid model M (model/hybrid_model.h) whose Params offer Get/Set/Validate/Info.
-template <HybridModel M>
+// M is checked requirement by requirement (CheckModel), so that a model missing a member is
+// told which one and what it must be before anything else fails to compile.
+template <class M>
 class ModelReturnMap final : public ReturnMap {
+  static_assert(CheckModel<M>(), "M is not a HybridModel (model/hybrid_model.h): see above");
+
  public:
   using Params = typename M::Params;
   explicit ModelReturnMap(const Params& params) : model_(params) {}
