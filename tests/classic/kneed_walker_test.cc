@@ -110,7 +110,7 @@ Impacts PhasesOf(const KneedWalker& w, const State& x0) {
 TEST(KneedWalker, FindsItsGaitByWalkingFromTheDefaultStart) {
   const DefaultGait& g = Gait();
   ASSERT_TRUE(g.fp.IsSolutionUsable()) << g.fp.FullReport();
-  const StepRecord r = g.map.Evaluate(g.fp.z);
+  const StepRecord r = g.map.Evaluate(g.fp.z, StepExtras{});
   ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_LE((r.z_next - g.fp.z).lpNorm<Eigen::Infinity>(), 1e-11);
   std::printf("[ measured ] gait z* = (%.10f, %.10f, %.10f), T = %.10f s, alpha = %.10f\n",
@@ -212,7 +212,7 @@ TEST(KneedWalker, WithTheKneeLockedIsTheCompassGait) {
   // [q_st, q_sw, qdot_st, qdot_sw]: the kneed walker's q1, q2 (= q3), q1', q2' (= q3').
   EXPECT_TRUE(MatricesNear(Eigen::Vector4d(x[0], x[1], x[3], x[4]),
                            Eigen::Vector4d(post.data()), kReproducedTenDigits, "post-impact"));
-  const StepRecord r = map.Evaluate(fp.z);
+  const StepRecord r = map.Evaluate(fp.z, StepExtras{});
   ASSERT_TRUE(r.ok());
   const Eigen::Vector4d x_pre(r.x_minus[0], r.x_minus[1], r.x_minus[3], r.x_minus[4]);
   EXPECT_TRUE(MatricesNear(x_pre, Eigen::Vector4d(pre.data()), kReproducedTenDigits, "pre"));
@@ -274,7 +274,7 @@ TEST(KneedWalker, MissingKneeStrikeIsNamed) {
   IntegratorOptions o;
   o.max_time = 0.01;
   map.set_integrator(o);
-  const StepRecord r = map.Evaluate(map.DefaultStart());
+  const StepRecord r = map.Evaluate(map.DefaultStart(), StepExtras{});
   EXPECT_FALSE(r.ok());
   EXPECT_NE(r.message.find("free knee"), std::string::npos) << r.message;
 }
@@ -297,7 +297,7 @@ TEST(KneedWalker, GaitMatchesTheReproducedValues) {
   ASSERT_EQ(v["status"].as<std::string>(), "reproduced");
   const std::vector<double> z = Doubles(v["section"]);
   EXPECT_TRUE(MatricesNear(g.fp.z, SectionVector(Eigen::Vector3d(z.data())), kYamlDigits, "z*"));
-  const StepRecord r = g.map.Evaluate(g.fp.z);
+  const StepRecord r = g.map.Evaluate(g.fp.z, StepExtras{});
   EXPECT_NEAR(r.duration, v["step_period_s"].as<double>(), kYamlDigits);
   const FloquetResult f = ComputeFloquet(g.map, g.fp.z, FloquetMethod::kExact);
   ASSERT_TRUE(f.ok);

@@ -356,16 +356,11 @@ StepRecord SimulatePhasedStepWithJacobian(
   return rec;
 }
 
-}  // namespace internal
-
-// Integrates one step from x0; the sampler (if any) receives the trajectory on its grid.
-template <HybridModel M, class Sampler = NoSampler>
-StepRecord SimulateStep(const M& model, const typename M::State& x0,
-                        const IntegratorOptions& options, const StepExtras& extras = {},
-                        Sampler* sampler = nullptr) {
-  if constexpr (NumPhases<M>() > 1) {
-    return internal::SimulatePhasedStep(model, x0, options, extras, sampler);
-  } else {
+// One step of a one-phase model (SimulateStep below).
+template <class M, class Sampler>
+StepRecord SimulateOnePhaseStep(const M& model, const typename M::State& x0,
+                                const IntegratorOptions& options, const StepExtras& extras,
+                                Sampler* sampler) {
   using Sys = internal::QuadratureSystem<M>;
   Sys sys{&model};
   typename Sys::S s0{}, s_end{};
@@ -389,18 +384,13 @@ StepRecord SimulateStep(const M& model, const typename M::State& x0,
   internal::FillRecord(model, x0, x_end, end, &rec);
   for (int i = 0; i < M::kQuadratureDim; ++i) rec.input_work += s_end[M::kStateDim + i];
   return rec;
-  }
 }
 
-// Integrates one step with its variational equations. On a heel strike, *jacobian receives
-// d x_plus / d x0 (state to state, reset included); the record has no quadratures.
-template <HybridModel M>
-StepRecord SimulateStepWithJacobian(
+// One step of a one-phase model with its variational equations (SimulateStepWithJacobian).
+template <class M>
+StepRecord SimulateOnePhaseStepWithJacobian(
     const M& model, const typename M::State& x0, const IntegratorOptions& options,
     Eigen::Matrix<double, M::kStateDim, M::kStateDim>* jacobian) {
-  if constexpr (NumPhases<M>() > 1) {
-    return internal::SimulatePhasedStepWithJacobian(model, x0, options, jacobian);
-  } else {
   constexpr int N = M::kStateDim;
   using Sys = internal::VariationalSystem<M>;
   using Mat = Eigen::Matrix<double, N, N>;
@@ -423,6 +413,33 @@ StepRecord SimulateStepWithJacobian(
     rec.message = "the step's Jacobian is not finite (guard hit tangentially?)";
   }
   return rec;
+}
+
+}  // namespace internal
+
+// Integrates one step from x0; the sampler (if any) receives the trajectory on its grid.
+template <HybridModel M, class Sampler = NoSampler>
+StepRecord SimulateStep(const M& model, const typename M::State& x0,
+                        const IntegratorOptions& options, const StepExtras& extras = {},
+                        Sampler* sampler = nullptr) {
+  if constexpr (NumPhases<M>() > 1) {
+    return internal::SimulatePhasedStep(model, x0, options, extras, sampler);
+  } else {
+    return internal::SimulateOnePhaseStep(model, x0, options, extras, sampler);
+  }
+}
+
+// Integrates one step with its variational equations. On a heel strike (the last phase's
+// reset), *jacobian receives d x_plus / d x0 (state to state, resets included); the record
+// has no quadratures.
+template <HybridModel M>
+StepRecord SimulateStepWithJacobian(
+    const M& model, const typename M::State& x0, const IntegratorOptions& options,
+    Eigen::Matrix<double, M::kStateDim, M::kStateDim>* jacobian) {
+  if constexpr (NumPhases<M>() > 1) {
+    return internal::SimulatePhasedStepWithJacobian(model, x0, options, jacobian);
+  } else {
+    return internal::SimulateOnePhaseStepWithJacobian(model, x0, options, jacobian);
   }
 }
 
