@@ -1,5 +1,6 @@
 gaitcont_add_test(dop853_test dop853_test.cc)
 gaitcont_add_test(hybrid_step_test hybrid_step_test.cc)
+gaitcont_add_test(multi_phase_test multi_phase_test.cc)
 if(TARGET gaitcont_cli)
   gaitcont_add_test(simulate_cli_test simulate_cli_test.cc)
 endif()
