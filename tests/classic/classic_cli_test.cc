@@ -35,7 +35,7 @@ std::string Block(const std::string& out, const std::string& name) {
   return out.substr(at, out.find("\n\n", at) - at);
 }
 
-TEST(ClassicCli, ModelsListsTheThreeModelsWithParametersAndUnits) {
+TEST(ClassicCli, ModelsListsTheModelsWithParametersAndUnits) {
   const CliResult r = RunCli("models");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   for (const auto& m : ListModels()) {
@@ -49,7 +49,8 @@ TEST(ClassicCli, ModelsListsTheThreeModelsWithParametersAndUnits) {
       EXPECT_NE(text.find(" " + p.unit + " "), std::string::npos) << text;
     }
   }
-  const std::vector<std::string> names = {"torso_biped", "rimless_wheel", "simplest_walker"};
+  const std::vector<std::string> names = {"torso_biped", "rimless_wheel", "simplest_walker",
+                                          "kneed_walker"};
   for (const auto& n : names) EXPECT_FALSE(Block(r.out, n).empty()) << n;
   // Their own parameter names: the wheel's spoke geometry, the walker's single slope.
   EXPECT_NE(Block(r.out, "rimless_wheel").find("    alpha    rad"), std::string::npos);
@@ -88,6 +89,25 @@ TEST(ClassicCli, SimplestWalkerGaitIsBhounsules) {
   }
   EXPECT_LT(j["multipliers"][2]["abs"].get<double>(), 1e-12);
   EXPECT_LT(j["max_multiplier_abs"].get<double>(), 1.0);
+}
+
+// The kneed walker (two phases per step) finds its gait from its parameters alone: the
+// reproduced gait of kneed_walker.yaml (CLI tolerances: the margin above holds), stable.
+TEST(ClassicCli, KneedWalkerGaitFromItsParametersAlone) {
+  const std::string dir = TempDir("classic_kneed");
+  const CliResult r = RunCli("gait --model kneed_walker --json " + dir + "/g.json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const auto j = nlohmann::json::parse(ReadFile(dir + "/g.json"));
+  EXPECT_EQ(j["model"], "kneed_walker");
+  EXPECT_TRUE(j["converged"].get<bool>());
+  EXPECT_TRUE(j["stable"].get<bool>());
+  const YAML::Node v = BenchmarkValue("kneed_walker.yaml", "default_gait_reproduced");
+  const std::vector<double> z = Doubles(v["section"]);
+  ASSERT_EQ(j["fixed_point"].size(), 3u);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(j["fixed_point"][i].get<double>(), z[i], kCliTolerance) << i;
+  }
+  ASSERT_EQ(j["multipliers"].size(), 3u);
 }
 
 TEST(ClassicCli, RimlessWheelGaitIsTheClosedForm) {
