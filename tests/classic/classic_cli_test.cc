@@ -1,4 +1,4 @@
-// The command line over the registry: `gaitcont models` lists the three models with their
+// The command line over the registry: `gaitcont models` lists the models with their
 // parameters and units, and `gaitcont gait --model NAME` finds the classic models' gaits
 // (compared with data/benchmarks and the rimless wheel's closed form).
 #include <gtest/gtest.h>
