@@ -1,8 +1,8 @@
 // Continuation of a branch of gaits (continuation/branch.h): the options and summaries, the
 // Continuer (pseudo-arclength predictor-corrector, the test functions at every point, the
-// location of events and of the viability boundary) and ContinueBranch. The file is longer
-// than 500 lines because the Continuer's steps share one state (the leg, the current point,
-// the step size) and read best together as one class.
+// location of events and of the viability boundary) and ContinueBranch.
+// It is longer than 500 lines because the Continuer's steps share one state (the leg, the
+// current point, the step size) and read best together as one class.
 #include "gaitcont/continuation/branch.h"
 
 #include <fmt/format.h>
