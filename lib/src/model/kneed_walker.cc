@@ -214,7 +214,9 @@ double KneedWalker::SwingFootProgress(const State& x) const {
 }
 
 KneedWalker::Section KneedWalker::DefaultStart() const {
-  // Near the default walker's gait (found by walking from it; kneed_walker.yaml).
+  // A rough start near the default walker's gait (the values circulating with this parameter
+  // set, unverified); walking from it reaches the gait of kneed_walker.yaml within the
+  // warm-up (kneed_walker_test), whose z* differs from it by 2e-2 in q2dot.
   const double s = std::sqrt((p_.g / 9.81) / p_.L());
   return Section(0.1877, -1.1014 * s, -0.0399 * s);
 }
