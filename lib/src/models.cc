@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "gaitcont/model/kneed_walker.h"
 #include "gaitcont/model/rimless_wheel.h"
 #include "gaitcont/model/simplest_walker.h"
 #include "gaitcont/model/torso_biped_model.h"
@@ -23,6 +24,9 @@ void RegisterBuiltInModels(ModelRegistry& r) {
                                  "1990]");
   RegisterModel<SimplestWalker>(r, "simplest walking model: point-mass hip, massless legs and "
                                    "feet, nondimensional (tau = t sqrt(g/l)) [Garcia et al. 1998]");
+  RegisterModel<KneedWalker>(r, "passive walker with knees, point feet: free-knee swing, knee "
+                                "strike, locked-knee swing, heel strike [McGeer 1990; Hsu Chen "
+                                "2007]");
 }
 
 }  // namespace
