@@ -67,7 +67,7 @@ TEST(Plugin, AddsItsModelWithItsParameters) {
   EXPECT_TRUE(r.z_next.allFinite());
   // The unknown-model message names the plugin's model too.
   EXPECT_THAT(MessageOf([] { MakeReturnMap("no_such_walker"); }),
-              HasSubstr("simplest_walker, compass_gait"));
+              HasSubstr("kneed_walker, compass_gait"));
   // Loading the same file again adds nothing and is no error.
   EXPECT_TRUE(LoadPlugin(GAITCONT_TEST_PLUGIN).empty());
 }
