@@ -21,7 +21,7 @@ using testing::NeimarkSackerMap;
 using testing::NeutralSaddleMap;
 using testing::Vec;
 
-// The requirement for located events and ends (in the parameter).
+// The accuracy required of located events and ends (in the parameter).
 constexpr double kLocationTolerance = 1e-8;
 // Points are corrected to ||P(z) - z|| <= 1e-12 (residual_tolerance); on these maps
 // |dz/dF| <= 1 / |1 - mu| stays below ~1e2 away from the fold, so 1e-10 bounds their error.

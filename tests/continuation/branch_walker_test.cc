@@ -15,7 +15,7 @@ namespace {
 
 // Both the branch's corrector and the gait solver stop at ||P(z) - z|| <= 1e-12; with
 // |(I - DP)^-1| <= 1 / (1 - 0.78) on these stable gaits the two fixed points differ by
-// less than ~1e-11: 1e-10 is the requirement with that margin.
+// less than ~1e-11: 1e-10 is the accuracy required of located events, with that margin.
 constexpr double kFixedPointAgreement = 1e-10;
 // Figures are smooth functions of z (their relative change is below ~10 |dz|).
 constexpr double kFigureAgreement = 1e-9;
