@@ -71,5 +71,9 @@ docs-figures: build
 	$(GAITCONT) figures fig8 --params data/params/table1.yaml --out $(BUILD)/docs-figures --width 800 --height 540
 	$(GAITCONT) figures fig9 --params data/params/table1.yaml --out $(BUILD)/docs-figures --width 640 --height 420
 	$(GAITCONT) figures fig10 --out $(BUILD)/docs-figures --width 480 --height 400
+	$(GAITCONT) study stability --out $(BUILD)/docs-figures/stability --quiet
+	$(GAITCONT) figures stability --study $(BUILD)/docs-figures/stability --out $(BUILD)/docs-figures --width 720 --height 520
 	mkdir -p docs/img && cp $(BUILD)/docs-figures/fig8.png $(BUILD)/docs-figures/fig9.png \
 	  $(BUILD)/docs-figures/fig10.png docs/img/
+	cp $(BUILD)/docs-figures/stability_l_T_R_scan_stable_region.png docs/img/stability_l_T_R.png
+	cp $(BUILD)/docs-figures/stability_psi_R_scan_max_multiplier.png docs/img/stability_psi_R.png

@@ -1,5 +1,7 @@
 // Continuation: the whole Fig. 10 study (3 sweeps x 4 foot radii, multipliers at every point;
-// target: at most 1 s wall on the project's 2-core machine) and one branch on one thread.
+// target: at most 1 s wall on the project's 2-core machine), the whole stability study (two
+// planes, each a branch, its bifurcation curves and a 31 x 19 scan; target: under 10 s) and
+// one branch on one thread.
 // Figures go to docs/continuation.md, "Performance".
 #include <benchmark/benchmark.h>
 
@@ -7,6 +9,7 @@
 
 #include "gaitcont/continuation/branch.h"
 #include "gaitcont/studies/fig10_study.h"
+#include "gaitcont/studies/stability_study.h"
 #include "gaitcont/models.h"
 
 namespace {
@@ -34,6 +37,33 @@ void BM_Fig10Study(benchmark::State& state) {
 }
 // Wall time is what the target is about: two threads share the work of 12 branches.
 BENCHMARK(BM_Fig10Study)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+void BM_StabilityStudy(benchmark::State& state) {
+  auto map = MakeReturnMap("torso_biped");
+  StabilityStudyOptions o;
+  o.threads = static_cast<int>(state.range(0));
+  long curve_points = 0, curve_evaluations = 0;
+  double scan_seconds = 0;
+  for (auto _ : state) {
+    const StabilityStudy study = RunStabilityStudy(*map, o);
+    curve_points = curve_evaluations = 0;
+    scan_seconds = 0;
+    for (const auto& p : study.planes) {
+      double curves = p.branch.seconds;
+      for (const auto& c : p.curves) {
+        curve_points += static_cast<long>(c.points.size());
+        curve_evaluations += c.map_evaluations;
+        curves += c.seconds;
+      }
+      scan_seconds += p.seconds - curves;
+    }
+    benchmark::DoNotOptimize(study.planes.data());
+  }
+  state.counters["curve_points"] = static_cast<double>(curve_points);
+  state.counters["curve_map_evaluations"] = static_cast<double>(curve_evaluations);
+  state.counters["scan_seconds"] = scan_seconds;
+}
+BENCHMARK(BM_StabilityStudy)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 // One smooth branch (l_T from 0 to 1 m at Table I, 60 points and a period doubling).
 void BM_BranchLT(benchmark::State& state) {

@@ -7,6 +7,10 @@
 #include "common.h"
 #include "gaitcont/studies/fig10_study.h"
 #include "gaitcont/studies/fig10_figure.h"
+#include "gaitcont/studies/stability_figure.h"
+#include "gaitcont/studies/stability_study.h"
+#include "gaitcont/continuation/bifurcation_curve.h"
+#include "gaitcont/models.h"
 #include "gaitcont/io/figures.h"
 #include "gaitcont/common/output_file.h"
 #include "gaitcont/io/scan_figures.h"
@@ -59,6 +63,40 @@ std::vector<std::string> Fig10Files(const std::string& study_dir, const FigureOp
   return files;
 }
 
+// The stability region: the CSVs of `study stability --out DIR` from `study_dir`, or a fresh
+// study (default planes) whose CSVs are written to the output directory first.
+std::vector<std::string> StabilityFiles(const std::string& study_dir, const FigureOptions& fig) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> files;
+  std::string dir = study_dir;
+  if (dir.empty()) {
+    fs::create_directories(fig.out_dir);
+    dir = fig.out_dir;
+    std::cerr << "figures stability: running the stability study (gaitcont study stability)...\n";
+    auto map = MakeReturnMap(std::string(kDefaultModel));
+    const StabilityStudy study = RunStabilityStudy(*map, StabilityStudyOptions{});
+    if (!study.IsSolutionUsable()) throw std::runtime_error("the stability study did not complete");
+    for (const auto& p : study.planes) {
+      files.push_back((fs::path(dir) / StabilityScanFile(p.plane)).string());
+      CheckOutputPath(files.back(), "--out");
+      WriteFileAtomically(files.back(), p.scan_csv);
+      for (std::size_t k = 0; k < p.curves.size(); ++k) {
+        files.push_back((fs::path(dir) / StabilityCurveFile(p.plane, p.curves[k], static_cast<int>(k + 1))).string());
+        CheckOutputPath(files.back(), "--out");
+        WriteFileAtomically(files.back(), CurveCsv(p.curves[k], *map));
+      }
+    }
+  }
+  ScanFigureOptions so;
+  so.out_dir = fig.out_dir;
+  so.width = fig.width;
+  so.height = fig.height;
+  so.model = std::string(kDefaultModel);
+  const auto images = RenderStabilityFigures(dir, so);
+  files.insert(files.end(), images.begin(), images.end());
+  return files;
+}
+
 }  // namespace
 
 Command AddFiguresCommand(CLI::App& app) {
@@ -74,8 +112,9 @@ Command AddFiguresCommand(CLI::App& app) {
       "Render Fig. 8 (trajectories), Fig. 9 (stick diagram), Fig. 10 (parametric study) and an animated GIF");
   args->model.Add(sub);
   sub->add_option("which", args->which,
-                  "fig8, fig9, fig10, animation, all (fig10: torso_biped only), or scan (heat maps of --csv)")
-      ->check(CLI::IsMember({"fig8", "fig9", "fig10", "animation", "all", "scan"}))
+                  "fig8, fig9, fig10, animation, all (fig10: torso_biped only), stability (the stable region "
+                  "of torso_biped), or scan (heat maps of --csv)")
+      ->check(CLI::IsMember({"fig8", "fig9", "fig10", "animation", "all", "stability", "scan"}))
       ->capture_default_str();
   sub->add_option("--out", args->fig.out_dir, "Output directory")->capture_default_str();
   sub->add_option("--steps", args->fig.steps, "Steps shown in Fig. 8 and the animation (1..100)")
@@ -83,7 +122,8 @@ Command AddFiguresCommand(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--guess", args->guess, "Initial guess of the fixed point (as for `gait`)");
   sub->add_option("--study", args->study,
-                  "fig10: draw the CSVs of `study fig10 --out DIR` from DIR instead of running the study");
+                  "fig10, stability: draw the CSVs of `study fig10|stability --out DIR` from DIR instead of running "
+                  "the study");
   sub->add_option("--csv", args->scan_csv, "scan: the CSV of `gaitcont scan` to draw as heat maps");
   AddSizeOptions(sub, &args->fig);
   sub->footer("Needs gnuplot (Debian gnuplot-nox). Exit status: 0 figures written, 3 no gait, 2 bad input.");
@@ -111,8 +151,16 @@ Command AddFiguresCommand(CLI::App& app) {
               throw std::invalid_argument(fmt::format(
                   "fig10: the parametric study is of the torso_biped model, not '{}'", map->model_name()));
             }
-            if (!a.study.empty() && a.which != "fig10" && a.which != "all") {
-              throw std::invalid_argument("--study: only for fig10 (or all)");
+            if (!a.study.empty() && a.which != "fig10" && a.which != "all" && a.which != "stability") {
+              throw std::invalid_argument("--study: only for fig10, stability (or all)");
+            }
+            if (a.which == "stability") {
+              if (!seed) {
+                throw std::invalid_argument(fmt::format(
+                    "stability: the study's planes are of the torso_biped model, not '{}'", map->model_name()));
+              }
+              for (const auto& f : StabilityFiles(a.study, a.fig)) std::cout << "wrote " << f << "\n";
+              return kExitOk;
             }
             std::vector<std::string> files;
             auto add = [&files](std::vector<std::string> f) { files.insert(files.end(), f.begin(), f.end()); };

@@ -1,4 +1,6 @@
-// gaitcont study fig10: the parametric study of [UVPDW] Fig. 10 as CSV files.
+// gaitcont study fig10: the parametric study of [UVPDW] Fig. 10 as CSV files; gaitcont study
+// stability: the region of stable walking in two-parameter planes (scans and bifurcation
+// curves) as CSV files.
 #include <fmt/format.h>
 
 #include <chrono>
@@ -7,26 +9,122 @@
 
 #include "common.h"
 #include "gaitcont/studies/fig10_study.h"
+#include "gaitcont/studies/stability_study.h"
+#include "gaitcont/continuation/bifurcation_curve.h"
+#include "gaitcont/io/specs.h"
+#include "gaitcont/models.h"
 #include "gaitcont/common/output_file.h"
 #include "gaitcont/io/parameter_settings.h"
 
 namespace gaitcont::cli {
 
+namespace {
+
+// `--out`: a missing directory is made when its parent exists (as `scan --figures`).
+void MakeOutputDirectory(const std::string& out) {
+  if (!std::filesystem::exists(out)) {
+    std::error_code ec;
+    std::filesystem::path dir = std::filesystem::path(out).lexically_normal();
+    if (dir.filename().empty()) dir = dir.parent_path();  // "study/" -> "study"
+    const std::filesystem::path parent = dir.parent_path();
+    if (parent.empty() || std::filesystem::is_directory(parent)) {
+      std::filesystem::create_directory(out, ec);
+    }
+  }
+  if (!std::filesystem::is_directory(out)) {
+    throw std::invalid_argument(
+        fmt::format("--out: '{}' is not a directory (nor one that can be made)", out));
+  }
+}
+
+// "R=0:0.45:19,psi=-0.2:0.1:31": p2 (drawn up) first, p1 (across) last, as a scan grid.
+StabilityPlane ParsePlane(const std::string& spec) {
+  const Grid g = ParseGrid(spec, "--plane");
+  if (g.axes.size() != 2) {
+    throw std::invalid_argument(fmt::format(
+        "--plane: '{}' has {} axes: a plane is P2=LO:HI:N,P1=LO:HI:N (2 axes)", spec, g.axes.size()));
+  }
+  StabilityPlane p;
+  p.parameter2 = g.axes[0].name;
+  p.from2 = g.axes[0].lo;
+  p.to2 = g.axes[0].hi;
+  p.points2 = g.axes[0].n;
+  p.parameter = g.axes[1].name;
+  p.from = g.axes[1].lo;
+  p.to = g.axes[1].hi;
+  p.points = g.axes[1].n;
+  return p;
+}
+
+int RunStability(const std::string& out, const std::vector<std::string>& plane_specs,
+                 double max_step_time, int threads, bool quiet) {
+  StabilityStudyOptions o;
+  if (!plane_specs.empty()) {
+    o.planes.clear();
+    for (const auto& s : plane_specs) o.planes.push_back(ParsePlane(s));
+  }
+  o.max_step_time = max_step_time;
+  o.threads = threads;
+  auto map = MakeReturnMap(std::string(kDefaultModel));  // Table I
+  std::string why;
+  if (!o.IsValid(*map, &why)) throw std::invalid_argument(why);
+  MakeOutputDirectory(out);
+  std::vector<std::string> scan_paths;
+  for (const auto& p : o.planes) {
+    scan_paths.push_back((std::filesystem::path(out) / StabilityScanFile(p)).string());
+    CheckOutputPath(scan_paths.back(), "--out");
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!quiet) {
+    o.progress = [t0](const std::string& stage) {
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::cerr << fmt::format("study {:.1f} s: {}\n", s, stage);
+    };
+  }
+  const StabilityStudy study = RunStabilityStudy(*map, o);
+  if (study.interrupted) return kExitNumericalFailure;  // main() reports the interrupt
+  std::cout << StabilityReport(study);
+  for (std::size_t i = 0; i < study.planes.size(); ++i) {
+    const StabilityPlaneResult& p = study.planes[i];
+    if (p.scan_csv.empty()) continue;
+    WriteFileAtomically(scan_paths[i], p.scan_csv);
+    std::cout << "wrote " << scan_paths[i] << "\n";
+    for (std::size_t k = 0; k < p.curves.size(); ++k) {
+      const std::string path =
+          (std::filesystem::path(out) / StabilityCurveFile(p.plane, p.curves[k], static_cast<int>(k + 1))).string();
+      CheckOutputPath(path, "--out");
+      WriteFileAtomically(path, CurveCsv(p.curves[k], *map));
+      std::cout << "wrote " << path << "\n";
+    }
+  }
+  return study.IsSolutionUsable() ? kExitOk : kExitNumericalFailure;
+}
+
+}  // namespace
+
 Command AddStudyCommand(CLI::App& app) {
   struct Args {
     std::string name, out = ".", radii;
+    std::vector<std::string> planes;
     double step_scale = 1.0;
     int threads = 0;
     double max_step_time = Fig10Options{}.max_step_time;
     bool past_folds = false, quiet = false;
   };
   auto args = std::make_shared<Args>();
-  auto* sub = app.add_subcommand("study", "Reproduce a study of the paper (fig10)");
-  sub->add_option("name", args->name, "The study: fig10 (speed against l_T, m_T, psi for four R)")
+  auto* sub = app.add_subcommand("study", "Run a study: fig10 (the paper's Fig. 10) or stability (the stable region)");
+  sub->add_option("name", args->name,
+                  "fig10 (speed against l_T, m_T, psi for four R) or stability (the region of stable walking in the "
+                  "(psi, R) and (l_T, R) planes: scans and bifurcation curves)")
       ->required();
-  sub->add_option("--out", args->out, "Directory for fig10_l_T.csv, fig10_m_T.csv, fig10_psi.csv")
+  sub->add_option("--out", args->out,
+                  "Directory for the CSVs (fig10_<param>.csv; stability_<plane>_scan.csv and "
+                  "stability_<plane>_<fold|pd|ns>_<k>.csv)")
       ->capture_default_str();
-  sub->add_option("--R", args->radii, "Foot radii, comma-separated (default 0.1,0.2,0.3,0.4)");
+  sub->add_option("--R", args->radii, "fig10: foot radii, comma-separated (default 0.1,0.2,0.3,0.4)");
+  sub->add_option("--plane", args->planes,
+                  "stability: a plane P2=LO:HI:N,P1=LO:HI:N (P1 across, P2 up; repeatable; default "
+                  "R=0:0.45:19,psi=-0.2:0.1:31 and R=0:0.45:19,l_T=0:1.2:31)");
   sub->add_option("--step-scale", args->step_scale,
                   "Multiplies the sweeps' steps (l_T 1/60 m, m_T 1/3 kg, psi 0.003 rad)")
       ->capture_default_str();
@@ -37,13 +135,22 @@ Command AddStudyCommand(CLI::App& app) {
   sub->add_option("--threads", args->threads, "Threads (0: the machine's cores)")
       ->capture_default_str();
   sub->add_flag("--quiet", args->quiet, "No progress on stderr");
-  sub->footer("Exit status: 0 every branch started, 3 one did not, 2 bad input.");
+  sub->footer(
+      "Exit status: 0 done (fig10: every branch started; stability: every scan complete), 3 not, 2 bad input, "
+      "130 interrupted.\nDraw the CSVs with `gaitcont figures fig10|stability --study DIR`.");
   return {sub, [args]() {
             const Args& a = *args;
-            if (a.name != "fig10") {
+            if (a.name != "fig10" && a.name != "stability") {
               throw std::invalid_argument(
-                  fmt::format("study '{}' is not allowed: the one study is fig10", a.name));
+                  fmt::format("study '{}' is not allowed: fig10 or stability", a.name));
             }
+            if (a.name == "stability") {
+              if (!a.radii.empty()) throw std::invalid_argument("--R: only for fig10");
+              if (a.step_scale != 1.0) throw std::invalid_argument("--step-scale: only for fig10");
+              if (a.past_folds) throw std::invalid_argument("--past-folds: only for fig10");
+              return RunStability(a.out, a.planes, a.max_step_time, a.threads, a.quiet);
+            }
+            if (!a.planes.empty()) throw std::invalid_argument("--plane: only for stability");
             Fig10Options o;
             if (!a.radii.empty()) o.foot_radii = ParseNumberList(a.radii, "--R");
             o.step_scale = a.step_scale;
@@ -52,20 +159,7 @@ Command AddStudyCommand(CLI::App& app) {
             o.threads = a.threads;
             std::string why;
             if (!o.IsValid(&why)) throw std::invalid_argument(why);
-            // A missing directory is made when its parent exists (as `scan --figures`).
-            if (!std::filesystem::exists(a.out)) {
-              std::error_code ec;
-              std::filesystem::path dir = std::filesystem::path(a.out).lexically_normal();
-              if (dir.filename().empty()) dir = dir.parent_path();  // "study/" -> "study"
-              const std::filesystem::path parent = dir.parent_path();
-              if (parent.empty() || std::filesystem::is_directory(parent)) {
-                std::filesystem::create_directory(a.out, ec);
-              }
-            }
-            if (!std::filesystem::is_directory(a.out)) {
-              throw std::invalid_argument(
-                  fmt::format("--out: '{}' is not a directory (nor one that can be made)", a.out));
-            }
+            MakeOutputDirectory(a.out);
             std::vector<std::string> paths;
             for (const auto& s : o.sweeps) {
               paths.push_back((std::filesystem::path(a.out) / ("fig10_" + s.parameter + ".csv")).string());

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "gaitcont/io/figures.h"
@@ -68,6 +69,30 @@ inline std::string EnhancedLiteral(std::string_view s) {
 
 // A gnuplot string literal of text shown as it is (titles, labels, legends).
 inline std::string GpText(std::string_view s) { return GpString(EnhancedLiteral(s)); }
+
+// A parameter or coordinate name in enhanced text, with Greek letters as symbols and an
+// index as a subscript: psi -> {/Symbol y}, theta1 -> {/Symbol q}_1, thetadot1 ->
+// d{/Symbol q}_1/dt, l_T -> l_T (T as a subscript). Other names are shown as they are.
+inline std::string SymbolText(std::string_view name) {
+  static constexpr std::pair<std::string_view, std::string_view> kGreek[] = {
+      {"alpha", "a"}, {"gamma", "g"}, {"theta", "q"}, {"phi", "f"}, {"psi", "y"}, {"mu", "m"}};
+  for (const auto& [word, letter] : kGreek) {
+    if (name.substr(0, word.size()) != word) continue;
+    std::string_view rest = name.substr(word.size());
+    const bool dot = rest.substr(0, 3) == "dot";
+    if (dot) rest.remove_prefix(3);
+    if (!rest.empty() && rest.find_first_not_of("0123456789") != std::string_view::npos) break;
+    std::string s = fmt::format("{{/Symbol {}}}", letter);
+    if (!rest.empty()) s += fmt::format("_{}", rest);
+    return dot ? "d" + s + "/dt" : s;
+  }
+  const std::size_t u = name.find('_');
+  if (u != std::string_view::npos && u > 0 && u + 1 < name.size() &&
+      name.find_first_of("_^{}@&~\\", u + 1) == std::string_view::npos) {
+    return EnhancedLiteral(name.substr(0, u)) + "_{" + std::string(name.substr(u + 1)) + "}";
+  }
+  return EnhancedLiteral(name);
+}
 
 // Two lines of a title: gnuplot's string concatenation around a double-quoted newline.
 inline std::string GpLines(const std::string& first_literal, const std::string& second_literal) {

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -34,6 +35,15 @@ bool ScanFigureOptions::IsValid(std::string* why) const {
                             max_multiplier_range));
   }
   if (out_dir.empty()) return fail("out_dir is empty");
+  for (const auto& c : curves) {
+    const bool named = !c.colour.empty() && std::all_of(c.colour.begin(), c.colour.end(), [](char ch) {
+      return std::isalnum(static_cast<unsigned char>(ch)) || ch == '#';
+    });
+    if (!named) return fail(fmt::format("curve '{}': colour '{}' is not a colour name or #rrggbb", c.title, c.colour));
+    for (const auto& [x, y] : c.points) {
+      if (!std::isfinite(x) || !std::isfinite(y)) return fail(fmt::format("curve '{}': a point is not finite", c.title));
+    }
+  }
   return true;
 }
 
@@ -93,7 +103,8 @@ std::string UnitOf(const ModelInfo* model, const std::string& name) {
 
 std::string Label(const ModelInfo* model, const std::string& name) {
   const std::string u = UnitOf(model, name);
-  return internal::GpText(u.empty() ? name : fmt::format("{} [{}]", name, u));
+  const std::string symbol = internal::SymbolText(name);
+  return internal::GpString(u.empty() ? symbol : fmt::format("{} [{}]", symbol, internal::EnhancedLiteral(u)));
 }
 
 }  // namespace
@@ -179,18 +190,34 @@ std::vector<std::string> RenderScanFigures(const std::string& csv_path,
 
   struct Map {
     std::string name, column, cblabel, title;
-    std::string range;  // "set cbrange ..." or empty
+    std::string colours;  // "set palette ...", "set cbrange ..."
   };
+  // Viridis at five stops (perceptually uniform, legible in grey and to colour-blind readers).
+  const std::string viridis =
+      "set palette defined (0 '#440154', 1 '#3b528b', 2 '#21918c', 3 '#5ec962', 4 '#fde725')\n";
   std::vector<Map> maps;
   if (gait) {
-    maps.push_back({"speed", "speed", "speed v [m/s] (Eq. 24)", "walking speed", ""});
-    maps.push_back({"max_multiplier", "max_multiplier_abs", "max |multiplier| [-]",
+    maps.push_back({"speed", "speed", "speed v [m/s] (Eq. 24)", "walking speed", viridis});
+    // Diverging, white exactly at |mu| = 1: the palette's positions are cbrange values.
+    maps.push_back({"max_multiplier", "max_multiplier_abs", "max |{/Symbol m}| [-]",
                     "largest |Floquet multiplier|",
-                    fmt::format("set cbrange [0:{}]\n", options.max_multiplier_range)});
+                    fmt::format("set palette defined (0 '#2166ac', 0.5 '#92c5de', 1 '#f7f7f7', "
+                                "{0} '#f4a582', {1} '#b2182b')\nset cbrange [0:{1}]\n",
+                                (1 + options.max_multiplier_range) / 2, options.max_multiplier_range)});
+    maps.push_back({"stable_region", "stable", "", "stable gaits (shaded)",
+                    "set palette defined (0 '#d9d9d9', 1 '#74c476')\nset cbrange [0:1]\nunset colorbox\n"});
   } else {
     maps.push_back({"steps", "steps", "steps to the gait",
-                    "steps until within the tolerance of the gait", ""});
+                    "steps until within the tolerance of the gait", viridis});
   }
+  // The curves, one data block each.
+  std::string curve_data;
+  for (const auto& c : options.curves) {
+    for (const auto& [cx, cy] : c.points) curve_data += fmt::format("{:.12g} {:.12g}\n", cx, cy);
+    curve_data += "\n\n";
+  }
+  const std::string curve_file = internal::Path(fo, stem + "_curves.dat");
+  if (!options.curves.empty()) WriteFileAtomically(curve_file, curve_data);
   const std::string boundary_title =
       gait ? "stability boundary (|{/Symbol m}|_{max} = 1 or end of the gait)"
            : "edge of the basin";
@@ -210,16 +237,21 @@ std::vector<std::string> RenderScanFigures(const std::string& csv_path,
     const std::string dat = internal::Path(fo, fmt::format("{}_{}.dat", stem, m.name));
     WriteFileAtomically(dat, data);
     std::string body;
-    body += fmt::format("set title {}\n", internal::GpText(fmt::format("{} ({})", m.title, stem)));
+    const std::string title =
+        options.title.empty()
+            ? internal::GpText(fmt::format("{} ({})", m.title, stem))
+            : internal::GpString(fmt::format("{} in the ({}, {}) plane: {}", internal::EnhancedLiteral(options.title),
+                                             internal::SymbolText(t.columns[2]), internal::SymbolText(t.columns[1]),
+                                             internal::EnhancedLiteral(m.title)));
+    body += fmt::format("set title {}\n", title);
     body += fmt::format("set xlabel {} offset 0,0.3\nset ylabel {}\nset cblabel {}\n",
                         Label(model, t.columns[2]), Label(model, t.columns[1]),
-                        internal::GpText(m.cblabel));
+                        internal::GpString(m.cblabel));
     body += fmt::format("set xrange [{:.12g}:{:.12g}]\nset yrange [{:.12g}:{:.12g}]\n",
                         x[0] - dx / 2, x[n - 1] + dx / 2, y[0] - dy / 2, y[n - 1] + dy / 2);
     body +=
-        "set datafile missing 'NaN'\nset palette rgbformulae 33,13,10\nset key below "
-        "horizontal\nset bmargin 6\n";
-    body += m.range;
+        "set datafile missing 'NaN'\nset key below horizontal\nset bmargin 6\n";
+    body += m.colours;
     // Each point a filled cell (boxxyerror) rather than `with image`: failed points have no
     // value, and an image with holes is no longer a regular grid to gnuplot.
     body += fmt::format(
@@ -236,6 +268,11 @@ std::vector<std::string> RenderScanFigures(const std::string& csv_path,
           fmt::format(", {} using 1:2 with points pt 7 ps 0.4 lc rgb '#808080' title {}",
                       internal::GpFile(failed_file),
                       internal::GpString(gait ? "no gait (failed point)" : "no arrival"));
+    }
+    for (std::size_t c = 0; c < options.curves.size(); ++c) {
+      body += fmt::format(", {} index {} using 1:2 with lines lw 3 lc rgb '{}' title {}",
+                          internal::GpFile(curve_file), c, options.curves[c].colour,
+                          internal::GpText(options.curves[c].title));
     }
     body += "\n";
     const std::string fig = fmt::format("{}_{}", stem, m.name);

@@ -9,16 +9,29 @@
 // the second, the grid's fastest, across (x). Axis labels carry the units of the model's
 // parameters (gait) or section coordinates (basin).
 //
+// Colours: the speed on a perceptually uniform scale (viridis), the largest |multiplier| on a
+// diverging scale centred at 1 (blue stable, red unstable, white at the boundary), the stable
+// region (gait) green on grey. Curves given in the options (e.g. bifurcation curves,
+// continuation/bifurcation_curve.h) are drawn over every map.
+//
 // Files, for CSV `DIR/NAME.csv` and out_dir OUT: OUT/NAME_speed.{svg,png},
-// OUT/NAME_max_multiplier.{svg,png} (gait) or OUT/NAME_steps.{svg,png} (basin), with the data
-// (.dat) and gnuplot scripts (.gp) beside them. Images are written under temporary names and
-// renamed once gnuplot succeeded.
+// OUT/NAME_max_multiplier.{svg,png} and OUT/NAME_stable_region.{svg,png} (gait) or
+// OUT/NAME_steps.{svg,png} (basin), with the data (.dat) and gnuplot scripts (.gp) beside
+// them. Images are written under temporary names and renamed once gnuplot succeeded.
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace gaitcont {
+
+// A curve drawn over the maps, in the grid's coordinates (x: the second axis, y: the first).
+struct ScanFigureCurve {
+  std::string title;  // the legend entry, shown as it is
+  std::vector<std::pair<double, double>> points;
+  std::string colour = "black";  // a gnuplot colour name or "#rrggbb"
+};
 
 struct ScanFigureOptions {
   std::string out_dir = "figures";
@@ -30,6 +43,9 @@ struct ScanFigureOptions {
   // boundary at 1 in the middle of the scale.
   double max_multiplier_range = 2.0;
   std::string gnuplot = "gnuplot";
+  // The maps' titles: "<title> in the (x, y) plane: <map>" (default: "<map> (<CSV's name>)").
+  std::string title;
+  std::vector<ScanFigureCurve> curves;
 
   bool IsValid(std::string* why) const;
 };
