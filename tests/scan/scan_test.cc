@@ -356,7 +356,7 @@ TEST(ScanFiguresTest, HeatMapsAreValidImagesOfTheStatedSize) {
   fo.width = 640;
   fo.height = 480;
   const std::vector<std::string> files = RenderScanFigures(csv, fo);
-  ASSERT_EQ(files.size(), 4u);
+  ASSERT_EQ(files.size(), 6u);  // speed, max |multiplier|, stable region; svg and png each
   for (const auto& f : files) {
     ASSERT_TRUE(std::filesystem::exists(f)) << f;
     if (f.ends_with(".png")) {
@@ -370,10 +370,15 @@ TEST(ScanFiguresTest, HeatMapsAreValidImagesOfTheStatedSize) {
   }
   EXPECT_TRUE(std::filesystem::exists(fo.out_dir + "/map_speed.png"));
   EXPECT_TRUE(std::filesystem::exists(fo.out_dir + "/map_max_multiplier.svg"));
-  // Axis labels with the units of Table I's parameters.
+  EXPECT_TRUE(std::filesystem::exists(fo.out_dir + "/map_stable_region.png"));
+  // Axis labels with the symbols and units of Table I's parameters (the grid's first axis
+  // drawn up, the second across).
   const std::string gp = ReadFile(fo.out_dir + "/map_speed.gp");
-  EXPECT_NE(gp.find("R [m]"), std::string::npos) << gp;
-  EXPECT_NE(gp.find("psi [rad]"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("set xlabel 'R [m]'"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("set ylabel '{/Symbol y} [rad]'"), std::string::npos) << gp;
+  // The speed on viridis, |mu| white at 1.
+  EXPECT_NE(gp.find("'#440154'"), std::string::npos) << gp;
+  EXPECT_NE(ReadFile(fo.out_dir + "/map_max_multiplier.gp").find("1 '#f7f7f7'"), std::string::npos);
 
   // Not a two-axis scan: refused.
   o.grid = ParseGrid("R=0.2:0.3:3");
