@@ -126,6 +126,10 @@ Command AddFiguresCommand(CLI::App& app) {
                   "the study");
   sub->add_option("--csv", args->scan_csv, "scan: the CSV of `gaitcont scan` to draw as heat maps");
   AddSizeOptions(sub, &args->fig);
+  sub->add_option("--layout", args->fig.layout,
+                  "fig10: the combined figure's panels side by side (1x3) or one above the other (3x1)")
+      ->check(CLI::IsMember({"1x3", "3x1"}))
+      ->capture_default_str();
   sub->footer("Needs gnuplot (Debian gnuplot-nox). Exit status: 0 figures written, 3 no gait, 2 bad input.");
   return {sub, [args, sub]() {
             const Args& a = *args;

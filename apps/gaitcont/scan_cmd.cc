@@ -257,6 +257,12 @@ Command AddScanCommand(CLI::App& app) {
           ScanFigureOptions fo;
           fo.out_dir = a.figures;
           fo.model = std::string(map->model_name());
+          if (o.kind == ScanKind::kBasin) {
+            const auto names = map->section_names();
+            for (std::size_t k = 0; k < names.size(); ++k) {
+              fo.gait_point.emplace_back(names[k], setup->gait_z()[static_cast<Eigen::Index>(k)]);
+            }
+          }
           for (const auto& f : RenderScanFigures(a.csv, fo)) std::cout << "wrote " << f << "\n";
         }
         return kExitOk;

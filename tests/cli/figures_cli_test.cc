@@ -44,6 +44,21 @@ TEST(FiguresCliTest, AllFiguresAreValidImagesOfTheStatedSize) {
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + stem + ".csv")) << stem;
   }
   EXPECT_EQ(PngSize(dir + "/fig10.png"), std::make_pair(3 * 640u, 480u));
+  // Legends: Fig. 8's beside its panels with the angles' symbols, Fig. 9's naming the bodies.
+  const std::string fig8 = ReadFile(dir + "/fig8.gp");
+  EXPECT_NE(fig8.find("set key outside"), std::string::npos);
+  EXPECT_NE(fig8.find("title '{/Symbol q}_1'"), std::string::npos) << fig8;
+  const std::string fig9 = ReadFile(dir + "/fig9.gp");
+  for (const char* body : {"'stance leg'", "'swing leg'", "'torso'"}) {
+    EXPECT_NE(fig9.find(body), std::string::npos) << body;
+  }
+  // Fig. 10 stacked (3x1) from the study just written.
+  const std::string stacked = TempDir("figures_stacked");
+  ASSERT_EQ(RunCli("figures fig10 --study " + dir + " --layout 3x1 --out " + stacked + " --width 640 --height 480")
+                .exit_code,
+            0);
+  EXPECT_EQ(PngSize(stacked + "/fig10.png"), std::make_pair(640u, 3 * 480u));
+  EXPECT_NE(RunCli("figures fig10 --layout 2x2 --out " + stacked).exit_code, 0);
   const std::string gif = ReadFile(dir + "/animation.gif");
   ASSERT_GE(gif.size(), 10u);
   EXPECT_EQ(gif.substr(0, 6), "GIF89a");
@@ -183,6 +198,23 @@ TEST(FiguresCliTest, ScanHeatMaps) {
   EXPECT_EQ(RunCli("figures fig8 --csv " + dir + "/m.csv").exit_code, 2);
 }
 
+// A basin map marks the gait's z*, tells the ways of failing apart and names the coordinate
+// held at z*.
+TEST(FiguresCliTest, BasinMapMarksTheGaitAndTheFailures) {
+  const std::string dir = TempDir("figures_basin");
+  const CliResult r = RunCli("scan --quiet --what basin --grid theta1=-0.45:-0.1:6,thetadot1=0.4:1.3:6 --csv " +
+                             dir + "/b.csv --figures " + dir + "/img");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const std::string csv = ReadFile(dir + "/b.csv");
+  const std::string gp = ReadFile(dir + "/img/b_steps.gp");
+  EXPECT_NE(gp.find("'the gait''s z*'"), std::string::npos) << gp;  // gnuplot doubles the quote
+  EXPECT_NE(gp.find("the other coordinates held at z*: d{/Symbol q}_2/dt = "), std::string::npos) << gp;
+  for (const auto& [status, legend] : {std::pair{",fall,", "'falls'"}, {",singularity,", "'controller singularity'"}}) {
+    EXPECT_EQ(csv.find(status) != std::string::npos, gp.find(legend) != std::string::npos) << status;
+  }
+  EXPECT_NE(gp.find("'controller singularity'"), std::string::npos) << csv;
+}
+
 TEST(FiguresCliTest, PlotDrawsAnyCsvAndRefusesUnknownColumns) {
   const std::string dir = TempDir("plot");
   ASSERT_EQ(RunCli("simulate --steps 2 --csv " + dir + "/w.csv").exit_code, 0);
@@ -197,6 +229,23 @@ TEST(FiguresCliTest, PlotDrawsAnyCsvAndRefusesUnknownColumns) {
   EXPECT_NE(bad.out.find("nosuch"), std::string::npos);
   EXPECT_EQ(RunCli("plot " + dir + "/w.csv --x t --y E --out " + dir + "/q.pdf").exit_code, 2);
   EXPECT_EQ(RunCli("figures fig8 --out " + dir + " --width 5").exit_code, 2);
+}
+
+// A continuation CSV: one curve per branch, the period-2 branch named as such, the continued
+// parameter with its unit on the x axis, and absolute paths in the script.
+TEST(FiguresCliTest, PlotTellsBranchesApartAndLabelsAxesWithUnits) {
+  const std::string dir = TempDir("plot_branches");
+  ASSERT_EQ(RunCli("continue --param l_T --from 0.6 --to 0.8 --period2 --quiet --csv " + dir + "/b.csv").exit_code,
+            0);
+  const CliResult r = RunCli("plot " + dir + "/b.csv --x value --y speed --out " + dir + "/b.svg");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const std::string gp = ReadFile(dir + "/b.svg.gp");
+  EXPECT_NE(gp.find("set xlabel 'l_{T} [m]'"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("set ylabel 'speed [m/s]'"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("(period 2)"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("strcol(1)eq'1'"), std::string::npos) << gp;  // the second branch's rows
+  EXPECT_NE(gp.find("plot '" + dir + "/b.csv'"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("set output '" + dir + "/b.tmp.svg'"), std::string::npos) << gp;
 }
 
 }  // namespace

@@ -9,13 +9,16 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
 #include "gaitcont/common/demand.h"
 #include "gaitcont/common/output_file.h"
 #include "gaitcont/common/input_file.h"
+#include "gaitcont/models.h"
 #include "gaitcont/poincare/walk.h"
+#include "csv_record.h"
 #include "gnuplot_script.h"
 #include "subprocess.h"
 
@@ -68,6 +71,8 @@ bool FigureOptions::IsValid(std::string* why) const {
   if (!(sample_dt >= 1e-4 && sample_dt <= 0.1)) return fail(fmt::format("sample_dt = {} is out of range: allowed 1e-4..0.1", sample_dt));
   if (stick_poses < 2 || stick_poses > 100) return fail(fmt::format("stick_poses = {} is out of range: allowed 2..100", stick_poses));
   if (!(frame_dt >= 0.01 && frame_dt <= 1.0)) return fail(fmt::format("frame_dt = {} is out of range: allowed 0.01..1", frame_dt));
+  if (layout != "1x3" && layout != "3x1") return fail(fmt::format("layout = '{}' is not allowed: 1x3 or 3x1", Printable(layout)));
+  if (!(font_scale >= 0.25 && font_scale <= 4.0)) return fail(fmt::format("font_scale = {} is out of range: allowed 0.25..4", font_scale));
   if (out_dir.empty()) return fail("out_dir is empty");
   return true;
 }
@@ -161,14 +166,16 @@ std::vector<std::string> RenderFig8(const ReturnMap& map, const SectionVector& z
                          w.steps.front().duration)),
       GpString("{/*0.75 " + internal::EnhancedLiteral(ParameterLine(map)) + "}"));
   const std::size_t columns = panels.size() > 1 ? 2 : 1;
-  std::string body = fmt::format("set multiplot layout {},{} title {}\nset grid\nset key top right\nset xlabel 't [s]'\n",
+  // Legends beside each panel, off the curves; column names with their symbols (theta1 as
+  // the Greek letter with a subscript).
+  std::string body = fmt::format("set multiplot layout {},{} title {}\nset grid\nset key outside right top vertical\nset xlabel 't [s]'\n",
                                  (panels.size() + columns - 1) / columns, columns, title);
   for (const auto& p : panels) {
     if (p.columns.empty()) continue;
     body += fmt::format("set title {}\nset ylabel {}\nplot ", GpText(p.title), GpText(p.ylabel));
     for (std::size_t i = 0; i < p.columns.size(); ++i) {
       body += fmt::format("{}{} using 1:{} with lines lw 2 title {}", i ? ", " : "", internal::GpFile(files[0]),
-                          ColumnIndex(cols, p.columns[i]) + 2, GpText(p.columns[i]));
+                          ColumnIndex(cols, p.columns[i]) + 2, GpString(internal::SymbolText(p.columns[i])));
     }
     body += "\n";
   }
@@ -185,8 +192,10 @@ namespace {
 // Data blocks for gnuplot: lines as "x0 z0 dx dz", circles as "x z r", points as "x z".
 struct ShapeData {
   std::string lines, circles, points;
+  std::set<int> colours;  // of the lines and circles drawn
   void Add(const std::vector<Shape>& shapes) {
     for (const auto& s : shapes) {
+      if (s.kind != Shape::Kind::kPoint) colours.insert(RoleColor(s.role));
       switch (s.kind) {
         case Shape::Kind::kLine:
           lines += fmt::format("{:.9g} {:.9g} {:.9g} {:.9g} {}\n", s.x0, s.z0, s.x1 - s.x0, s.z1 - s.z0,
@@ -241,20 +250,26 @@ std::vector<std::string> RenderFig9(const ReturnMap& map, const SectionVector& z
   std::vector<std::string> files = {Path(o, "fig9.dat")};
   WriteFileAtomically(files[0], data);
   const double pad = 0.1 * (xmax - xmin);
+  // The legend: one entry per role colour drawn (RoleColor), from no data.
+  std::string legend;
+  for (const int c : d.colours) {
+    static constexpr const char* kRole[] = {"", "stance leg", "swing leg", "torso", "other bodies"};
+    legend += fmt::format(", NaN with lines lw 2 lc {} title '{}'", c, kRole[c]);
+  }
   const std::string body = fmt::format(
       "set title {}\n"
       "set size ratio -1\nset xrange [{:.6g}:{:.6g}]\nset yrange [-0.05:{:.6g}]\n"
-      "set xlabel 'x [m]'\nset ylabel 'z [m]'\nset grid\nunset key\n"
+      "set xlabel 'x [m]'\nset ylabel 'z [m]'\nset grid\nset key below horizontal\n"
       "set arrow from graph 0, first 0 to graph 1, first 0 nohead lw 2 lc rgb '#555555'\n"
       "set linetype 1 lc rgb '#1f4e9c'\nset linetype 2 lc rgb '#27ae60'\nset linetype 3 lc rgb '#333333'\n"
       "set linetype 4 lc rgb '#c0392b'\n"
-      "plot {} index 0 using 1:2:3:4:5 with vectors nohead lw 2 lc variable, "
-      "'' index 1 using 1:2:3:4:5:6 with circles lw 1.5 lc variable, "
-      "'' index 2 using 1:2 with points pt 7 ps 0.8 lc rgb '#000000'\n",
+      "plot {} index 0 using 1:2:3:4:5 with vectors nohead lw 2 lc variable notitle, "
+      "'' index 1 using 1:2:3:4:5:6 with circles lw 1.5 lc variable notitle, "
+      "'' index 2 using 1:2 with points pt 7 ps 0.8 lc rgb '#000000' title 'joints, centres of mass'{}\n",
       GpLines(GpText(fmt::format("{}: one step, {} poses every {:.4f} s (step length {:.4f} m)", map.model_name(),
                                  o.stick_poses, dt, rec.figures.step_length)),
               GpString("{/*0.75 " + internal::EnhancedLiteral(ParameterLine(map)) + "}")),
-      xmin - pad, xmax + pad, zmax * 1.1, internal::GpFile(files[0]));
+      xmin - pad, xmax + pad, zmax * 1.1, internal::GpFile(files[0]), legend);
   (void)probe;
   std::vector<std::string> images;
   const std::string script = Terminals(o, "fig9", body, &images);
@@ -320,18 +335,54 @@ std::vector<std::string> RenderAnimation(const ReturnMap& map, const SectionVect
   return files;
 }
 
+namespace {
+
+// The unit of a column the tool writes, from its meaning: the figures of a gait, a model's
+// parameters and section coordinates (rates in rad/s); empty when unknown.
+std::string UnitOfColumn(const std::string& name) {
+  static const std::pair<const char*, const char*> kKnown[] = {
+      {"t", "s"},           {"speed", "m/s"},       {"period", "s"},
+      {"step_length", "m"}, {"duration", "s"},      {"specific_resistance", "-"},
+      {"max_multiplier_abs", "-"}, {"monitor_min", "rad/s"}, {"thetaH_dot_min", "rad/s"}};
+  for (const auto& [n, u] : kKnown) {
+    if (name == n) return u;
+  }
+  for (const ModelInfo& m : ListModels()) {
+    for (const auto& p : m.parameters) {
+      if (p.name == name) return p.unit;
+    }
+    for (const auto& c : m.section_names) {
+      if (c == name) return c.find("dot") != std::string::npos ? "rad/s" : "rad";
+    }
+  }
+  if (name.rfind("theta", 0) == 0) return name.find("dot") != std::string::npos ? "rad/s" : "rad";
+  return {};
+}
+
+// An axis label in enhanced text: the column's symbol and unit.
+std::string AxisLabel(const std::string& name) {
+  const std::string unit = UnitOfColumn(name);
+  const std::string symbol = internal::SymbolText(name);
+  return internal::GpString(unit.empty() || unit == "-" ? symbol
+                                                        : fmt::format("{} [{}]", symbol, internal::EnhancedLiteral(unit)));
+}
+
+}  // namespace
+
 std::vector<std::string> RenderCsvPlot(const std::string& csv, const std::string& x, const std::vector<std::string>& ys,
                                        const std::string& out, const std::string& title, const FigureOptions& o) {
   std::istringstream in(ReadInputFile(csv, "", "the CSV file", kMaxCsvFileBytes));
   std::string header;
   std::getline(in, header);
+  // The header's names as written, split at every comma (as gnuplot's `datafile separator`
+  // counts columns); the rows' fields as CSV records.
   std::vector<std::string> cols;
   {
     std::stringstream hs(header);
     std::string c;
     while (std::getline(hs, c, ',')) cols.push_back(c);
   }
-  if (cols.empty()) throw std::invalid_argument(fmt::format("{}: the CSV file has no header", csv));
+  if (header.empty() || cols.empty()) throw std::invalid_argument(fmt::format("{}: the CSV file has no header", csv));
   auto index = [&](const std::string& name, const char* opt) {
     const int i = ColumnIndex(cols, name);
     if (i < 0) {
@@ -347,31 +398,71 @@ std::vector<std::string> RenderCsvPlot(const std::string& csv, const std::string
     throw std::invalid_argument(fmt::format("--out: '{}' must end in .svg or .png", out));
   }
   CheckOutputPath(out, "--out");
+  // A continuation CSV (continuation/branch_output.h): one curve per branch, labelled with its
+  // label and period, and the continued parameter's name on the x axis for `value`.
+  const int bi = ColumnIndex(cols, "branch"), li = ColumnIndex(cols, "label"), pi = ColumnIndex(cols, "steps"),
+            ni = ColumnIndex(cols, "param");
+  struct Branch {
+    std::string id, label;
+    int period = 1;
+  };
+  std::vector<Branch> branches;
+  std::string x_name = x;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty()) continue;
+    const auto f = internal::SplitCsvRecord(line);
+    if (x == "value" && ni >= 0 && ni < static_cast<int>(f.size()) && x_name == x) x_name = f[ni];
+    if (bi < 0 || bi >= static_cast<int>(f.size())) continue;
+    if (std::none_of(branches.begin(), branches.end(), [&](const Branch& b) { return b.id == f[bi]; })) {
+      Branch b{f[bi], li >= 0 && li < static_cast<int>(f.size()) ? f[li] : f[bi], 1};
+      if (pi >= 0 && pi < static_cast<int>(f.size())) b.period = std::atoi(f[pi].c_str());
+      branches.push_back(std::move(b));
+    }
+  }
+  // Paths in the script are absolute, so that it re-runs from any directory.
+  const std::string data = fs::absolute(csv).lexically_normal().string();
+  const std::string image = fs::absolute(out).lexically_normal().string();
   const int si = ColumnIndex(cols, "stable");
   std::string s = ext == ".svg"
                       ? fmt::format("set terminal svg size {},{} dynamic enhanced background '#ffffff'\n", o.width, o.height)
                       : fmt::format("set terminal pngcairo size {},{} enhanced\n", o.width, o.height);
   s += fmt::format("set output {}\nset datafile separator ','\nset datafile missing ''\nset grid\n"
-                   "set key outside right\nset title {}\nset xlabel {}\nset ylabel {}\nplot ",
-                   internal::GpFile(internal::TempImage(out)), GpText(title), GpText(x),
-                   GpText(ys.size() == 1 ? ys.front() : std::string("value")));
-  for (std::size_t k = 0; k < ys.size(); ++k) {
-    const int yi = index(ys[k], "--y");
-    if (si >= 0) {
-      // Stable points solid, unstable dashed (NaN breaks the other style's line).
-      s += fmt::format("{}{} using {}:(${}==1?${}:NaN) with lines lw 2 lc {} title {}, "
-                       "'' using {}:(${}==0?${}:NaN) with lines lw 2 dt 2 lc {} title {}",
-                       k ? ", " : "", internal::GpFile(csv), xi, si + 1, yi, k + 1, GpText(ys[k] + " (stable)"), xi, si + 1,
-                       yi, k + 1, GpText(ys[k] + " (unstable)"));
-    } else {
-      s += fmt::format("{}{} using {}:{} with lines lw 2 title {}", k ? ", " : "", internal::GpFile(csv), xi, yi,
-                       GpText(ys[k]));
+                   "set key below\nset title {}\nset xlabel {}\nset ylabel {}\nplot ",
+                   internal::GpFile(internal::TempImage(image)),
+                   si >= 0 ? internal::GpLines(GpText(title), GpText("(solid: stable, dashed: unstable)")) : GpText(title),
+                   AxisLabel(x_name),
+                   ys.size() == 1 ? AxisLabel(ys.front()) : GpText("value"));
+  // One clause per y column and branch (all rows when the CSV has no branch column), stable
+  // points solid and unstable dashed (NaN breaks the other style's line), a colour per curve.
+  if (branches.empty()) branches.push_back({"", "", 1});
+  std::string clauses;
+  int colour = 0;
+  for (const auto& y : ys) {
+    const int yi = index(y, "--y");
+    for (const Branch& b : branches) {
+      ++colour;
+      std::string name = y;
+      // "R=0.3/period2@0.737...": the period says the rest.
+      if (!b.id.empty() && branches.size() > 1) name += " " + b.label.substr(0, b.label.find("/period"));
+      if (b.period > 1) name += fmt::format(" (period {})", b.period);
+      const std::string keep = b.id.empty() ? "1" : fmt::format("strcol({})eq'{}'", bi + 1, b.id);
+      auto clause = [&](const std::string& cond, const std::string& style, bool titled) {
+        clauses += fmt::format("{}{} using {}:(({}){}?${}:NaN) with lines lw 2 {} lc {} {}",
+                               clauses.empty() ? "" : ", ", internal::GpFile(data), xi, keep, cond, yi, style,
+                               colour, titled ? "title " + GpText(name) : std::string("notitle"));
+      };
+      if (si >= 0) {
+        clause(fmt::format("&&${}==1", si + 1), "", true);
+        clause(fmt::format("&&${}==0", si + 1), "dt 2", false);
+      } else {
+        clause("", "", true);
+      }
     }
   }
-  s += "\nunset output\n";
+  s += clauses + "\nunset output\n";
   const std::string gp = out + ".gp";
   WriteFileAtomically(gp, s);
-  internal::RunGnuplotFor(o.gnuplot, gp, {out});
+  internal::RunGnuplotFor(o.gnuplot, gp, {image});
   return {out, gp};
 }
 

@@ -111,9 +111,10 @@ inline std::string Terminals(const FigureOptions& o, const std::string& stem, co
   for (const char* ext : {"svg", "png"}) {
     const std::string image = Path(o, stem + "." + ext);
     s += std::string(ext) == "svg"
-             ? fmt::format("set terminal svg size {},{} dynamic enhanced font 'Helvetica,12' background '#ffffff'\n",
-                           o.width, o.height)
-             : fmt::format("set terminal pngcairo size {},{} enhanced font 'Helvetica,10'\n", o.width, o.height);
+             ? fmt::format("set terminal svg size {},{} dynamic enhanced font 'Helvetica,{:.3g}' background '#ffffff'\n",
+                           o.width, o.height, 12 * o.font_scale)
+             : fmt::format("set terminal pngcairo size {},{} enhanced font 'Helvetica,{:.3g}'\n", o.width, o.height,
+                           10 * o.font_scale);
     s += fmt::format("set output {}\n{}\nunset output\n", GpFile(TempImage(image)), body);
     files->push_back(image);
   }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -107,6 +108,23 @@ std::string Label(const ModelInfo* model, const std::string& name) {
   return internal::GpString(u.empty() ? symbol : fmt::format("{} [{}]", symbol, internal::EnhancedLiteral(u)));
 }
 
+// gnuplot point type and colour of a basin cell's failure.
+std::pair<int, std::string> FailureMarker(const std::string& status) {
+  if (status == "fall") return {2, "#d62728"};                // a cross, red
+  if (status == "singularity") return {9, "#9467bd"};         // a triangle, purple
+  if (status == "no_heel_strike") return {5, "#8c564b"};      // a square, brown
+  if (status == "not_converged") return {7, "#808080"};       // a dot, grey
+  return {6, "#17becf"};                                      // a circle
+}
+
+std::string FailureText(const std::string& status) {
+  if (status == "fall") return "falls";
+  if (status == "singularity") return "controller singularity";
+  if (status == "no_heel_strike") return "no heel strike";
+  if (status == "not_converged") return "does not reach the gait";
+  return status;
+}
+
 }  // namespace
 
 std::vector<std::string> RenderScanFigures(const std::string& csv_path,
@@ -171,6 +189,7 @@ std::vector<std::string> RenderScanFigures(const std::string& csv_path,
 
   // The boundary: a cell edge between neighbours on either side of it.
   std::string boundary, failed;
+  std::map<std::string, std::string> failed_by;  // status -> points
   for (std::size_t j = 0; j < ny; ++j) {
     for (std::size_t i = 0; i < nx; ++i) {
       const std::size_t k = j * nx + i;
@@ -180,13 +199,41 @@ std::vector<std::string> RenderScanFigures(const std::string& csv_path,
       if (j + 1 < ny && inside[k] != inside[k + nx]) {
         boundary += fmt::format("{:.12g} {:.12g} {:.12g} 0\n", x[k] - dx / 2, y[k] + dy / 2, dx);
       }
-      if (t.rows[k][status] != "ok") failed += fmt::format("{:.12g} {:.12g}\n", x[k], y[k]);
+      if (t.rows[k][status] != "ok") {
+        failed += fmt::format("{:.12g} {:.12g}\n", x[k], y[k]);
+        failed_by[t.rows[k][status]] += fmt::format("{:.12g} {:.12g}\n", x[k], y[k]);
+      }
     }
   }
   const std::string boundary_file = internal::Path(fo, stem + "_boundary.dat");
   const std::string failed_file = internal::Path(fo, stem + "_failed.dat");
   WriteFileAtomically(boundary_file, boundary);
-  WriteFileAtomically(failed_file, failed);
+  if (gait) {
+    WriteFileAtomically(failed_file, failed);
+  } else {
+    std::string blocks;
+    for (const auto& [why, points] : failed_by) blocks += points + "\n\n";
+    WriteFileAtomically(failed_file, blocks);
+  }
+  // Basin: z* in the axes' coordinates, and the other coordinates held at their z* values.
+  bool have_gait_point = false;
+  double gx = 0, gy = 0;
+  std::string held;
+  if (!gait && !options.gait_point.empty()) {
+    int found = 0;
+    for (const auto& [name, value] : options.gait_point) {
+      if (name == t.columns[2]) {
+        gx = value;
+        ++found;
+      } else if (name == t.columns[1]) {
+        gy = value;
+        ++found;
+      } else {
+        held += fmt::format("{}{} = {:.6g}", held.empty() ? "" : ", ", internal::SymbolText(name), value);
+      }
+    }
+    have_gait_point = found == 2;
+  }
 
   struct Map {
     std::string name, column, cblabel, title;
@@ -243,7 +290,10 @@ std::vector<std::string> RenderScanFigures(const std::string& csv_path,
             : internal::GpString(fmt::format("{} in the ({}, {}) plane: {}", internal::EnhancedLiteral(options.title),
                                              internal::SymbolText(t.columns[2]), internal::SymbolText(t.columns[1]),
                                              internal::EnhancedLiteral(m.title)));
-    body += fmt::format("set title {}\n", title);
+    body += fmt::format("set title {}\n",
+                        held.empty() ? title
+                                     : internal::GpLines(title, internal::GpString(fmt::format(
+                                                                    "{{/*0.8 the other coordinates held at z*: {}}}", held))));
     body += fmt::format("set xlabel {} offset 0,0.3\nset ylabel {}\nset cblabel {}\n",
                         Label(model, t.columns[2]), Label(model, t.columns[1]),
                         internal::GpString(m.cblabel));
@@ -263,11 +313,22 @@ std::vector<std::string> RenderScanFigures(const std::string& csv_path,
           fmt::format(", {} using 1:2:3:4 with vectors nohead lw 2.5 lc rgb 'black' title {}",
                       internal::GpFile(boundary_file), internal::GpString(boundary_title));
     }
-    if (!failed.empty()) {
-      body +=
-          fmt::format(", {} using 1:2 with points pt 7 ps 0.4 lc rgb '#808080' title {}",
-                      internal::GpFile(failed_file),
-                      internal::GpString(gait ? "no gait (failed point)" : "no arrival"));
+    if (!failed.empty() && gait) {
+      body += fmt::format(", {} using 1:2 with points pt 7 ps 0.4 lc rgb '#808080' title {}",
+                          internal::GpFile(failed_file), internal::GpString("no gait (failed point)"));
+    }
+    if (!gait) {
+      // A marker per way of failing, in the order of the map (std::map: by name).
+      int block = 0;
+      for (const auto& [why, points] : failed_by) {
+        body += fmt::format(", {} index {} using 1:2 with points pt {} ps 0.6 lc rgb '{}' title {}",
+                            internal::GpFile(failed_file), block++, FailureMarker(why).first,
+                            FailureMarker(why).second, internal::GpText(FailureText(why)));
+      }
+      if (have_gait_point) {
+        body += fmt::format(", '-' using 1:2 with points pt 3 ps 2.5 lw 2 lc rgb 'black' title {}",
+                            internal::GpString("the gait's z*"));
+      }
     }
     for (std::size_t c = 0; c < options.curves.size(); ++c) {
       body += fmt::format(", {} index {} using 1:2 with lines lw 3 lc rgb '{}' title {}",
@@ -275,6 +336,7 @@ std::vector<std::string> RenderScanFigures(const std::string& csv_path,
                           internal::GpText(options.curves[c].title));
     }
     body += "\n";
+    if (have_gait_point && !gait) body += fmt::format("{:.12g} {:.12g}\ne\n", gx, gy);
     const std::string fig = fmt::format("{}_{}", stem, m.name);
     std::vector<std::string> files;
     const std::string script = internal::Terminals(fo, fig, body, &files);

@@ -26,6 +26,7 @@ using internal::Finish;
 using internal::Path;
 using internal::EnhancedLiteral;
 using internal::GpString;
+using internal::GpLines;
 using internal::Terminals;
 
 using internal::SplitCsvRecord;
@@ -250,16 +251,24 @@ std::vector<std::string> RenderFig10(const std::vector<std::string>& csv_paths, 
     files.insert(files.end(), images.begin(), images.end());
     combined += body;
   }
+  // The panels side by side (1x3, text 1.5 times larger so that it stays legible at a page's
+  // width) or one above the other (3x1).
   FigureOptions wide = o;
-  wide.width = std::min(8000, o.width * static_cast<int>(csv_paths.size()));
+  const bool stacked = o.layout == "3x1";
+  const int n = static_cast<int>(csv_paths.size());
+  if (stacked) {
+    wide.height = std::min(8000, o.height * n);
+  } else {
+    wide.width = std::min(8000, o.width * n);
+    wide.font_scale = 1.5 * o.font_scale;
+  }
   std::vector<std::string> images;
   const std::string script = Terminals(
       wide, "fig10",
-      fmt::format("set multiplot layout 1,{} title {} font ',11'\n{}unset multiplot\n", csv_paths.size(),
-                  GpString(fmt::format("Fig. 10: walking speed of the UVPDW walker ({}); "
-                                       "stable gaits solid, unstable dashed",
-                                       kCaption)),
-                  combined),
+      fmt::format("set multiplot layout {},{} title {} font ',{:.3g}'\n{}unset multiplot\n", stacked ? n : 1, stacked ? 1 : n,
+                  GpLines(GpString("Fig. 10: walking speed of the UVPDW walker"),
+                          GpString(fmt::format("{}; stable gaits solid, unstable dashed", kCaption))),
+                  11 * wide.font_scale, combined),
       &images);
   Finish(wide, "fig10", script, images);
   files.push_back(Path(o, "fig10.gp"));

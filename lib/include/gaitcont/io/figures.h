@@ -22,6 +22,12 @@ struct FigureOptions {
   int stick_poses = 9;         // poses over one step in Fig. 9 (both ends included)
   double frame_dt = 0.04;      // time between animation frames (s); the GIF plays in real time
   std::string gnuplot = "gnuplot";
+  // Fig. 10's combined figure: the panels side by side ("1x3") or one above the other ("3x1",
+  // a column of a paper). Its text is 1.5 times the panels' in the wide layout, so that it
+  // stays legible when the figure is shrunk to a page's width.
+  std::string layout = "1x3";
+  // Multiplies the font sizes (the terminals' 12 pt SVG and 10 pt PNG text).
+  double font_scale = 1.0;
 
   bool IsValid(std::string* why) const;
 };

@@ -3,7 +3,8 @@
 // with the stability boundary marked (gait: between stable and unstable-or-failed neighbours,
 // i.e. where |mu|max crosses 1 or the gait ends; basin: the edge of the basin, between points
 // that reach the gait and points that do not). Points without a value (failed) are left white
-// and marked with a grey dot.
+// and marked with a grey dot (a gait scan) or with a marker per failure (a basin scan: a
+// fall, the controller singularity, no heel strike, not arrived).
 //
 // The grid must have two axes of at least two values each: the first axis is drawn up (y),
 // the second, the grid's fastest, across (x). Axis labels carry the units of the model's
@@ -43,6 +44,10 @@ struct ScanFigureOptions {
   // boundary at 1 in the middle of the scale.
   double max_multiplier_range = 2.0;
   std::string gnuplot = "gnuplot";
+  // Basin maps: the gait's section point z* (all its coordinates, in the model's section
+  // order) marked on the map, and the coordinates not on the axes named with the value they
+  // are held at. Empty: not shown.
+  std::vector<std::pair<std::string, double>> gait_point;
   // The maps' titles: "<title> in the (x, y) plane: <map>" (default: "<map> (<CSV's name>)").
   std::string title;
   std::vector<ScanFigureCurve> curves;
