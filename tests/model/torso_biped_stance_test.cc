@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -93,6 +94,43 @@ double MaxRelativeDrift(const Trajectory& run, F&& f) {
 
 // With u = 0 the energy of Eq. (20) is conserved over a stance, level or sloped, to a
 // relative 1e-10: from the integrator's own tracking and from the sampled trajectory.
+// The hand-expanded StanceFlow (two sincos of the half angles) against StanceFlowReference
+// (M, h and the law composed from their readable pieces, a sine and cosine per angle), over
+// states with |theta_i| < pi/2 and parameter sets with a torso offset, a slope, no torso and
+// no feet, under each control law. The accelerations are O(10-100) rad/s^2 and both are
+// computed in double from the same formulas rearranged: they agree to a few ulp of the
+// largest term, 1e-12 relative leaves a margin of ~1000 ulp.
+TEST(TorsoBipedStance, StanceFlowAgreesWithTheReferenceToRoundOff) {
+  std::vector<TorsoBipedParams> sets(5);
+  sets[1].psi = 0.37;
+  sets[1].gamma = 0.05;
+  sets[2].l_T = 0.0;
+  sets[2].control = Control::kPassive;
+  sets[3].R = 0.0;
+  sets[3].psi = -0.2;
+  sets[4].control = Control::kUvpdwU2;
+  std::uint64_t seed = 12345;
+  auto uniform = [&seed](double lo, double hi) {
+    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * static_cast<double>(seed >> 11) * 0x1.0p-53;
+  };
+  int compared = 0;
+  for (const auto& p : sets) {
+    const torso_biped::StanceConstants k(p);
+    for (int i = 0; i < 200; ++i) {
+      const torso_biped::Vec4<double> x(uniform(-1.5, 1.5), uniform(-1.5, 1.5), uniform(-3, 3), uniform(-3, 3));
+      if (std::abs(x[2] - x[3]) < 0.05) continue;  // the UVPDW law is singular at thetadot_H = 0
+      const torso_biped::Vec4<double> fast = torso_biped::StanceFlow(k, x);
+      const torso_biped::Vec4<double> ref = torso_biped::StanceFlowReference(p, x);
+      const double scale = std::max(1.0, ref.lpNorm<Eigen::Infinity>());
+      EXPECT_LE((fast - ref).lpNorm<Eigen::Infinity>(), 1e-12 * scale)
+          << "x = " << x.transpose() << ", psi = " << p.psi << ", R = " << p.R;
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 900);
+}
+
 TEST(TorsoBipedStance, PassiveStanceConservesEnergy) {
   for (auto named : test_util::AllParamSets()) {
     [[maybe_unused]] const std::string& name = named.name;

@@ -235,8 +235,11 @@ struct StanceConstants {
     g_sin = p.g * std::sin(p.gamma);
     // (u1 - u2) / 2 = g tan(phi) (M Xdot_g) / thetadot_H under either UVPDW law (Eqs. 42-43).
     control_gain = p.control == Control::kPassive ? 0.0 : p.g * std::tan(p.phi);
+    sin_psi = std::sin(psi);
+    cos_psi = std::cos(psi);
   }
   double R, lR, psi, K, Mt, mb, mTlT, A0, A1, M22, M33, g_cos, g_sin, control_gain;
+  double sin_psi = 0.0, cos_psi = 1.0;
 };
 
 // The stance flow of Eq. (29) with each trigonometric function evaluated once: the same
@@ -248,9 +251,15 @@ template <class T>
 Vec4<T> StanceFlow(const StanceConstants& k, const Vec4<T>& x, T* input_power = nullptr) {
   using std::cos;
   using std::sin;
-  const T s1 = sin(x[0]), c1 = cos(x[0]), s2 = sin(x[1]), c2 = cos(x[1]);
-  const T th3 = 0.5 * (x[0] + x[1]) + k.psi;  // Eq. (3)
-  const T s3 = sin(th3), c3 = cos(th3);
+  // Two sincos, of the half angles, give all three angles: theta1 and theta2 by the double
+  // angle, theta3 = (theta1 + theta2)/2 + psi (Eq. 3) by the sum of the half angles turned by
+  // the constant psi. |theta_i| < pi/2 keeps each formula well conditioned (the half angles
+  // within pi/4); the results agree with sin/cos of the angles to a few ulp.
+  const T sa = sin(0.5 * x[0]), ca = cos(0.5 * x[0]), sb = sin(0.5 * x[1]), cb = cos(0.5 * x[1]);
+  const T s1 = 2.0 * sa * ca, c1 = (ca - sa) * (ca + sa);
+  const T s2 = 2.0 * sb * cb, c2 = (cb - sb) * (cb + sb);
+  const T sh = sa * cb + ca * sb, ch = ca * cb - sa * sb;  // of (theta1 + theta2)/2
+  const T s3 = sh * k.cos_psi + ch * k.sin_psi, c3 = ch * k.cos_psi - sh * k.sin_psi;
   const T c12 = c1 * c2 + s1 * s2, s12 = s1 * c2 - c1 * s2;
   const T c13 = c1 * c3 + s1 * s3, s13 = s1 * c3 - c1 * s3;
   const T w1 = x[2] * x[2], w2 = x[3] * x[3];
