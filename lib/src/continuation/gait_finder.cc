@@ -328,6 +328,10 @@ bool GaitFinderOptions::IsValid(std::string* why) const {
   if (max_homotopy_points < 2 || max_homotopy_points > 100000)
     return fail(fmt::format("max_homotopy_points = {} is out of range: allowed 2..100000",
                             max_homotopy_points));
+  if (!(homotopy_end_tolerance >= 1e-10 && homotopy_end_tolerance <= 0.5)) {
+    return fail(fmt::format("homotopy_end_tolerance = {} is out of range: allowed 1e-10..0.5",
+                            homotopy_end_tolerance));
+  }
   std::string inner;
   if (!gait.fixed_point.IsValid(&inner)) return fail("fixed_point: " + inner);
   if (source && source->z.size() == 0) return fail("source: the fixed point is empty");

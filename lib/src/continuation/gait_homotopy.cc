@@ -190,10 +190,10 @@ ContinuationOptions HomotopyOptions(const SectionVector& z0, const GaitFinderOpt
   o.max_step = 0.1;
   o.initial_step = 0.05;
   // Folds located to 1e-6 in lambda: named to the digits reported. A physical end only to
-  // 1e-4: the steps next to the controller singularity are stiff (tens of milliseconds
-  // each), and the seven further bisections would cost more than the whole path.
+  // 1e-4 by default: the steps next to the controller singularity are stiff (tens of
+  // milliseconds each), and the seven further bisections would cost more than the whole path.
   o.event_tolerance = 1e-6;
-  o.end_tolerance = 1e-4;
+  o.end_tolerance = options.homotopy_end_tolerance;
   o.label = "homotopy";
   return o;
 }

@@ -347,6 +347,10 @@ ScanPoint ScanSetup::FollowToPoint(ReturnMap* work, long index, const ScanPoint*
   if (source != nullptr) {
     fo.source = Source(*work, *source);
     fo.references = false;  // the solved cell's branch only
+    // Whether the neighbour's branch reaches this cell is all the scan needs: where it ends
+    // on the way, no cell beyond has a gait on it, and locating that end finely (bisecting
+    // stiff steps next to the controller singularity) would cost more than the whole line.
+    fo.homotopy_end_tolerance = 0.05;
   }
   const GaitResult g = FindGait(*work, fo);
   for (const auto& a : g.attempts) *end_located = *end_located || !a.end.empty();

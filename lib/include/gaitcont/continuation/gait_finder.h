@@ -58,6 +58,11 @@ struct GaitFinderOptions {
   bool all_gaits = false;
   // Bounds the points of one homotopy (a guard against a path that winds on and on).
   int max_homotopy_points = 400;
+  // Where a homotopy's path ends before the target (a fold, or a step that fails), the end is
+  // located to this fraction of the path. The steps next to the controller singularity are
+  // stiff (tens of milliseconds each); a caller that only needs to know that the path does not
+  // reach the target (a scan's neighbouring cell) can ask for far less than the default.
+  double homotopy_end_tolerance = 1e-4;
 
   bool IsValid(std::string* why) const;
 };
