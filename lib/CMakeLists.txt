@@ -36,6 +36,13 @@ target_link_libraries(gaitcont
   PRIVATE yaml-cpp NLopt::nlopt_cxx ${CMAKE_DL_LIBS})
 gaitcont_set_warnings(gaitcont)
 gaitcont_pch(gaitcont lib ${GAITCONT_PCH_COMMON} <nlohmann/json.hpp>)
+# The models' maps are instantiated here, their variational equations on ceres::Jet: GCC
+# leaves Eigen's small fixed-size assignment loops of the Jets' derivative parts out of line
+# (EIGEN_STRONG_INLINE is plain `inline` on GCC), a call per Jet operation. Forced inline in
+# this file only (docs/performance.md).
+set_source_files_properties(src/models.cc PROPERTIES
+  COMPILE_DEFINITIONS "EIGEN_STRONG_INLINE=inline __attribute__((always_inline))"
+  SKIP_PRECOMPILE_HEADERS ON)
 if(GAITCONT_FUZZ)
   # libFuzzer's coverage guidance for the parsers only. Instrumenting the whole library (every
   # comparison in the integrator's loops traced) made the sanitizer tree's test suite some 60
