@@ -8,7 +8,7 @@ JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
 WERROR  := $(if $(filter true 1,$(CI)),ON,OFF)
 GAITCONT = $(BUILD)/apps/gaitcont
 
-.PHONY: run test setup build asan-configure asan fuzz bench clean docs-figures
+.PHONY: run test setup build asan-configure asan fuzz bench clean docs-figures format
 
 setup:
 	@bash scripts/setup.sh
@@ -61,6 +61,11 @@ fuzz: asan-configure
 
 bench: build
 	@for b in $(BUILD)/bench/*_bench; do echo "== $$b"; $$b --benchmark_min_time=0.5; done
+
+# Formats every tracked C++ file with clang-format-14 (.clang-format); CTest's format_check
+# (scripts/check-format.sh) fails on a file that is not.
+format: setup
+	git ls-files -z -- '*.h' '*.cc' '*.cpp' '*.hpp' | xargs -0 clang-format-14 --style=file -i
 
 clean:
 	rm -rf $(BUILD) $(ASAN) build/fuzz
