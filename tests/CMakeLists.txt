@@ -41,6 +41,9 @@ endfunction()
 add_test(NAME architecture_check
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check-architecture.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(architecture_check PROPERTIES LABELS fast)
+# Every tracked C++ file formatted as .clang-format says (clang-format-14): scripts/check-format.sh.
+add_test(NAME format_check COMMAND /bin/bash ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
+set_tests_properties(format_check PROPERTIES LABELS fast)
 
 add_subdirectory(model)
 add_subdirectory(sim)

@@ -9,6 +9,7 @@
 #include "common.h"
 #include "gaitcont/common/output_file.h"
 #include "gaitcont/continuation/bifurcation_curve.h"
+#include "gaitcont/io/curve_figure.h"
 #include "gaitcont/io/json.h"
 #include "gaitcont/version.h"
 
@@ -17,7 +18,7 @@ namespace gaitcont::cli {
 Command AddCurveCommand(CLI::App& app) {
   struct Args {
     ModelOptions model;
-    std::string event, param, param2, csv, json;
+    std::string event, param, param2, csv, json, figures;
     double from = std::nan(""), to = std::nan(""), start_at = std::nan("");
     double from2 = std::nan(""), to2 = std::nan("");
     double step = CurveOptions{}.initial_step, max_step = CurveOptions{}.max_step;
@@ -32,8 +33,7 @@ Command AddCurveCommand(CLI::App& app) {
       ->required();
   sub->add_option("--param", args->param, "The first parameter (where the event is located)")
       ->required();
-  sub->add_option("--from", args->from,
-                  "Start of the interval of --param searched for the event");
+  sub->add_option("--from", args->from, "Start of the interval of --param searched for the event");
   sub->add_option("--to", args->to, "End of that interval");
   sub->add_option("--start-at", args->start_at,
                   "Start from the gait at this value of --param instead (corrected onto the "
@@ -50,6 +50,9 @@ Command AddCurveCommand(CLI::App& app) {
                   "Write the curve as CSV: both parameters, the fixed point, speed, period, "
                   "step length, the critical multiplier, codim-2 labels");
   sub->add_option("--json", args->json, "Write the curve as JSON");
+  sub->add_option(
+      "--figures", args->figures,
+      "Draw the curve in the parameter plane (and the speed along it) into this directory");
   sub->add_flag("--quiet", args->quiet, "No progress on stderr");
   sub->footer(
       "The curve is followed both ways from its start until --param2 leaves [--from2, --to2],\n"
@@ -108,11 +111,19 @@ Command AddCurveCommand(CLI::App& app) {
             }
             const CurveSummary c = ContinueBifurcationCurve(*map, start, o);
             std::cout << fmt::format("gaitcont {} — {} curve of model {} in ({}, {})\n\n",
-                                     GAITCONT_VERSION, ToString(o.kind), map->model_name(),
-                                     a.param, a.param2);
+                                     GAITCONT_VERSION, ToString(o.kind), map->model_name(), a.param,
+                                     a.param2);
             std::cout << c.FullReport();
             if (!a.csv.empty()) WriteFileAtomically(a.csv, CurveCsv(c, *map));
             if (!a.json.empty()) WriteFileAtomically(a.json, CurveJson(c, *map));
+            if (!a.figures.empty() && !c.points.empty()) {
+              FigureOptions fo;
+              fo.out_dir = a.figures;
+              fo.width = 1200;
+              fo.height = 500;
+              for (const auto& f : RenderCurveFigure(c, *map, fo))
+                std::cout << "wrote " << f << "\n";
+            }
             return c.IsSolutionUsable() ? kExitOk : kExitNumericalFailure;
           }};
 }

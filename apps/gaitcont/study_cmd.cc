@@ -8,13 +8,13 @@
 #include <iostream>
 
 #include "common.h"
-#include "gaitcont/studies/fig10_study.h"
-#include "gaitcont/studies/stability_study.h"
+#include "gaitcont/common/output_file.h"
 #include "gaitcont/continuation/bifurcation_curve.h"
+#include "gaitcont/io/parameter_settings.h"
 #include "gaitcont/io/specs.h"
 #include "gaitcont/models.h"
-#include "gaitcont/common/output_file.h"
-#include "gaitcont/io/parameter_settings.h"
+#include "gaitcont/studies/fig10_study.h"
+#include "gaitcont/studies/stability_study.h"
 
 namespace gaitcont::cli {
 
@@ -41,8 +41,9 @@ void MakeOutputDirectory(const std::string& out) {
 StabilityPlane ParsePlane(const std::string& spec) {
   const Grid g = ParseGrid(spec, "--plane");
   if (g.axes.size() != 2) {
-    throw std::invalid_argument(fmt::format(
-        "--plane: '{}' has {} axes: a plane is P2=LO:HI:N,P1=LO:HI:N (2 axes)", spec, g.axes.size()));
+    throw std::invalid_argument(
+        fmt::format("--plane: '{}' has {} axes: a plane is P2=LO:HI:N,P1=LO:HI:N (2 axes)", spec,
+                    g.axes.size()));
   }
   StabilityPlane p;
   p.parameter2 = g.axes[0].name;
@@ -90,8 +91,9 @@ int RunStability(const std::string& out, const std::vector<std::string>& plane_s
     WriteFileAtomically(scan_paths[i], p.scan_csv);
     std::cout << "wrote " << scan_paths[i] << "\n";
     for (std::size_t k = 0; k < p.curves.size(); ++k) {
-      const std::string path =
-          (std::filesystem::path(out) / StabilityCurveFile(p.plane, p.curves[k], static_cast<int>(k + 1))).string();
+      const std::string path = (std::filesystem::path(out) /
+                                StabilityCurveFile(p.plane, p.curves[k], static_cast<int>(k + 1)))
+                                   .string();
       CheckOutputPath(path, "--out");
       WriteFileAtomically(path, CurveCsv(p.curves[k], *map));
       std::cout << "wrote " << path << "\n";
@@ -112,16 +114,19 @@ Command AddStudyCommand(CLI::App& app) {
     bool past_folds = false, quiet = false;
   };
   auto args = std::make_shared<Args>();
-  auto* sub = app.add_subcommand("study", "Run a study: fig10 (the paper's Fig. 10) or stability (the stable region)");
+  auto* sub = app.add_subcommand(
+      "study", "Run a study: fig10 (the paper's Fig. 10) or stability (the stable region)");
   sub->add_option("name", args->name,
-                  "fig10 (speed against l_T, m_T, psi for four R) or stability (the region of stable walking in the "
+                  "fig10 (speed against l_T, m_T, psi for four R) or stability (the region of "
+                  "stable walking in the "
                   "(psi, R) and (l_T, R) planes: scans and bifurcation curves)")
       ->required();
   sub->add_option("--out", args->out,
                   "Directory for the CSVs (fig10_<param>.csv; stability_<plane>_scan.csv and "
                   "stability_<plane>_<fold|pd|ns>_<k>.csv)")
       ->capture_default_str();
-  sub->add_option("--R", args->radii, "fig10: foot radii, comma-separated (default 0.1,0.2,0.3,0.4)");
+  sub->add_option("--R", args->radii,
+                  "fig10: foot radii, comma-separated (default 0.1,0.2,0.3,0.4)");
   sub->add_option("--plane", args->planes,
                   "stability: a plane P2=LO:HI:N,P1=LO:HI:N (P1 across, P2 up; repeatable; default "
                   "R=0:0.45:19,psi=-0.2:0.1:31 and R=0:0.45:19,l_T=0:1.2:31)");
@@ -136,7 +141,8 @@ Command AddStudyCommand(CLI::App& app) {
       ->capture_default_str();
   sub->add_flag("--quiet", args->quiet, "No progress on stderr");
   sub->footer(
-      "Exit status: 0 done (fig10: every branch started; stability: every scan complete), 3 not, 2 bad input, "
+      "Exit status: 0 done (fig10: every branch started; stability: every scan complete), 3 not, 2 "
+      "bad input, "
       "130 interrupted.\nDraw the CSVs with `gaitcont figures fig10|stability --study DIR`.");
   return {sub, [args]() {
             const Args& a = *args;
@@ -162,7 +168,8 @@ Command AddStudyCommand(CLI::App& app) {
             MakeOutputDirectory(a.out);
             std::vector<std::string> paths;
             for (const auto& s : o.sweeps) {
-              paths.push_back((std::filesystem::path(a.out) / ("fig10_" + s.parameter + ".csv")).string());
+              paths.push_back(
+                  (std::filesystem::path(a.out) / ("fig10_" + s.parameter + ".csv")).string());
               CheckOutputPath(paths.back(), "--out");
             }
             const auto t0 = std::chrono::steady_clock::now();

@@ -137,8 +137,10 @@ TEST(KneedWalker, EnergyLostAtTheImpactsEqualsThePotentialEnergyReleased) {
   const double released = p.total_mass() * p.g * d * std::sin(p.gamma);
   const double rel = std::abs(knee_loss + heel_loss - released) / released;
   EXPECT_LE(rel, kEnergyBalance);
-  std::printf("[ measured ] knee strike %.12f J, heel strike %.12f J, released %.12f J: "
-              "relative balance %.1e\n", knee_loss, heel_loss, released, rel);
+  std::printf(
+      "[ measured ] knee strike %.12f J, heel strike %.12f J, released %.12f J: "
+      "relative balance %.1e\n",
+      knee_loss, heel_loss, released, rel);
   // Each phase conserves the mechanical energy.
   StepExtras extras;
   extras.track_invariant = true;
@@ -146,6 +148,32 @@ TEST(KneedWalker, EnergyLostAtTheImpactsEqualsThePotentialEnergyReleased) {
   EXPECT_LE(r.invariant_drift, 1e-10);
   // The step's figures see the heel strike's loss.
   EXPECT_NEAR(r.impact_energy_loss(), heel_loss, 1e-14);
+}
+
+// The stick figure: links of the model's lengths, the swing foot where SwingFootProgress puts
+// it, and on the slope's surface (z = 0) at heel strike, where the guard fires.
+TEST(KneedWalker, StickFigureIsTheWalkersGeometry) {
+  const DefaultGait& g = Gait();
+  ASSERT_TRUE(g.fp.IsSolutionUsable()) << g.fp.FullReport();
+  const KneedWalker& w = g.map.model();
+  const KneedWalkerParams& p = w.params();
+  const Impacts im = PhasesOf(w, w.Embed(g.fp.z));
+  ASSERT_TRUE(im.heel.ok()) << im.heel.message;
+  for (const State& x :
+       std::vector<State>{w.Embed(g.fp.z), State(im.knee.x_minus), State(im.heel.x_minus)}) {
+    const std::vector<Shape> s = w.Draw(x, 0.25);
+    ASSERT_EQ(s.size(), 5u);
+    auto length = [](const Shape& l) { return std::hypot(l.x1 - l.x0, l.z1 - l.z0); };
+    // Lengths from sines and cosines of O(1) angles: round-off.
+    EXPECT_NEAR(length(s[0]), p.L(), 1e-14);
+    EXPECT_NEAR(length(s[1]), p.l_t, 1e-14);
+    EXPECT_NEAR(length(s[2]), p.l_s, 1e-14);
+    EXPECT_EQ(s[0].x0, 0.25);  // the stance foot at x_offset
+    EXPECT_NEAR(s[2].x1 - 0.25, w.SwingFootProgress(x), 1e-14);
+  }
+  // The heel strike's guard is met to the event tolerance of the integrator (1e-12 in time,
+  // rates O(1)): the foot on the surface to 1e-10.
+  EXPECT_NEAR(w.Draw(im.heel.x_minus, 0.0)[2].z1, 0.0, 1e-10);
 }
 
 TEST(KneedWalker, ImpactsKeepTheAngularMomenta) {
@@ -210,8 +238,8 @@ TEST(KneedWalker, WithTheKneeLockedIsTheCompassGait) {
   const std::vector<double> pre = Doubles(v["pre_impact_g_9_81"]);
   const State x = map.Embed(fp.z);
   // [q_st, q_sw, qdot_st, qdot_sw]: the kneed walker's q1, q2 (= q3), q1', q2' (= q3').
-  EXPECT_TRUE(MatricesNear(Eigen::Vector4d(x[0], x[1], x[3], x[4]),
-                           Eigen::Vector4d(post.data()), kReproducedTenDigits, "post-impact"));
+  EXPECT_TRUE(MatricesNear(Eigen::Vector4d(x[0], x[1], x[3], x[4]), Eigen::Vector4d(post.data()),
+                           kReproducedTenDigits, "post-impact"));
   const StepRecord r = map.Evaluate(fp.z, StepExtras{});
   ASSERT_TRUE(r.ok());
   const Eigen::Vector4d x_pre(r.x_minus[0], r.x_minus[1], r.x_minus[3], r.x_minus[4]);
@@ -245,8 +273,8 @@ TEST(KneedWalker, ExactMultipliersAgreeWithFiniteDifferences) {
   std::vector<std::complex<double>> mr;
   for (const auto& m : ridders.multipliers) mr.emplace_back(m.re, m.im);
   EXPECT_LE(MultiplierError(exact.multipliers, mr), kRiddersTolerance);
-  std::printf("[ measured ] |DP exact - Ridders| %.1e, |DP exact - central| %.1e; multipliers",
-              dr, dc);
+  std::printf("[ measured ] |DP exact - Ridders| %.1e, |DP exact - central| %.1e; multipliers", dr,
+              dc);
   for (const auto& m : exact.multipliers) std::printf(" (%.10f, %.10f)", m.re, m.im);
   std::printf("\n");
 }

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <sstream>
 #include <string>
 
 #include "cli/cli_test_util.h"
@@ -20,9 +21,10 @@ using testing::TempDir;
 
 TEST(CurveCliTest, PeriodDoublingCurveToCsvAndJson) {
   const std::string dir = TempDir("curve_cli");
-  const CliResult r = RunCli("curve --from-event pd --param l_T --from 0 --to 1 --param2 R "
-                             "--from2 0.28 --to2 0.32 --quiet --csv " + dir + "/pd.csv --json " +
-                             dir + "/pd.json");
+  const CliResult r = RunCli(
+      "curve --from-event pd --param l_T --from 0 --to 1 --param2 R "
+      "--from2 0.28 --to2 0.32 --quiet --csv " +
+      dir + "/pd.csv --json " + dir + "/pd.json --figures " + dir + "/fig");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   EXPECT_NE(r.out.find("pd curve in (l_T, R)"), std::string::npos) << r.out;
   const std::string csv = ReadFile(dir + "/pd.csv");
@@ -39,12 +41,26 @@ TEST(CurveCliTest, PeriodDoublingCurveToCsvAndJson) {
     EXPECT_NEAR(p["critical"]["re"].get<double>(), -1.0, 1e-8);
     EXPECT_NEAR(p["critical"]["im"].get<double>(), 0.0, 1e-8);
   }
+  // The figure: the curve in the (l_T, R) plane from the points above, axes with units.
+  const std::string stem = dir + "/fig/curve_pd_l_T_R";
+  EXPECT_EQ(testing::PngSize(stem + ".png"), std::make_pair(1200u, 500u));
+  const std::string gp = ReadFile(stem + ".gp");
+  EXPECT_NE(gp.find("set xlabel 'l_{T} [m]'"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("set ylabel 'R [m]'"), std::string::npos) << gp;
+  std::istringstream dat(ReadFile(stem + ".dat"));
+  std::string header;
+  std::getline(dat, header);
+  double p1 = 0, p2 = 0, v = 0;
+  ASSERT_TRUE(dat >> p1 >> p2 >> v);
+  EXPECT_NEAR(p1, pts.front()["p1"].get<double>(), 1e-11);  // 12 digits in the data file
+  EXPECT_NEAR(p2, 0.28, 1e-12);
 }
 
 TEST(CurveCliTest, BadInputIsNamedAndNoEventIsReported) {
   const std::string dir = TempDir("curve_cli_bad");
-  CliResult r = RunCli("curve --from-event flip --param l_T --from 0 --to 1 --param2 R "
-                       "--from2 0 --to2 0.45");
+  CliResult r = RunCli(
+      "curve --from-event flip --param l_T --from 0 --to 1 --param2 R "
+      "--from2 0 --to2 0.45");
   EXPECT_EQ(r.exit_code, 2) << r.out;
   EXPECT_NE(r.out.find("--from-event: 'flip' is not allowed: fold, pd or ns"), std::string::npos)
       << r.out;
@@ -55,8 +71,10 @@ TEST(CurveCliTest, BadInputIsNamedAndNoEventIsReported) {
   EXPECT_EQ(r.exit_code, 2) << r.out;
   EXPECT_NE(r.out.find("--from/--to"), std::string::npos) << r.out;
   // l_T in [0.2, 0.4]: the branch is stable throughout, no period doubling.
-  r = RunCli("curve --from-event pd --param l_T --from 0.2 --to 0.4 --param2 R --from2 0 "
-             "--to2 0.45 --quiet --csv " + dir + "/none.csv");
+  r = RunCli(
+      "curve --from-event pd --param l_T --from 0.2 --to 0.4 --param2 R --from2 0 "
+      "--to2 0.45 --quiet --csv " +
+      dir + "/none.csv");
   EXPECT_EQ(r.exit_code, 3) << r.out;
   EXPECT_NE(r.out.find("no period_doubling on the branch in l_T"), std::string::npos) << r.out;
   EXPECT_FALSE(std::filesystem::exists(dir + "/none.csv"));

@@ -23,7 +23,8 @@ const std::string kPlane = "R=0.25:0.35:3,l_T=0.6:0.9:4";
 
 TEST(StabilityCliTest, TheStudyWritesTheScanAndTheCurveAndTheFiguresDrawThem) {
   const std::string dir = TempDir("stability_cli") + "/study";  // made by the command
-  const CliResult r = RunCliArgs({"study", "stability", "--plane", kPlane, "--out", dir, "--quiet"});
+  const CliResult r =
+      RunCliArgs({"study", "stability", "--plane", kPlane, "--out", dir, "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.out;
   EXPECT_NE(r.out.find("plane (l_T, R)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("pd curve in (l_T, R)"), std::string::npos) << r.out;
@@ -59,12 +60,15 @@ void ExpectRefused(const std::vector<std::string>& args, const std::string& word
 
 TEST(StabilityCliTest, BadInputIsRefusedByName) {
   const std::string dir = TempDir("stability_cli_bad");
-  ExpectRefused({"study", "stability", "--plane", "R=0:0.45:3", "--out", dir}, "--plane: 'R=0:0.45:3' has 1 axes");
-  ExpectRefused({"study", "stability", "--plane", "R=0:0.45:3,l_Q=0:1:3", "--out", dir}, "'l_Q' is not a parameter");
+  ExpectRefused({"study", "stability", "--plane", "R=0:0.45:3", "--out", dir},
+                "--plane: 'R=0:0.45:3' has 1 axes");
+  ExpectRefused({"study", "stability", "--plane", "R=0:0.45:3,l_Q=0:1:3", "--out", dir},
+                "'l_Q' is not a parameter");
   ExpectRefused({"study", "stability", "--R", "0.1", "--out", dir}, "--R: only for fig10");
   ExpectRefused({"study", "fig10", "--plane", kPlane, "--out", dir}, "--plane: only for stability");
   ExpectRefused({"study", "stabilty", "--out", dir}, "fig10 or stability");
-  ExpectRefused({"figures", "stability", "--study", dir, "--out", dir}, "holds no stability_<plane>_scan.csv");
+  ExpectRefused({"figures", "stability", "--study", dir, "--out", dir},
+                "holds no stability_<plane>_scan.csv");
   EXPECT_TRUE(fs::is_empty(dir));
 }
 

@@ -2,6 +2,7 @@
 // outside double quotes, "" inside quotes standing for one quote (branch_output.cc's Quote).
 #pragma once
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,12 @@ inline std::vector<std::string> SplitCsvRecord(const std::string& line) {
     }
   }
   return out;
+}
+
+// The index of the column `name` in a header, -1 when it has none.
+inline int ColumnIndex(const std::vector<std::string>& cols, const std::string& name) {
+  const auto it = std::find(cols.begin(), cols.end(), name);
+  return it == cols.end() ? -1 : static_cast<int>(it - cols.begin());
 }
 
 }  // namespace gaitcont::internal

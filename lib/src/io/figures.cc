@@ -3,8 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cmath>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -13,12 +13,11 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "gaitcont/common/demand.h"
-#include "gaitcont/common/output_file.h"
-#include "gaitcont/common/input_file.h"
-#include "gaitcont/models.h"
-#include "gaitcont/poincare/walk.h"
 #include "csv_record.h"
+#include "gaitcont/common/demand.h"
+#include "gaitcont/common/input_file.h"
+#include "gaitcont/common/output_file.h"
+#include "gaitcont/poincare/walk.h"
 #include "gnuplot_script.h"
 #include "subprocess.h"
 
@@ -27,10 +26,10 @@ namespace gaitcont {
 namespace fs = std::filesystem;
 
 using internal::Finish;
-using internal::Path;
 using internal::GpLines;
 using internal::GpString;
 using internal::GpText;
+using internal::Path;
 using internal::Terminals;
 
 namespace {
@@ -43,18 +42,16 @@ int RoleColor(const std::string& role) {
   return 4;
 }
 
-int ColumnIndex(const std::vector<std::string>& cols, const std::string& name) {
-  const auto it = std::find(cols.begin(), cols.end(), name);
-  return it == cols.end() ? -1 : static_cast<int>(it - cols.begin());
-}
-
 SectionVector Check(const ReturnMap& map, const SectionVector& z, const FigureOptions& o) {
   std::string why;
   if (!o.IsValid(&why)) throw std::invalid_argument("figure options: " + why);
   std::error_code ec;
   fs::create_directories(o.out_dir, ec);
-  if (ec) throw std::invalid_argument(fmt::format("--out: cannot create '{}' ({})", o.out_dir, ec.message()));
-  if (z.size() != map.dim()) throw std::invalid_argument("figure: the gait has the wrong dimension");
+  if (ec)
+    throw std::invalid_argument(
+        fmt::format("--out: cannot create '{}' ({})", o.out_dir, ec.message()));
+  if (z.size() != map.dim())
+    throw std::invalid_argument("figure: the gait has the wrong dimension");
   return z;
 }
 
@@ -65,14 +62,22 @@ bool FigureOptions::IsValid(std::string* why) const {
     if (why) *why = std::move(m);
     return false;
   };
-  if (width < 100 || width > 8000) return fail(fmt::format("width = {} is out of range: allowed 100..8000", width));
-  if (height < 100 || height > 8000) return fail(fmt::format("height = {} is out of range: allowed 100..8000", height));
-  if (steps < 1 || steps > 100) return fail(fmt::format("steps = {} is out of range: allowed 1..100", steps));
-  if (!(sample_dt >= 1e-4 && sample_dt <= 0.1)) return fail(fmt::format("sample_dt = {} is out of range: allowed 1e-4..0.1", sample_dt));
-  if (stick_poses < 2 || stick_poses > 100) return fail(fmt::format("stick_poses = {} is out of range: allowed 2..100", stick_poses));
-  if (!(frame_dt >= 0.01 && frame_dt <= 1.0)) return fail(fmt::format("frame_dt = {} is out of range: allowed 0.01..1", frame_dt));
-  if (layout != "1x3" && layout != "3x1") return fail(fmt::format("layout = '{}' is not allowed: 1x3 or 3x1", Printable(layout)));
-  if (!(font_scale >= 0.25 && font_scale <= 4.0)) return fail(fmt::format("font_scale = {} is out of range: allowed 0.25..4", font_scale));
+  if (width < 100 || width > 8000)
+    return fail(fmt::format("width = {} is out of range: allowed 100..8000", width));
+  if (height < 100 || height > 8000)
+    return fail(fmt::format("height = {} is out of range: allowed 100..8000", height));
+  if (steps < 1 || steps > 100)
+    return fail(fmt::format("steps = {} is out of range: allowed 1..100", steps));
+  if (!(sample_dt >= 1e-4 && sample_dt <= 0.1))
+    return fail(fmt::format("sample_dt = {} is out of range: allowed 1e-4..0.1", sample_dt));
+  if (stick_poses < 2 || stick_poses > 100)
+    return fail(fmt::format("stick_poses = {} is out of range: allowed 2..100", stick_poses));
+  if (!(frame_dt >= 0.01 && frame_dt <= 1.0))
+    return fail(fmt::format("frame_dt = {} is out of range: allowed 0.01..1", frame_dt));
+  if (layout != "1x3" && layout != "3x1")
+    return fail(fmt::format("layout = '{}' is not allowed: 1x3 or 3x1", Printable(layout)));
+  if (!(font_scale >= 0.25 && font_scale <= 4.0))
+    return fail(fmt::format("font_scale = {} is out of range: allowed 0.25..4", font_scale));
   if (out_dir.empty()) return fail("out_dir is empty");
   return true;
 }
@@ -83,12 +88,14 @@ void RunGnuplot(const std::string& gnuplot, const std::string& script) {
   const internal::ProgramRun run = internal::RunProgram({gnuplot, file});
   if (run.interrupted) throw Interrupted();
   if (run.spawn_error == ENOENT) {
-    throw std::runtime_error(fmt::format(
-        "'{}' was not found: figures need gnuplot (Debian package gnuplot-nox; `make run` installs it)",
-        gnuplot));
+    throw std::runtime_error(
+        fmt::format("'{}' was not found: figures need gnuplot (Debian package gnuplot-nox; `make "
+                    "run` installs it)",
+                    gnuplot));
   }
   if (run.spawn_error != 0) {
-    throw std::runtime_error(fmt::format("cannot run '{}' ({})", gnuplot, std::strerror(run.spawn_error)));
+    throw std::runtime_error(
+        fmt::format("cannot run '{}' ({})", gnuplot, std::strerror(run.spawn_error)));
   }
   if (!run.ok()) {
     const std::string how = run.exited ? fmt::format("exit status {}", run.exit_code)
@@ -99,7 +106,8 @@ void RunGnuplot(const std::string& gnuplot, const std::string& script) {
 
 namespace internal {
 
-void RunGnuplotFor(const std::string& gnuplot, const std::string& script, const std::vector<std::string>& images) {
+void RunGnuplotFor(const std::string& gnuplot, const std::string& script,
+                   const std::vector<std::string>& images) {
   try {
     RunGnuplot(gnuplot, script);
     for (const auto& image : images) {
@@ -124,7 +132,8 @@ void RunGnuplotFor(const std::string& gnuplot, const std::string& script, const 
 std::string ParameterLine(const ReturnMap& map) {
   std::string s;
   for (const auto& p : map.parameter_info()) {
-    s += fmt::format("{}{}={}", s.empty() ? "" : " ", p.name, FormatDouble(map.GetParameter(p.name)));
+    s += fmt::format("{}{}={}", s.empty() ? "" : " ", p.name,
+                     FormatDouble(map.GetParameter(p.name)));
   }
   for (const auto& c : map.choice_info()) s += fmt::format(" {}={}", c.name, map.GetChoice(c.name));
   return s;
@@ -146,7 +155,8 @@ std::vector<std::string> RenderFig8(const ReturnMap& map, const SectionVector& z
   wo.steps = o.steps;
   wo.sample_dt = o.sample_dt;
   const WalkResult w = Walk(map, z_star, wo, &sink);
-  if (!w.completed) throw std::runtime_error("fig8: the gait failed to walk: " + w.steps.back().message);
+  if (!w.completed)
+    throw std::runtime_error("fig8: the gait failed to walk: " + w.steps.back().message);
   std::vector<std::string> files = {Path(o, "fig8.dat")};
   WriteFileAtomically(files[0], data);
 
@@ -156,26 +166,30 @@ std::vector<std::string> RenderFig8(const ReturnMap& map, const SectionVector& z
   for (std::size_t i = 0; i < panels.size(); ++i) {
     panels[i].title = fmt::format("({}) {}", static_cast<char>('a' + i % 26), panels[i].title);
     for (const auto& c : panels[i].columns) {
-      GAITCONT_DEMAND(std::find(cols.begin(), cols.end(), c) != cols.end(),
-                      fmt::format("fig8: panel '{}' names '{}', which is not a trajectory column of {}",
-                                  panels[i].title, c, map.model_name()));
+      GAITCONT_DEMAND(
+          std::find(cols.begin(), cols.end(), c) != cols.end(),
+          fmt::format("fig8: panel '{}' names '{}', which is not a trajectory column of {}",
+                      panels[i].title, c, map.model_name()));
     }
   }
-  const std::string title = GpLines(
-      GpText(fmt::format("{}: {} steps of the periodic gait (period {:.4f} s)", map.model_name(), o.steps,
-                         w.steps.front().duration)),
-      GpString("{/*0.75 " + internal::EnhancedLiteral(ParameterLine(map)) + "}"));
+  const std::string title =
+      GpLines(GpText(fmt::format("{}: {} steps of the periodic gait (period {:.4f} s)",
+                                 map.model_name(), o.steps, w.steps.front().duration)),
+              GpString("{/*0.75 " + internal::EnhancedLiteral(ParameterLine(map)) + "}"));
   const std::size_t columns = panels.size() > 1 ? 2 : 1;
   // Legends beside each panel, off the curves; column names with their symbols (theta1 as
   // the Greek letter with a subscript).
-  std::string body = fmt::format("set multiplot layout {},{} title {}\nset grid\nset key outside right top vertical\nset xlabel 't [s]'\n",
-                                 (panels.size() + columns - 1) / columns, columns, title);
+  std::string body = fmt::format(
+      "set multiplot layout {},{} title {}\nset grid\nset key outside right top vertical\nset "
+      "xlabel 't [s]'\n",
+      (panels.size() + columns - 1) / columns, columns, title);
   for (const auto& p : panels) {
     if (p.columns.empty()) continue;
     body += fmt::format("set title {}\nset ylabel {}\nplot ", GpText(p.title), GpText(p.ylabel));
     for (std::size_t i = 0; i < p.columns.size(); ++i) {
-      body += fmt::format("{}{} using 1:{} with lines lw 2 title {}", i ? ", " : "", internal::GpFile(files[0]),
-                          ColumnIndex(cols, p.columns[i]) + 2, GpString(internal::SymbolText(p.columns[i])));
+      body += fmt::format("{}{} using 1:{} with lines lw 2 title {}", i ? ", " : "",
+                          internal::GpFile(files[0]), internal::ColumnIndex(cols, p.columns[i]) + 2,
+                          GpString(internal::SymbolText(p.columns[i])));
     }
     body += "\n";
   }
@@ -198,12 +212,12 @@ struct ShapeData {
       if (s.kind != Shape::Kind::kPoint) colours.insert(RoleColor(s.role));
       switch (s.kind) {
         case Shape::Kind::kLine:
-          lines += fmt::format("{:.9g} {:.9g} {:.9g} {:.9g} {}\n", s.x0, s.z0, s.x1 - s.x0, s.z1 - s.z0,
-                               RoleColor(s.role));
+          lines += fmt::format("{:.9g} {:.9g} {:.9g} {:.9g} {}\n", s.x0, s.z0, s.x1 - s.x0,
+                               s.z1 - s.z0, RoleColor(s.role));
           break;
         case Shape::Kind::kCircle:
-          circles += fmt::format("{:.9g} {:.9g} {:.9g} {:.9g} {:.9g} {}\n", s.x0, s.z0, s.radius, s.arc_from,
-                                 s.arc_to, RoleColor(s.role));
+          circles += fmt::format("{:.9g} {:.9g} {:.9g} {:.9g} {:.9g} {}\n", s.x0, s.z0, s.radius,
+                                 s.arc_from, s.arc_to, RoleColor(s.role));
           break;
         case Shape::Kind::kPoint:
           points += fmt::format("{:.9g} {:.9g}\n", s.x0, s.z0);
@@ -213,10 +227,12 @@ struct ShapeData {
   }
 };
 
-std::vector<std::pair<double, StateVector>> StatesOfOneStep(const ReturnMap& map, const SectionVector& z, double dt,
+std::vector<std::pair<double, StateVector>> StatesOfOneStep(const ReturnMap& map,
+                                                            const SectionVector& z, double dt,
                                                             StepRecord* rec) {
   std::vector<std::pair<double, StateVector>> states;
-  *rec = map.SampleStates(map.Embed(z), dt, [&states](double t, const StateVector& x) { states.emplace_back(t, x); });
+  *rec = map.SampleStates(map.Embed(z), dt,
+                          [&states](double t, const StateVector& x) { states.emplace_back(t, x); });
   if (!rec->ok()) throw std::runtime_error("the gait failed to walk: " + rec->message);
   states.emplace_back(rec->duration, rec->x_minus);
   return states;
@@ -224,7 +240,8 @@ std::vector<std::pair<double, StateVector>> StatesOfOneStep(const ReturnMap& map
 
 }  // namespace
 
-std::vector<std::string> RenderFig9(const ReturnMap& map, const SectionVector& z_star, const FigureOptions& o) {
+std::vector<std::string> RenderFig9(const ReturnMap& map, const SectionVector& z_star,
+                                    const FigureOptions& o) {
   Check(map, z_star, o);
   StepRecord rec;
   const auto probe = StatesOfOneStep(map, z_star, 1e3, &rec);  // only the period
@@ -237,7 +254,9 @@ std::vector<std::string> RenderFig9(const ReturnMap& map, const SectionVector& z
   for (std::size_t k = 0; k < states.size(); ++k) {
     if (k > 0 && k + 1 < states.size() && states[k].first > T - 1e-9) continue;
     const auto shapes = map.Draw(states[k].second, 0.0);
-    if (shapes.empty()) throw std::invalid_argument("fig9: model " + std::string(map.model_name()) + " draws no stick figure");
+    if (shapes.empty())
+      throw std::invalid_argument("fig9: model " + std::string(map.model_name()) +
+                                  " draws no stick figure");
     d.Add(shapes);
     for (const auto& s : shapes) {
       xmin = std::min({xmin, s.x0 - s.radius, s.x1});
@@ -245,8 +264,11 @@ std::vector<std::string> RenderFig9(const ReturnMap& map, const SectionVector& z
       zmax = std::max({zmax, s.z0, s.z1});
     }
   }
-  data = "# stick diagram of one step; block 0: lines x0 z0 dx dz, block 1: circles x z r, block 2: points x z\n" +
-         d.lines + "\n\n" + (d.circles.empty() ? "nan nan nan 0 360 4\n" : d.circles) + "\n\n" + d.points;
+  data =
+      "# stick diagram of one step; block 0: lines x0 z0 dx dz, block 1: circles x z r, block 2: "
+      "points x z\n" +
+      d.lines + "\n\n" + (d.circles.empty() ? "nan nan nan 0 360 4\n" : d.circles) + "\n\n" +
+      d.points;
   std::vector<std::string> files = {Path(o, "fig9.dat")};
   WriteFileAtomically(files[0], data);
   const double pad = 0.1 * (xmax - xmin);
@@ -261,13 +283,15 @@ std::vector<std::string> RenderFig9(const ReturnMap& map, const SectionVector& z
       "set size ratio -1\nset xrange [{:.6g}:{:.6g}]\nset yrange [-0.05:{:.6g}]\n"
       "set xlabel 'x [m]'\nset ylabel 'z [m]'\nset grid\nset key below horizontal\n"
       "set arrow from graph 0, first 0 to graph 1, first 0 nohead lw 2 lc rgb '#555555'\n"
-      "set linetype 1 lc rgb '#1f4e9c'\nset linetype 2 lc rgb '#27ae60'\nset linetype 3 lc rgb '#333333'\n"
+      "set linetype 1 lc rgb '#1f4e9c'\nset linetype 2 lc rgb '#27ae60'\nset linetype 3 lc rgb "
+      "'#333333'\n"
       "set linetype 4 lc rgb '#c0392b'\n"
       "plot {} index 0 using 1:2:3:4:5 with vectors nohead lw 2 lc variable notitle, "
       "'' index 1 using 1:2:3:4:5:6 with circles lw 1.5 lc variable notitle, "
-      "'' index 2 using 1:2 with points pt 7 ps 0.8 lc rgb '#000000' title 'joints, centres of mass'{}\n",
-      GpLines(GpText(fmt::format("{}: one step, {} poses every {:.4f} s (step length {:.4f} m)", map.model_name(),
-                                 o.stick_poses, dt, rec.figures.step_length)),
+      "'' index 2 using 1:2 with points pt 7 ps 0.8 lc rgb '#000000' title 'joints, centres of "
+      "mass'{}\n",
+      GpLines(GpText(fmt::format("{}: one step, {} poses every {:.4f} s (step length {:.4f} m)",
+                                 map.model_name(), o.stick_poses, dt, rec.figures.step_length)),
               GpString("{/*0.75 " + internal::EnhancedLiteral(ParameterLine(map)) + "}")),
       xmin - pad, xmax + pad, zmax * 1.1, internal::GpFile(files[0]), legend);
   (void)probe;
@@ -278,7 +302,8 @@ std::vector<std::string> RenderFig9(const ReturnMap& map, const SectionVector& z
   return files;
 }
 
-std::vector<std::string> RenderAnimation(const ReturnMap& map, const SectionVector& z_star, const FigureOptions& o) {
+std::vector<std::string> RenderAnimation(const ReturnMap& map, const SectionVector& z_star,
+                                         const FigureOptions& o) {
   Check(map, z_star, o);
   std::string data;
   int frames = 0;
@@ -304,7 +329,8 @@ std::vector<std::string> RenderAnimation(const ReturnMap& map, const SectionVect
         zmax = std::max({zmax, sh.z0, sh.z1});
       }
       data += fmt::format("# frame {} t = {:.4f}\n", frames, t + t_offset) + d.lines + "\n\n" +
-              (d.circles.empty() ? "nan nan nan 0 360 4\n" : d.circles) + "\n\n" + d.points + "\n\n";
+              (d.circles.empty() ? "nan nan nan 0 360 4\n" : d.circles) + "\n\n" + d.points +
+              "\n\n";
       ++frames;
     }
     x_offset += map.ProgressCoordinate(rec.x_minus) - map.ProgressCoordinate(rec.x_plus);
@@ -316,9 +342,11 @@ std::vector<std::string> RenderAnimation(const ReturnMap& map, const SectionVect
   const std::string gif = Path(o, "animation.gif");
   std::string script = fmt::format(
       "set terminal gif animate delay {} size {},{} optimize\nset output {}\n"
-      "set size ratio -1\nset xrange [{:.6g}:{:.6g}]\nset yrange [-0.05:{:.6g}]\nset xlabel 'x [m]'\n"
+      "set size ratio -1\nset xrange [{:.6g}:{:.6g}]\nset yrange [-0.05:{:.6g}]\nset xlabel 'x "
+      "[m]'\n"
       "set ylabel 'z [m]'\nunset key\nset grid\n"
-      "set linetype 1 lc rgb '#1f4e9c'\nset linetype 2 lc rgb '#27ae60'\nset linetype 3 lc rgb '#333333'\n"
+      "set linetype 1 lc rgb '#1f4e9c'\nset linetype 2 lc rgb '#27ae60'\nset linetype 3 lc rgb "
+      "'#333333'\n"
       "set linetype 4 lc rgb '#c0392b'\n"
       "set arrow from graph 0, first 0 to graph 1, first 0 nohead lw 2 lc rgb '#555555'\n"
       "do for [i=0:{}] {{\n"
@@ -326,144 +354,14 @@ std::vector<std::string> RenderAnimation(const ReturnMap& map, const SectionVect
       "  plot {} index 3*i using 1:2:3:4:5 with vectors nohead lw 3 lc variable, "
       "'' index 3*i+1 using 1:2:3:4:5:6 with circles lw 2 lc variable, "
       "'' index 3*i+2 using 1:2 with points pt 7 ps 1 lc rgb '#000000'\n}}\nunset output\n",
-      static_cast<int>(std::lround(o.frame_dt * 100)), o.width, o.height, internal::GpFile(internal::TempImage(gif)), xmin - 0.1, xmax + 0.1, zmax * 1.1,
-      frames - 1, GpText(map.model_name()), o.steps, o.frame_dt, internal::GpFile(files[0]));
+      static_cast<int>(std::lround(o.frame_dt * 100)), o.width, o.height,
+      internal::GpFile(internal::TempImage(gif)), xmin - 0.1, xmax + 0.1, zmax * 1.1, frames - 1,
+      GpText(map.model_name()), o.steps, o.frame_dt, internal::GpFile(files[0]));
   const std::string gp = Path(o, "animation.gp");
   WriteFileAtomically(gp, script);
   internal::RunGnuplotFor(o.gnuplot, gp, {gif});
   files.push_back(gif);
   return files;
-}
-
-namespace {
-
-// The unit of a column the tool writes, from its meaning: the figures of a gait, a model's
-// parameters and section coordinates (rates in rad/s); empty when unknown.
-std::string UnitOfColumn(const std::string& name) {
-  static const std::pair<const char*, const char*> kKnown[] = {
-      {"t", "s"},           {"speed", "m/s"},       {"period", "s"},
-      {"step_length", "m"}, {"duration", "s"},      {"specific_resistance", "-"},
-      {"max_multiplier_abs", "-"}, {"monitor_min", "rad/s"}, {"thetaH_dot_min", "rad/s"}};
-  for (const auto& [n, u] : kKnown) {
-    if (name == n) return u;
-  }
-  for (const ModelInfo& m : ListModels()) {
-    for (const auto& p : m.parameters) {
-      if (p.name == name) return p.unit;
-    }
-    for (const auto& c : m.section_names) {
-      if (c == name) return c.find("dot") != std::string::npos ? "rad/s" : "rad";
-    }
-  }
-  if (name.rfind("theta", 0) == 0) return name.find("dot") != std::string::npos ? "rad/s" : "rad";
-  return {};
-}
-
-// An axis label in enhanced text: the column's symbol and unit.
-std::string AxisLabel(const std::string& name) {
-  const std::string unit = UnitOfColumn(name);
-  const std::string symbol = internal::SymbolText(name);
-  return internal::GpString(unit.empty() || unit == "-" ? symbol
-                                                        : fmt::format("{} [{}]", symbol, internal::EnhancedLiteral(unit)));
-}
-
-}  // namespace
-
-std::vector<std::string> RenderCsvPlot(const std::string& csv, const std::string& x, const std::vector<std::string>& ys,
-                                       const std::string& out, const std::string& title, const FigureOptions& o) {
-  std::istringstream in(ReadInputFile(csv, "", "the CSV file", kMaxCsvFileBytes));
-  std::string header;
-  std::getline(in, header);
-  // The header's names as written, split at every comma (as gnuplot's `datafile separator`
-  // counts columns); the rows' fields as CSV records.
-  std::vector<std::string> cols;
-  {
-    std::stringstream hs(header);
-    std::string c;
-    while (std::getline(hs, c, ',')) cols.push_back(c);
-  }
-  if (header.empty() || cols.empty()) throw std::invalid_argument(fmt::format("{}: the CSV file has no header", csv));
-  auto index = [&](const std::string& name, const char* opt) {
-    const int i = ColumnIndex(cols, name);
-    if (i < 0) {
-      std::string known;
-      for (const auto& c : cols) known += (known.empty() ? "" : ", ") + c;
-      throw std::invalid_argument(fmt::format("{} '{}' is not a column of {}: columns are {}", opt, name, csv, known));
-    }
-    return i + 1;
-  };
-  const int xi = index(x, "--x");
-  const std::string ext = fs::path(out).extension().string();
-  if (ext != ".svg" && ext != ".png") {
-    throw std::invalid_argument(fmt::format("--out: '{}' must end in .svg or .png", out));
-  }
-  CheckOutputPath(out, "--out");
-  // A continuation CSV (continuation/branch_output.h): one curve per branch, labelled with its
-  // label and period, and the continued parameter's name on the x axis for `value`.
-  const int bi = ColumnIndex(cols, "branch"), li = ColumnIndex(cols, "label"), pi = ColumnIndex(cols, "steps"),
-            ni = ColumnIndex(cols, "param");
-  struct Branch {
-    std::string id, label;
-    int period = 1;
-  };
-  std::vector<Branch> branches;
-  std::string x_name = x;
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty()) continue;
-    const auto f = internal::SplitCsvRecord(line);
-    if (x == "value" && ni >= 0 && ni < static_cast<int>(f.size()) && x_name == x) x_name = f[ni];
-    if (bi < 0 || bi >= static_cast<int>(f.size())) continue;
-    if (std::none_of(branches.begin(), branches.end(), [&](const Branch& b) { return b.id == f[bi]; })) {
-      Branch b{f[bi], li >= 0 && li < static_cast<int>(f.size()) ? f[li] : f[bi], 1};
-      if (pi >= 0 && pi < static_cast<int>(f.size())) b.period = std::atoi(f[pi].c_str());
-      branches.push_back(std::move(b));
-    }
-  }
-  // Paths in the script are absolute, so that it re-runs from any directory.
-  const std::string data = fs::absolute(csv).lexically_normal().string();
-  const std::string image = fs::absolute(out).lexically_normal().string();
-  const int si = ColumnIndex(cols, "stable");
-  std::string s = ext == ".svg"
-                      ? fmt::format("set terminal svg size {},{} dynamic enhanced background '#ffffff'\n", o.width, o.height)
-                      : fmt::format("set terminal pngcairo size {},{} enhanced\n", o.width, o.height);
-  s += fmt::format("set output {}\nset datafile separator ','\nset datafile missing ''\nset grid\n"
-                   "set key below\nset title {}\nset xlabel {}\nset ylabel {}\nplot ",
-                   internal::GpFile(internal::TempImage(image)),
-                   si >= 0 ? internal::GpLines(GpText(title), GpText("(solid: stable, dashed: unstable)")) : GpText(title),
-                   AxisLabel(x_name),
-                   ys.size() == 1 ? AxisLabel(ys.front()) : GpText("value"));
-  // One clause per y column and branch (all rows when the CSV has no branch column), stable
-  // points solid and unstable dashed (NaN breaks the other style's line), a colour per curve.
-  if (branches.empty()) branches.push_back({"", "", 1});
-  std::string clauses;
-  int colour = 0;
-  for (const auto& y : ys) {
-    const int yi = index(y, "--y");
-    for (const Branch& b : branches) {
-      ++colour;
-      std::string name = y;
-      // "R=0.3/period2@0.737...": the period says the rest.
-      if (!b.id.empty() && branches.size() > 1) name += " " + b.label.substr(0, b.label.find("/period"));
-      if (b.period > 1) name += fmt::format(" (period {})", b.period);
-      const std::string keep = b.id.empty() ? "1" : fmt::format("strcol({})eq'{}'", bi + 1, b.id);
-      auto clause = [&](const std::string& cond, const std::string& style, bool titled) {
-        clauses += fmt::format("{}{} using {}:(({}){}?${}:NaN) with lines lw 2 {} lc {} {}",
-                               clauses.empty() ? "" : ", ", internal::GpFile(data), xi, keep, cond, yi, style,
-                               colour, titled ? "title " + GpText(name) : std::string("notitle"));
-      };
-      if (si >= 0) {
-        clause(fmt::format("&&${}==1", si + 1), "", true);
-        clause(fmt::format("&&${}==0", si + 1), "dt 2", false);
-      } else {
-        clause("", "", true);
-      }
-    }
-  }
-  s += clauses + "\nunset output\n";
-  const std::string gp = out + ".gp";
-  WriteFileAtomically(gp, s);
-  internal::RunGnuplotFor(o.gnuplot, gp, {image});
-  return {out, gp};
 }
 
 }  // namespace gaitcont

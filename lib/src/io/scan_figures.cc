@@ -11,11 +11,11 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "gaitcont/io/figures.h"
-#include "gaitcont/common/output_file.h"
-#include "gaitcont/common/input_file.h"
-#include "gaitcont/models.h"
 #include "csv_record.h"
+#include "gaitcont/common/input_file.h"
+#include "gaitcont/common/output_file.h"
+#include "gaitcont/io/figures.h"
+#include "gaitcont/models.h"
 #include "gnuplot_script.h"
 
 namespace gaitcont {
@@ -37,12 +37,16 @@ bool ScanFigureOptions::IsValid(std::string* why) const {
   }
   if (out_dir.empty()) return fail("out_dir is empty");
   for (const auto& c : curves) {
-    const bool named = !c.colour.empty() && std::all_of(c.colour.begin(), c.colour.end(), [](char ch) {
-      return std::isalnum(static_cast<unsigned char>(ch)) || ch == '#';
-    });
-    if (!named) return fail(fmt::format("curve '{}': colour '{}' is not a colour name or #rrggbb", c.title, c.colour));
+    const bool named =
+        !c.colour.empty() && std::all_of(c.colour.begin(), c.colour.end(), [](char ch) {
+          return std::isalnum(static_cast<unsigned char>(ch)) || ch == '#';
+        });
+    if (!named)
+      return fail(fmt::format("curve '{}': colour '{}' is not a colour name or #rrggbb", c.title,
+                              c.colour));
     for (const auto& [x, y] : c.points) {
-      if (!std::isfinite(x) || !std::isfinite(y)) return fail(fmt::format("curve '{}': a point is not finite", c.title));
+      if (!std::isfinite(x) || !std::isfinite(y))
+        return fail(fmt::format("curve '{}': a point is not finite", c.title));
     }
   }
   return true;
@@ -105,16 +109,17 @@ std::string UnitOf(const ModelInfo* model, const std::string& name) {
 std::string Label(const ModelInfo* model, const std::string& name) {
   const std::string u = UnitOf(model, name);
   const std::string symbol = internal::SymbolText(name);
-  return internal::GpString(u.empty() ? symbol : fmt::format("{} [{}]", symbol, internal::EnhancedLiteral(u)));
+  return internal::GpString(
+      u.empty() ? symbol : fmt::format("{} [{}]", symbol, internal::EnhancedLiteral(u)));
 }
 
 // gnuplot point type and colour of a basin cell's failure.
 std::pair<int, std::string> FailureMarker(const std::string& status) {
-  if (status == "fall") return {2, "#d62728"};                // a cross, red
-  if (status == "singularity") return {9, "#9467bd"};         // a triangle, purple
-  if (status == "no_heel_strike") return {5, "#8c564b"};      // a square, brown
-  if (status == "not_converged") return {7, "#808080"};       // a dot, grey
-  return {6, "#17becf"};                                      // a circle
+  if (status == "fall") return {2, "#d62728"};            // a cross, red
+  if (status == "singularity") return {9, "#9467bd"};     // a triangle, purple
+  if (status == "no_heel_strike") return {5, "#8c564b"};  // a square, brown
+  if (status == "not_converged") return {7, "#808080"};   // a dot, grey
+  return {6, "#17becf"};                                  // a circle
 }
 
 std::string FailureText(const std::string& status) {
@@ -229,7 +234,8 @@ std::vector<std::string> RenderScanFigures(const std::string& csv_path,
         gy = value;
         ++found;
       } else {
-        held += fmt::format("{}{} = {:.6g}", held.empty() ? "" : ", ", internal::SymbolText(name), value);
+        held += fmt::format("{}{} = {:.6g}", held.empty() ? "" : ", ", internal::SymbolText(name),
+                            value);
       }
     }
     have_gait_point = found == 2;
@@ -246,13 +252,15 @@ std::vector<std::string> RenderScanFigures(const std::string& csv_path,
   if (gait) {
     maps.push_back({"speed", "speed", "speed v [m/s] (Eq. 24)", "walking speed", viridis});
     // Diverging, white exactly at |mu| = 1: the palette's positions are cbrange values.
-    maps.push_back({"max_multiplier", "max_multiplier_abs", "max |{/Symbol m}| [-]",
-                    "largest |Floquet multiplier|",
-                    fmt::format("set palette defined (0 '#2166ac', 0.5 '#92c5de', 1 '#f7f7f7', "
-                                "{0} '#f4a582', {1} '#b2182b')\nset cbrange [0:{1}]\n",
-                                (1 + options.max_multiplier_range) / 2, options.max_multiplier_range)});
-    maps.push_back({"stable_region", "stable", "", "stable gaits (shaded)",
-                    "set palette defined (0 '#d9d9d9', 1 '#74c476')\nset cbrange [0:1]\nunset colorbox\n"});
+    maps.push_back(
+        {"max_multiplier", "max_multiplier_abs", "max |{/Symbol m}| [-]",
+         "largest |Floquet multiplier|",
+         fmt::format("set palette defined (0 '#2166ac', 0.5 '#92c5de', 1 '#f7f7f7', "
+                     "{0} '#f4a582', {1} '#b2182b')\nset cbrange [0:{1}]\n",
+                     (1 + options.max_multiplier_range) / 2, options.max_multiplier_range)});
+    maps.push_back(
+        {"stable_region", "stable", "", "stable gaits (shaded)",
+         "set palette defined (0 '#d9d9d9', 1 '#74c476')\nset cbrange [0:1]\nunset colorbox\n"});
   } else {
     maps.push_back({"steps", "steps", "steps to the gait",
                     "steps until within the tolerance of the gait", viridis});
@@ -287,20 +295,22 @@ std::vector<std::string> RenderScanFigures(const std::string& csv_path,
     const std::string title =
         options.title.empty()
             ? internal::GpText(fmt::format("{} ({})", m.title, stem))
-            : internal::GpString(fmt::format("{} in the ({}, {}) plane: {}", internal::EnhancedLiteral(options.title),
-                                             internal::SymbolText(t.columns[2]), internal::SymbolText(t.columns[1]),
-                                             internal::EnhancedLiteral(m.title)));
-    body += fmt::format("set title {}\n",
-                        held.empty() ? title
-                                     : internal::GpLines(title, internal::GpString(fmt::format(
-                                                                    "{{/*0.8 the other coordinates held at z*: {}}}", held))));
+            : internal::GpString(fmt::format(
+                  "{} in the ({}, {}) plane: {}", internal::EnhancedLiteral(options.title),
+                  internal::SymbolText(t.columns[2]), internal::SymbolText(t.columns[1]),
+                  internal::EnhancedLiteral(m.title)));
+    body += fmt::format(
+        "set title {}\n",
+        held.empty() ? title
+                     : internal::GpLines(
+                           title, internal::GpString(fmt::format(
+                                      "{{/*0.8 the other coordinates held at z*: {}}}", held))));
     body += fmt::format("set xlabel {} offset 0,0.3\nset ylabel {}\nset cblabel {}\n",
                         Label(model, t.columns[2]), Label(model, t.columns[1]),
                         internal::GpString(m.cblabel));
     body += fmt::format("set xrange [{:.12g}:{:.12g}]\nset yrange [{:.12g}:{:.12g}]\n",
                         x[0] - dx / 2, x[n - 1] + dx / 2, y[0] - dy / 2, y[n - 1] + dy / 2);
-    body +=
-        "set datafile missing 'NaN'\nset key below horizontal\nset bmargin 6\n";
+    body += "set datafile missing 'NaN'\nset key below horizontal\nset bmargin 6\n";
     body += m.colours;
     // Each point a filled cell (boxxyerror) rather than `with image`: failed points have no
     // value, and an image with holes is no longer a regular grid to gnuplot.
@@ -309,13 +319,13 @@ std::vector<std::string> RenderScanFigures(const std::string& csv_path,
         "lc palette notitle",
         internal::GpFile(dat), dx / 2, dy / 2);
     if (!boundary.empty()) {
-      body +=
-          fmt::format(", {} using 1:2:3:4 with vectors nohead lw 2.5 lc rgb 'black' title {}",
-                      internal::GpFile(boundary_file), internal::GpString(boundary_title));
+      body += fmt::format(", {} using 1:2:3:4 with vectors nohead lw 2.5 lc rgb 'black' title {}",
+                          internal::GpFile(boundary_file), internal::GpString(boundary_title));
     }
     if (!failed.empty() && gait) {
-      body += fmt::format(", {} using 1:2 with points pt 7 ps 0.4 lc rgb '#808080' title {}",
-                          internal::GpFile(failed_file), internal::GpString("no gait (failed point)"));
+      body +=
+          fmt::format(", {} using 1:2 with points pt 7 ps 0.4 lc rgb '#808080' title {}",
+                      internal::GpFile(failed_file), internal::GpString("no gait (failed point)"));
     }
     if (!gait) {
       // A marker per way of failing, in the order of the map (std::map: by name).

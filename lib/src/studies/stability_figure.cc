@@ -7,8 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "gaitcont/common/input_file.h"
 #include "csv_record.h"
+#include "gaitcont/common/input_file.h"
 
 namespace gaitcont {
 
@@ -37,14 +37,17 @@ std::string CurveKindOfFile(const std::string& file, const std::string& plane) {
 }
 
 ScanFigureCurve ReadCurve(const std::string& path, const std::string& kind) {
-  std::istringstream in(ReadInputFile(path, "stability figures", "the curve CSV", kMaxCsvFileBytes));
+  std::istringstream in(
+      ReadInputFile(path, "stability figures", "the curve CSV", kMaxCsvFileBytes));
   std::string line;
   if (!std::getline(in, line) || line.rfind("index,kind,", 0) != 0) {
     throw std::invalid_argument(
         fmt::format("stability figures: '{}' is not a curve CSV (index, kind, p1, p2, ...)", path));
   }
   ScanFigureCurve c;
-  c.title = kind == "fold" ? "fold curve" : kind == "pd" ? "period-doubling curve" : "Neimark-Sacker curve";
+  c.title = kind == "fold" ? "fold curve"
+            : kind == "pd" ? "period-doubling curve"
+                           : "Neimark-Sacker curve";
   c.colour = kind == "fold" ? "#d95f02" : kind == "pd" ? "#7b3294" : "#e7298a";
   while (std::getline(in, line)) {
     if (line.empty()) continue;
@@ -53,8 +56,8 @@ ScanFigureCurve ReadCurve(const std::string& path, const std::string& kind) {
       if (f.size() < 4) throw std::invalid_argument("too few fields");
       c.points.emplace_back(std::stod(f[2]), std::stod(f[3]));
     } catch (const std::exception&) {
-      throw std::invalid_argument(
-          fmt::format("stability figures: '{}' row {} has no numbers p1, p2", path, c.points.size() + 1));
+      throw std::invalid_argument(fmt::format(
+          "stability figures: '{}' row {} has no numbers p1, p2", path, c.points.size() + 1));
     }
   }
   return c;
@@ -73,26 +76,30 @@ std::vector<StabilityFiles> FindStabilityFiles(const std::string& study_dir) {
   std::sort(names.begin(), names.end());
   std::vector<StabilityFiles> planes;
   for (const auto& n : names) {
-    if (n.rfind(kPrefix, 0) != 0 || !EndsWith(n, kScanSuffix) || n.size() <= kPrefix.size() + kScanSuffix.size()) {
+    if (n.rfind(kPrefix, 0) != 0 || !EndsWith(n, kScanSuffix) ||
+        n.size() <= kPrefix.size() + kScanSuffix.size()) {
       continue;
     }
     StabilityFiles f;
     f.plane = n.substr(kPrefix.size(), n.size() - kPrefix.size() - kScanSuffix.size());
     f.scan_csv = (fs::path(study_dir) / n).string();
     for (const auto& m : names) {
-      if (!CurveKindOfFile(m, f.plane).empty()) f.curve_csvs.push_back((fs::path(study_dir) / m).string());
+      if (!CurveKindOfFile(m, f.plane).empty())
+        f.curve_csvs.push_back((fs::path(study_dir) / m).string());
     }
     planes.push_back(std::move(f));
   }
   if (planes.empty()) {
-    throw std::invalid_argument(fmt::format(
-        "--study: '{}' holds no stability_<plane>_scan.csv (write them with `gaitcont study stability --out {}`)",
-        study_dir, study_dir));
+    throw std::invalid_argument(
+        fmt::format("--study: '{}' holds no stability_<plane>_scan.csv (write them with `gaitcont "
+                    "study stability --out {}`)",
+                    study_dir, study_dir));
   }
   return planes;
 }
 
-std::vector<std::string> RenderStabilityFigures(const std::string& study_dir, const ScanFigureOptions& options) {
+std::vector<std::string> RenderStabilityFigures(const std::string& study_dir,
+                                                const ScanFigureOptions& options) {
   std::vector<std::string> images;
   for (const StabilityFiles& f : FindStabilityFiles(study_dir)) {
     ScanFigureOptions o = options;

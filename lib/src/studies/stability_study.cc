@@ -8,11 +8,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "csv_record.h"
 #include "gaitcont/common/interrupt.h"
 #include "gaitcont/continuation/gait_finder.h"
 #include "gaitcont/model/parameter.h"
 #include "gaitcont/scan/scan.h"
-#include "csv_record.h"
 
 namespace gaitcont {
 
@@ -45,8 +45,8 @@ bool CheckAxis(const std::vector<ParameterInfo>& infos, const std::string& field
     return false;
   }
   if (!(from < to) || !p->Admits(from) || !p->Admits(to)) {
-    *why = fmt::format("{}: {} from {} to {} is out of range: allowed from < to, both in {}",
-                       field, name, FormatDouble(from), FormatDouble(to), p->RangeText());
+    *why = fmt::format("{}: {} from {} to {} is out of range: allowed from < to, both in {}", field,
+                       name, FormatDouble(from), FormatDouble(to), p->RangeText());
     return false;
   }
   if (points < 2 || points > 1000) {
@@ -143,10 +143,22 @@ StabilityPlaneResult RunPlane(const ReturnMap& base, const StabilityPlane& plane
 std::string StabilityPlane::Name() const { return parameter + "_" + parameter2; }
 
 std::vector<StabilityPlane> StabilityStudyOptions::DefaultPlanes() {
-  return {{.parameter = "psi", .from = -0.2, .to = 0.1, .points = 31, .parameter2 = "R",
-           .from2 = 0.0, .to2 = 0.45, .points2 = 19},
-          {.parameter = "l_T", .from = 0.0, .to = 1.2, .points = 31, .parameter2 = "R",
-           .from2 = 0.0, .to2 = 0.45, .points2 = 19}};
+  return {{.parameter = "psi",
+           .from = -0.2,
+           .to = 0.1,
+           .points = 31,
+           .parameter2 = "R",
+           .from2 = 0.0,
+           .to2 = 0.45,
+           .points2 = 19},
+          {.parameter = "l_T",
+           .from = 0.0,
+           .to = 1.2,
+           .points = 31,
+           .parameter2 = "R",
+           .from2 = 0.0,
+           .to2 = 0.45,
+           .points2 = 19}};
 }
 
 bool StabilityStudyOptions::IsValid(const ReturnMap& map, std::string* why) const {

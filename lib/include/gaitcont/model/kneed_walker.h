@@ -54,17 +54,17 @@ struct KneedWalkerParams {
   // Defaults: the point-foot parameter set reported for [Hsu Chen 2007] (kneed_walker.yaml:
   // not checked against the thesis here). c_t is measured from the hip (b2), c_s from the
   // knee (b1).
-  double m_H = 0.5;    // hip mass [kg]
-  double m_t = 0.5;    // thigh mass [kg]
-  double m_s = 0.05;   // shank mass [kg]
-  double I_t = 0.0;    // thigh inertia about its centre of mass [kg m^2]
-  double I_s = 0.0;    // shank inertia about its centre of mass [kg m^2]
-  double l_t = 0.5;    // thigh length [m]
-  double l_s = 0.5;    // shank length [m]
-  double c_t = 0.325;  // hip to thigh centre of mass [m]
-  double c_s = 0.125;  // knee to shank centre of mass [m]
-  double gamma = 0.0504;  // slope [rad]
-  double g = 9.81;        // gravity [m/s^2]
+  double m_H = 0.5;          // hip mass [kg]
+  double m_t = 0.5;          // thigh mass [kg]
+  double m_s = 0.05;         // shank mass [kg]
+  double I_t = 0.0;          // thigh inertia about its centre of mass [kg m^2]
+  double I_s = 0.0;          // shank inertia about its centre of mass [kg m^2]
+  double l_t = 0.5;          // thigh length [m]
+  double l_s = 0.5;          // shank length [m]
+  double c_t = 0.325;        // hip to thigh centre of mass [m]
+  double c_s = 0.125;        // knee to shank centre of mass [m]
+  double gamma = 0.0504;     // slope [rad]
+  double g = 9.81;           // gravity [m/s^2]
   bool knee_locked = false;  // choice "knee": free (two phases) or locked (compass gait)
 
   double L() const { return l_t + l_s; }
@@ -98,17 +98,16 @@ std::array<Body, kNumBodies> Bodies(const KneedWalkerParams& p);
 // The constants of the equations of motion of a chain of K links.
 template <int K>
 struct Chain {
-  Eigen::Matrix<double, K, K> H;   // sum_i m_i r_i r_i^T
-  Eigen::Matrix<double, K, 1> I;   // inertia turning with each link
-  Eigen::Matrix<double, K, 1> G;   // sum_i m_i r_i
+  Eigen::Matrix<double, K, K> H;  // sum_i m_i r_i r_i^T
+  Eigen::Matrix<double, K, 1> I;  // inertia turning with each link
+  Eigen::Matrix<double, K, 1> G;  // sum_i m_i r_i
 };
 Chain<3> FreeChain(const KneedWalkerParams& p);    // stance leg, swing thigh, swing shank
 Chain<2> LockedChain(const KneedWalkerParams& p);  // stance leg, swing leg
 
 // q'' of a chain: M(q) q'' = -sum_k H_jk sin(q_j - q_k) q_k'^2 + g G_j sin q_j (header).
 template <class T, int K>
-Eigen::Matrix<T, K, 1> Accelerations(const Chain<K>& c, double g,
-                                     const Eigen::Matrix<T, K, 1>& q,
+Eigen::Matrix<T, K, 1> Accelerations(const Chain<K>& c, double g, const Eigen::Matrix<T, K, 1>& q,
                                      const Eigen::Matrix<T, K, 1>& qd) {
   using std::cos;
   using std::sin;
@@ -134,8 +133,7 @@ Eigen::Matrix<T, K, 1> Accelerations(const Chain<K>& c, double g,
 // The row A with (angular momentum of `bodies` about O) = A q', O = sum_j o_j e(q_j).
 template <class T>
 Eigen::Matrix<T, 1, 3> MomentumRow(const std::array<Body, kNumBodies>& bodies,
-                                   std::initializer_list<int> which,
-                                   const std::array<double, 3>& o,
+                                   std::initializer_list<int> which, const std::array<double, 3>& o,
                                    const Eigen::Matrix<T, 3, 1>& q) {
   using std::cos;
   Eigen::Matrix<T, 1, 3> A = Eigen::Matrix<T, 1, 3>::Zero();
@@ -174,8 +172,7 @@ class KneedWalker {
 
   int FirstPhase() const { return p_.knee_locked ? kLockedKnee : kFreeKnee; }
   static const char* PhaseName(int phase) {
-    return phase == kFreeKnee ? "free knee (until knee strike)"
-                              : "locked knee (until heel strike)";
+    return phase == kFreeKnee ? "free knee (until knee strike)" : "locked knee (until heel strike)";
   }
 
   static std::vector<std::string> SectionNames() { return {"q1", "q1dot", "q2dot"}; }
@@ -205,8 +202,8 @@ class KneedWalker {
     Eigen::Matrix<T, 6, 1> dx;
     dx << x[3], x[4], x[5], T(0.0), T(0.0), T(0.0);
     if (phase == kFreeKnee) {
-      dx.template tail<3>() = kneed_walker::Accelerations<T, 3>(
-          free_, p_.g, x.template head<3>(), x.template tail<3>());
+      dx.template tail<3>() = kneed_walker::Accelerations<T, 3>(free_, p_.g, x.template head<3>(),
+                                                                x.template tail<3>());
     } else {
       // Locked: the swing leg at the thigh's angle and rate; the shank follows it.
       const Eigen::Matrix<T, 2, 1> q(x[0], x[1]), qd(x[3], x[4]);
@@ -269,6 +266,27 @@ class KneedWalker {
   // The swing foot's coefficients o (O = the swing foot).
   std::array<double, 3> SwingFoot() const { return {p_.L(), -p_.l_t, -p_.l_s}; }
   std::array<double, 3> Hip() const { return {p_.L(), 0.0, 0.0}; }
+
+  // The stick figure in the slope's frame (x down the slope, z along its normal; the stance
+  // foot at x_offset): the straight stance leg, the swing thigh and shank, the hip and the
+  // knee. A point at angle q and distance l from its base lies l (-sin(q + gamma),
+  // cos(q + gamma)) from it, as in ProgressCoordinate.
+  std::vector<Shape> Draw(const State& x, double x_offset) const {
+    auto along = [this](double q, double l) {
+      return std::array<double, 2>{-l * std::sin(q + p_.gamma), l * std::cos(q + p_.gamma)};
+    };
+    const auto h = along(x[0], p_.L());
+    const double hx = x_offset + h[0], hz = h[1];
+    const auto t = along(x[1], p_.l_t);
+    const double kx = hx - t[0], kz = hz - t[1];
+    const auto sh = along(x[2], p_.l_s);
+    const double fx = kx - sh[0], fz = kz - sh[1];
+    return {{Shape::Kind::kLine, x_offset, 0.0, hx, hz, 0.0, 0.0, 360.0, "stance_leg"},
+            {Shape::Kind::kLine, hx, hz, kx, kz, 0.0, 0.0, 360.0, "swing_thigh"},
+            {Shape::Kind::kLine, kx, kz, fx, fz, 0.0, 0.0, 360.0, "swing_shank"},
+            {Shape::Kind::kPoint, hx, hz, 0, 0, 0, 0, 360, "hip"},
+            {Shape::Kind::kPoint, kx, kz, 0, 0, 0, 0, 360, "knee"}};
+  }
 
   // The monitor: -q1', the stance leg's forward rate (0 when the walker stalls).
   double Monitor(const State& x) const { return -x[3]; }
