@@ -4,7 +4,10 @@
 #include <sys/stat.h>
 
 #include <charconv>
+#include <cmath>
 #include <filesystem>
+#include <iostream>
+#include <utility>
 
 #include "gaitcont/continuation/gait_finder.h"
 #include "gaitcont/common/input_file.h"
@@ -20,8 +23,10 @@ void ModelOptions::Add(CLI::App* app) {
                   "Model name (see `gaitcont models`); default torso_biped, or the parameter "
                   "file's `model`");
   app->add_option("--params", params_file, "YAML parameter file (e.g. data/params/table1.yaml)");
-  app->add_option("--set", sets, "Override one parameter, KEY=VALUE (repeatable)")
-      ->type_name("KEY=VALUE");
+  app->add_option("--set", sets,
+                  "Override parameters, KEY=VALUE or several as KEY=VALUE,KEY=VALUE "
+                  "(repeatable)")
+      ->type_name("KEY=VALUE[,...]");
   app->add_option("--rtol", rtol, "Relative tolerance of the integrator")->capture_default_str();
   app->add_option("--atol", atol, "Absolute tolerance of the integrator")->capture_default_str();
   app->add_option("--integrator", method, "Integration method: dop853 or dopri5 (Boost.Odeint)")
@@ -60,6 +65,16 @@ std::unique_ptr<ReturnMap> ModelOptions::Build() const {
     throw std::invalid_argument(fmt::format("{}: {}", flag, what));
   }
   return map;
+}
+
+void SetMaxStepTime(double seconds, ReturnMap* map) {
+  if (!(seconds > 0 && std::isfinite(seconds))) {
+    throw std::invalid_argument(fmt::format(
+        "--max-step-time: {} is out of range: allowed a finite number > 0 (s)", seconds));
+  }
+  IntegratorOptions io = map->integrator();
+  io.max_time = seconds;
+  map->set_integrator(io);
 }
 
 std::string NameFlag(const std::string& why,
@@ -128,6 +143,26 @@ void CheckFiles(const CLI::App& sub, const std::vector<FileFlag>& files) {
   }
 }
 
+ThrottledProgress::ThrottledProgress(std::string command, bool quiet)
+    : command_(std::move(command)), quiet_(quiet), t0_(Clock::now()), last_(t0_) {}
+
+void ThrottledProgress::Maybe(const std::function<std::string()>& text) {
+  if (quiet_) return;
+  const auto now = Clock::now();
+  if (now - last_ < std::chrono::milliseconds(500)) return;
+  last_ = now;
+  Now(text());
+}
+
+void ThrottledProgress::Now(const std::string& text) {
+  if (quiet_) return;
+  std::cerr << fmt::format("{}: {:.1f} s, {}\n", command_, Seconds(), text);
+}
+
+double ThrottledProgress::Seconds() const {
+  return std::chrono::duration<double>(Clock::now() - t0_).count();
+}
+
 SectionVector ParseSection(const std::string& text, const ReturnMap& map, const char* field) {
   const std::vector<double> v = ParseNumberList(text, field, static_cast<std::size_t>(map.dim()));
   SectionVector z(map.dim());
@@ -140,8 +175,8 @@ TrajectorySink CsvTrajectory::Sink(const ReturnMap& map) {
   for (const auto& c : map.trajectory_columns()) text += "," + c;
   text += "\n";
   return [this](double t, const std::vector<double>& row) {
-    text += fmt::format("{:.17g}", t);
-    for (double v : row) text += fmt::format(",{:.17g}", v);
+    text += fmt::format("{}", t);  // (the shortest form that reads back the same)
+    for (double v : row) text += fmt::format(",{}", v);
     text += "\n";
   };
 }

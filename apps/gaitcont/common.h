@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <stdexcept>
@@ -44,6 +45,10 @@ struct ModelOptions {
   std::unique_ptr<ReturnMap> Build() const;
 };
 
+// Sets the map's integrator time limit from --max-step-time; throws invalid_argument naming
+// the flag for a value that is not finite and > 0.
+void SetMaxStepTime(double seconds, ReturnMap* map);
+
 // Runs parse() and prefixes the message of an invalid_argument it throws with the flag's name,
 // e.g. "--solver: solver 'x' is not allowed: one of newton, ceres".
 template <class F>
@@ -83,6 +88,25 @@ struct FileFlag {
 // (the same file by device and inode when it exists, by canonical path when it does not).
 // Character devices (/dev/null, /dev/stdout) may be named more than once.
 void CheckFiles(const CLI::App& sub, const std::vector<FileFlag>& files);
+
+// Progress on stderr while a command computes: at most one line each half second, each
+// "COMMAND: T s, TEXT" (T the seconds since the printer was made); nothing when quiet.
+class ThrottledProgress {
+ public:
+  ThrottledProgress(std::string command, bool quiet);
+  // Prints the line of text() when half a second has passed since the last one (text() is
+  // not called otherwise).
+  void Maybe(const std::function<std::string()>& text);
+  // Prints the line now (unless quiet).
+  void Now(const std::string& text);
+  double Seconds() const;
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  std::string command_;
+  bool quiet_;
+  Clock::time_point t0_, last_;
+};
 
 // Parses a section state "A,B,C" of the map's dimension.
 SectionVector ParseSection(const std::string& text, const ReturnMap& map, const char* field);

@@ -2,10 +2,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <iostream>
-#include <mutex>
 
 #include "common.h"
 #include "gaitcont/continuation/branch_output.h"
@@ -13,6 +11,7 @@
 #include "gaitcont/common/output_file.h"
 #include "gaitcont/io/json.h"
 #include "gaitcont/io/parameter_settings.h"
+#include "gaitcont/common/printable.h"
 #include "gaitcont/version.h"
 
 namespace gaitcont::cli {
@@ -30,25 +29,40 @@ void ParseFamily(const std::string& text, std::string* name, std::vector<double>
   *values = ParseNumberList(text.substr(eq + 1), "--for");
 }
 
-// Progress on stderr, at most twice a second, and the last line of each branch.
-class Progress {
- public:
-  explicit Progress(bool quiet) : quiet_(quiet), t0_(Clock::now()), last_(t0_) {}
-  void operator()(const ContinuationProgress& p) {
-    if (quiet_) return;
-    const auto now = Clock::now();
-    if (now - last_ < std::chrono::milliseconds(500)) return;
-    last_ = now;
-    std::cerr << fmt::format("continue: {:.1f} s, branch {}: {} points, at {:.6g} ({})\n",
-                             std::chrono::duration<double>(now - t0_).count(), p.label, p.points,
-                             p.parameter, p.stable ? "stable" : "unstable");
-  }
+// The events --stop-at takes: the bifurcations.
+constexpr const char* kStopAtNames = "fold, period_doubling, neimark_sacker";
 
- private:
-  using Clock = std::chrono::steady_clock;
-  bool quiet_;
-  Clock::time_point t0_, last_;
-};
+// "fold,period_doubling" -> the events.
+std::vector<BranchEventType> ParseStopAt(const std::string& text) {
+  std::vector<BranchEventType> out;
+  std::size_t begin = 0;
+  while (begin <= text.size()) {
+    const std::size_t end = std::min(text.find(',', begin), text.size());
+    const std::string item = text.substr(begin, end - begin);
+    BranchEventType t = BranchEventType::kEnd;
+    for (BranchEventType b : {BranchEventType::kFold, BranchEventType::kPeriodDoubling,
+                              BranchEventType::kNeimarkSacker}) {
+      if (item == ToString(b)) t = b;
+    }
+    if (t == BranchEventType::kEnd) {
+      throw std::invalid_argument(fmt::format(
+          "--stop-at: '{}' is not allowed: a comma-separated list of {}", Printable(item),
+          kStopAtNames));
+    }
+    out.push_back(t);
+    begin = end + 1;
+  }
+  return out;
+}
+
+// A progress line of a point as the table prints it: the branch, its points so far and the
+// last point's parameter, speed, period, max |mu| and stability.
+std::string ProgressLine(const ContinuationProgress& p, const std::string& param) {
+  return fmt::format("branch {}: {} points, {} = {:.8g}, speed {:.6g}, period {:.6g}, "
+                     "max|mu| {:.8f}, {}",
+                     p.label, p.points, param, p.parameter, p.speed, p.period,
+                     p.max_multiplier_abs, p.stable ? "stable" : "unstable");
+}
 
 }  // namespace
 
@@ -58,7 +72,8 @@ Command AddContinueCommand(CLI::App& app) {
     std::string param, family, guess, method = "arclength", csv, json, stop_at;
     double from = std::nan(""), to = std::nan(""), start = std::nan("");
     double step = 0.0, min_step = 0.0, max_step = 0.0;
-    int threads = 0, max_points = ContinuationOptions{}.max_points;
+    int threads = 0, max_points = ContinuationOptions{}.max_points, every = 1;
+    double max_step_time = IntegratorOptions{}.max_time;
     bool period2 = false, quiet = false, refine = false;
   };
   auto args = std::make_shared<Args>();
@@ -87,8 +102,16 @@ Command AddContinueCommand(CLI::App& app) {
                   "Initial guess of the first gait (section coordinates), tried before the gait "
                   "finder's other strategies");
   sub->add_option("--stop-at", args->stop_at,
-                  "Events that end a branch, comma-separated: fold, period_doubling, "
-                  "neimark_sacker");
+                  std::string("Events that end a branch, comma-separated: ") + kStopAtNames);
+  sub->add_option("--max-step-time", args->max_step_time,
+                  "A step that has not struck the ground after this long fails (s, or the "
+                  "model's time unit): the branch ends there as no_heel_strike (study and scan "
+                  "use 3 s, about three Table I periods, which ends a stall sooner)")
+      ->capture_default_str();
+  sub->add_option("--print-every", args->every,
+                  "Print every N-th point in the table (special points always)")
+      ->check(IntegerIn(1, 1000000))
+      ->capture_default_str();
   sub->add_flag("--period2", args->period2,
                 "Also continue the period-2 branch from every located period doubling");
   sub->add_flag("--refine-figures", args->refine,
@@ -109,6 +132,7 @@ Command AddContinueCommand(CLI::App& app) {
                               {"--json", a.json, FileUse::kOutput},
                               {"--params", a.model.params_file, FileUse::kInput}});
             auto map = a.model.Build();
+            SetMaxStepTime(a.max_step_time, map.get());
             ContinuationOptions o;
             o.parameter = a.param;
             o.from = a.from;
@@ -133,24 +157,7 @@ Command AddContinueCommand(CLI::App& app) {
               o.start = WithFlag("--param",
                                  [&] { return DefaultBranchStart(*map, a.param, a.from, a.to); });
             }
-            if (!a.stop_at.empty()) {
-              std::string item;
-              for (std::size_t i = 0; i <= a.stop_at.size(); ++i) {
-                if (i == a.stop_at.size() || a.stop_at[i] == ',') {
-                  const BranchEventType t = WithFlag("--stop-at", [&] { return BranchEventTypeFromString(item); });
-                  if (!IsBifurcation(t)) {
-                    throw std::invalid_argument(fmt::format(
-                        "--stop-at: '{}' is not allowed: one of fold, period_doubling, "
-                        "neimark_sacker",
-                        item));
-                  }
-                  o.stop_at.push_back(t);
-                  item.clear();
-                } else {
-                  item += a.stop_at[i];
-                }
-              }
-            }
+            if (!a.stop_at.empty()) o.stop_at = ParseStopAt(a.stop_at);
             std::string why;
             if (!o.IsValid(&why)) {
               throw std::invalid_argument(NameFlag(
@@ -174,12 +181,15 @@ Command AddContinueCommand(CLI::App& app) {
             }
             // The first gait of every branch by the gait finder, followed from the base gait.
             UseGaitFinder(*map, o, guess, &jobs);
-            Progress progress(a.quiet);
-            const auto branches = RunBranches(
-                *map, jobs, a.threads, [&progress](const ContinuationProgress& p) { progress(p); });
+            ThrottledProgress progress("continue", a.quiet);
+            const std::string param = a.param;
+            const auto branches =
+                RunBranches(*map, jobs, a.threads, [&](const ContinuationProgress& p) {
+                  progress.Maybe([&] { return ProgressLine(p, param); });
+                });
             std::cout << fmt::format("gaitcont {} — continuation of model {} in {}\n\n",
                                      GAITCONT_VERSION, map->model_name(), a.param);
-            std::cout << BranchesText(branches);
+            std::cout << BranchesText(branches, a.every);
             if (!a.csv.empty()) WriteFileAtomically(a.csv, BranchesCsv(branches, *map));
             if (!a.json.empty()) WriteFileAtomically(a.json, BranchesJson(branches, *map, o));
             for (const auto& b : branches) {

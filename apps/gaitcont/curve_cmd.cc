@@ -2,7 +2,6 @@
 // from the event a one-parameter continuation locates (or from a gait near it).
 #include <fmt/format.h>
 
-#include <chrono>
 #include <cmath>
 #include <iostream>
 
@@ -81,7 +80,7 @@ Command AddCurveCommand(CLI::App& app) {
                   "--from/--to: give the interval of --param where the event lies (or "
                   "--start-at VALUE)");
             }
-            const auto t0 = std::chrono::steady_clock::now();
+            ThrottledProgress progress("curve", a.quiet);  // (its clock starts here)
             std::string no_start;
             const std::optional<CurveStart> found = WithFlag("--param", [&] {
               return LocateCurveStart(*map, o.kind, a.param, a.from, a.to,
@@ -96,14 +95,9 @@ Command AddCurveCommand(CLI::App& app) {
             if (!a.quiet) {
               std::cerr << fmt::format("curve: starting at {} = {:.9g}, {} = {:.9g}\n", a.param,
                                        start.p1, a.param2, map->GetParameter(a.param2));
-              auto last = t0;
-              o.progress = [&last, t0](int points, double p1, double p2) {
-                const auto now = std::chrono::steady_clock::now();
-                if (now - last < std::chrono::milliseconds(500)) return;
-                last = now;
-                std::cerr << fmt::format("curve: {:.1f} s, {} points, at ({:.6g}, {:.6g})\n",
-                                         std::chrono::duration<double>(now - t0).count(), points,
-                                         p1, p2);
+              o.progress = [&progress](int points, double p1, double p2) {
+                progress.Maybe(
+                    [&] { return fmt::format("{} points, at ({:.6g}, {:.6g})", points, p1, p2); });
               };
             }
             const CurveSummary c = ContinueBifurcationCurve(*map, start, o);

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "common.h"
+#include "parse_errors.h"
 #include "stdout_buffer.h"
 #include "gaitcont/common/output_file.h"
 #include "gaitcont/common/interrupt.h"
@@ -56,7 +57,8 @@ int Main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "gaitcont: " << e.what() << "\n";
+    const std::vector<std::string> args(argv + 1, argv + argc);
+    std::cerr << "gaitcont: " << ParseErrorMessage(app, e, args) << "\n";
     return kExitBadInput;
   }
   for (const auto& path : plugins) {

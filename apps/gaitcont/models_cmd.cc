@@ -2,7 +2,11 @@
 // plugins (--plugin).
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <array>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "common.h"
 #include "gaitcont/models.h"
@@ -16,15 +20,27 @@ Command AddModelsCommand(CLI::App& app) {
               std::cout << fmt::format("{}\n  {}\n", m.name, m.description);
               if (m.origin != "built-in") std::cout << fmt::format("  plugin: {}\n", m.origin);
               std::cout << fmt::format("  section: {}\n  parameters:\n", m.section);
+              // One row per parameter and choice, the columns as wide as their widest entry.
+              std::vector<std::array<std::string, 5>> rows;
               for (const auto& p : m.parameters) {
-                std::cout << fmt::format("    {:<8} {:<8} default {:<8} {:<24} {}\n", p.name, p.unit,
-                                         FormatDouble(p.default_value), p.RangeText(), p.description);
+                rows.push_back({p.name, p.unit, FormatDouble(p.default_value), p.RangeText(),
+                                p.description});
               }
               for (const auto& c : m.choices) {
                 std::string vals;
                 for (const auto& v : c.values) vals += (vals.empty() ? "" : "|") + v;
-                std::cout << fmt::format("    {:<8} {:<8} default {:<8} {:<24} {}\n", c.name, "-",
-                                         c.values.front(), vals, c.description);
+                rows.push_back({c.name, "-", c.values.front(), vals, c.description});
+              }
+              std::array<std::size_t, 4> width = {8, 8, 8, 24};  // at least these
+              for (const auto& r : rows) {
+                for (std::size_t k = 0; k < width.size(); ++k) {
+                  width[k] = std::max(width[k], r[k].size());
+                }
+              }
+              for (const auto& r : rows) {
+                std::cout << fmt::format("    {:<{}} {:<{}} default {:<{}} {:<{}} {}\n", r[0],
+                                         width[0], r[1], width[1], r[2], width[2], r[3], width[3],
+                                         r[4]);
               }
               std::cout << "\n";
             }

@@ -36,8 +36,8 @@ class CsvStream {
   TrajectorySink Sink() {
     return [this](double t, const std::vector<double>& row) {
       if (++rows_ > kMaxTrajectoryRows) throw TooManyRows(wo_, rows_, " at least");
-      buffer_ += fmt::format("{:.17g}", t);
-      for (double v : row) buffer_ += fmt::format(",{:.17g}", v);
+      buffer_ += fmt::format("{}", t);  // (the shortest form that reads back the same)
+      for (double v : row) buffer_ += fmt::format(",{}", v);
       buffer_ += "\n";
       if (buffer_.size() >= kFlushBytes) Flush();
     };

@@ -1,3 +1,4 @@
 gaitcont_add_test(gait_cli_test gait_cli_test.cc)
 gaitcont_add_test(figures_cli_test figures_cli_test.cc)
 gaitcont_add_test(gait_finder_cli_test gait_finder_cli_test.cc)
+gaitcont_add_test(command_line_test command_line_test.cc)

@@ -1,6 +1,8 @@
 // Continuation on maps with known bifurcations (toy_maps.h): the branch follows the closed
 // form, passes the fold, and locates fold, period doubling, Neimark-Sacker and a physical end
 // where the algebra puts them.
+#include <fmt/format.h>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,9 +10,12 @@
 #include "continuation/toy_maps.h"
 #include "gaitcont/continuation/branch.h"
 #include "gaitcont/continuation/iterated_return_map.h"
+#include "gaitcont/sim/stance_loop.h"
 
 namespace gaitcont {
 namespace {
+
+using ::testing::HasSubstr;
 
 using testing::FallingMap;
 using testing::FoldMap;
@@ -88,9 +93,13 @@ TEST(FoldTest, NaturalParameterStopsAtTheTurningPoint) {
   o.method = ContinuationMethod::kNaturalParameter;
   const BranchSummary b = ContinueBranch(map, o);
   ASSERT_TRUE(b.IsSolutionUsable());
-  EXPECT_TRUE(b.termination == BranchTermination::kTurningPoint ||
-              b.termination == BranchTermination::kStepTooSmall)
-      << b.FullReport();
+  // It says fold: the end is a fold event with the termination "fold".
+  EXPECT_EQ(b.termination, BranchTermination::kTurningPoint) << b.FullReport();
+  EXPECT_EQ(ToString(b.termination), "fold");
+  ASSERT_FALSE(b.events.empty());
+  EXPECT_EQ(b.events.back().type, BranchEventType::kFold) << b.FullReport();
+  EXPECT_EQ(b.events.back().termination, BranchTermination::kTurningPoint);
+  EXPECT_THAT(b.message, HasSubstr("fold near p = "));
   // It gets close to the fold (within the smallest step's reach) and never past it.
   EXPECT_LT(b.points.back().parameter, kFoldP + 1e-3) << b.FullReport();
   for (const BranchPoint& pt : b.points) EXPECT_GE(pt.parameter, kFoldP);
@@ -261,6 +270,52 @@ TEST(PhysicalEndTest, EachOutcomeNamesItsEvent) {
   EXPECT_EQ(b.events.back().type, BranchEventType::kEnd);
   EXPECT_EQ(b.events.back().outcome, StepOutcome::kNonFinite);
   EXPECT_NEAR(b.points.back().parameter, 1.0, kLocationTolerance);
+}
+
+TEST(PhysicalEndTest, AnIntegratorOutOfStepsIsAStallNamedNoHeelStrike) {
+  // The integrator's whole step budget used before the heel strike: the gait stalls.
+  auto stalled = FallingMap(0.0, StepOutcome::kIntegratorFailure);
+  stalled.set_failure_steps(internal::kMaxIntegrationSteps + 1);
+  const BranchSummary b = ContinueBranch(stalled, Options(0.0, 2.0, Vec({0.0})));
+  EXPECT_EQ(b.termination, BranchTermination::kPhysicalEnd) << b.FullReport();
+  ASSERT_FALSE(b.events.empty());
+  EXPECT_EQ(b.events.back().type, BranchEventType::kNoHeelStrike) << b.FullReport();
+  EXPECT_EQ(b.events.back().outcome, StepOutcome::kNoHeelStrike);
+  EXPECT_THAT(b.events.back().message, HasSubstr("the gait stalls"));
+  EXPECT_NEAR(b.events.back().parameter, 1.0, kLocationTolerance);
+  EXPECT_THAT(b.BriefReport(), HasSubstr("ends: not_run / no_heel_strike"));
+  // Any other integrator failure stays a numerical end.
+  auto failed = FallingMap(0.0, StepOutcome::kIntegratorFailure);
+  failed.set_failure_steps(10);
+  const BranchSummary f = ContinueBranch(failed, Options(0.0, 2.0, Vec({0.0})));
+  EXPECT_EQ(f.termination, BranchTermination::kStepFailed) << f.FullReport();
+  EXPECT_EQ(f.events.back().type, BranchEventType::kEnd);
+}
+
+TEST(DegenerateGaitTest, AGaitStandingStillEndsTheBranch) {
+  // The fixed point of FallingMap is z = p, its speed 1 + z: the walker stands still at
+  // p = -1. The branch ends at the last point walking faster than 1/100 of the start's 1.
+  const auto map = FallingMap(0.0);
+  const BranchSummary b = ContinueBranch(map, Options(0.0, -1.0, Vec({0.0})));
+  ASSERT_TRUE(b.IsSolutionUsable());
+  EXPECT_EQ(b.termination, BranchTermination::kDegenerateGait) << b.FullReport();
+  EXPECT_EQ(b.events.back().type, BranchEventType::kEnd);
+  EXPECT_EQ(b.events.back().termination, BranchTermination::kDegenerateGait);
+  EXPECT_THAT(b.message, HasSubstr("degenerate gait"));
+  EXPECT_THAT(b.BriefReport(), HasSubstr("degenerate_gait"));
+  for (const BranchPoint& pt : b.points) EXPECT_GE(pt.figures.speed, 1e-2) << pt.parameter;
+  EXPECT_GT(b.points.back().parameter, -1.0);
+  // The range it covers, not the interval asked for.
+  EXPECT_THAT(b.BriefReport(), HasSubstr(fmt::format("p from {:.6g} to 0 (interval [-1, 0])",
+                                                     b.points.back().parameter)));
+  // Switched off, it reaches the interval's end.
+  ContinuationOptions o = Options(0.0, -1.0, Vec({0.0}));
+  o.degenerate_fraction = 0.0;
+  EXPECT_EQ(ContinueBranch(map, o).termination, BranchTermination::kReachedTo);
+  o.degenerate_fraction = 1.0;
+  std::string why;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_THAT(why, HasSubstr("degenerate_fraction"));
 }
 
 TEST(StartTest, NoGaitAtTheStartIsReported) {

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -99,6 +100,107 @@ TEST(ContinueCli, SimplestWalkerPeriodDoublingAndPeriodTwoBranch) {
   ASSERT_EQ(j["branches"].size(), 2u);
   EXPECT_EQ(j["branches"][1]["steps"], 2);
   EXPECT_EQ(j["model"], "simplest_walker");
+  // The table labels the period doubling; the period-2 branch covers the range from it, not
+  // the interval asked for.
+  EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(\n +\d+  PD +0\.01508)"))) << r.out;
+  EXPECT_TRUE(std::regex_search(
+      r.out, std::regex(R"(period2@[^:]*: \d+ points, gamma from 0\.0151\d* to 0\.017 )"
+                        R"(\(interval \[0\.009, 0\.017\]\))")))
+      << r.out;
+}
+
+// The rows of a continue report's tables: PT, TY and the rest of the line.
+struct TableRow {
+  int pt = 0;
+  std::string ty, rest;
+};
+std::vector<TableRow> TableRows(const std::string& out) {
+  std::vector<TableRow> rows;
+  const std::regex row(R"(^ +(\d+)  (LP|PD|NS|EP|  ) (.*)$)");
+  std::istringstream in(out);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::smatch m;
+    if (std::regex_match(line, m, row)) rows.push_back({std::stoi(m[1]), m[2], m[3]});
+  }
+  return rows;
+}
+
+TEST(ContinueCli, NaturalContinuationSaysFoldAndTheTableLabelsIt) {
+  const std::string dir = TempDir("continue_natural");
+  const CliResult r = RunCli("continue --param psi --from 0 --to 0.1 --method natural --quiet "
+                             "--csv " + dir + "/n.csv");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("    PT  TY             psi        speed       period      max|mu|  "
+                       "stability\n"),
+            std::string::npos)
+      << r.out;
+  // The range covered, up to the fold at 0.0833 (not the interval [0, 0.1]), and the end's
+  // name: fold.
+  EXPECT_TRUE(std::regex_search(
+      r.out,
+      std::regex(R"(branch psi: \d+ points, psi from 0 to 0\.0832\d* \(interval \[0, 0\.1\]\))")))
+      << r.out;
+  EXPECT_NE(r.out.find("ends: not_run / fold"), std::string::npos) << r.out;
+  const std::vector<TableRow> rows = TableRows(r.out);
+  ASSERT_FALSE(rows.empty()) << r.out;
+  EXPECT_EQ(rows.back().ty, "LP") << r.out;
+  EXPECT_NE(rows.back().rest.find("fold (natural continuation ends)"), std::string::npos);
+  // PT numbers the branch's rows in the CSV's order, every row printed (--print-every 1).
+  const Csv csv = ParseCsv(ReadFile(dir + "/n.csv"));
+  ASSERT_EQ(rows.size(), csv.rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) EXPECT_EQ(rows[i].pt, static_cast<int>(i) + 1);
+  const auto& last = csv.rows.back();
+  EXPECT_EQ(last[csv.Column("event")], "fold");
+  EXPECT_EQ(last[csv.Column("termination")], "fold");
+  EXPECT_NEAR(std::stod(last[csv.Column("value")]), 0.08327, 1e-4);
+  // --print-every 10: every tenth regular point, the last and every special point.
+  const CliResult sparse = RunCli(
+      "continue --param psi --from 0 --to 0.1 --method natural --quiet --print-every 10");
+  ASSERT_EQ(sparse.exit_code, 0) << sparse.out;
+  const std::vector<TableRow> few = TableRows(sparse.out);
+  EXPECT_LT(few.size(), rows.size() / 3);
+  EXPECT_EQ(few.back().ty, "LP");
+  EXPECT_EQ(few.back().pt, rows.back().pt);
+}
+
+TEST(ContinueCli, AGaitComingToAStandstillEndsTheBranch) {
+  // phi down to 0: the UVPDW law feeds no energy there and the speed falls to 0.
+  const std::string dir = TempDir("continue_standstill");
+  const CliResult r =
+      RunCli("continue --param phi --from 0 --to 0.01 --quiet --csv " + dir + "/p.csv");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("ends: degenerate_gait / not_run"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("the walker stands still"), std::string::npos) << r.out;
+  const std::vector<TableRow> rows = TableRows(r.out);
+  ASSERT_FALSE(rows.empty());
+  EXPECT_EQ(rows.front().ty, "EP");
+  EXPECT_NE(rows.front().rest.find("degenerate_gait"), std::string::npos);
+  const Csv csv = ParseCsv(ReadFile(dir + "/p.csv"));
+  const int ev = csv.Column("event"), speed = csv.Column("speed");
+  double fastest = 0.0, slowest = 1e9;
+  for (const auto& row : csv.rows) {
+    if (!row[ev].empty()) continue;
+    fastest = std::max(fastest, std::stod(row[speed]));
+    slowest = std::min(slowest, std::stod(row[speed]));
+  }
+  EXPECT_GE(slowest, 0.01 * 0.48) << "a standing-still point is on the branch";
+  EXPECT_GT(fastest, 0.48);
+  EXPECT_EQ(csv.rows.front()[csv.Column("termination")], "degenerate_gait");
+}
+
+TEST(ContinueCli, StopAtHelpAndErrorListTheSameEvents) {
+  const CliResult help = RunCli("continue --help");
+  EXPECT_NE(help.out.find("comma-separated: fold, period_doubling, neimark_sacker"),
+            std::string::npos)
+      << help.out;
+  const CliResult bad = RunCli("continue --param l_T --from 0.3 --to 0.4 --stop-at fall");
+  EXPECT_EQ(bad.exit_code, 2) << bad.out;
+  EXPECT_NE(bad.out.find("'fall' is not allowed: a comma-separated list of fold, "
+                         "period_doubling, neimark_sacker"),
+            std::string::npos)
+      << bad.out;
+  EXPECT_EQ(bad.out.find("singularity"), std::string::npos) << bad.out;
 }
 
 TEST(ContinueCli, SameFilesForOneAndTwoThreads) {
@@ -141,6 +243,9 @@ TEST(ContinueCli, BadInputIsRejectedWithTheFieldNamed) {
       {"continue --param l_T --from 0.3 --to 0.4 --method newton", "newton"},
       {"continue --param l_T --from 0.3 --to 0.4 --start 0.9", "start"},
       {"continue --param l_T --from 0.3 --to 0.4 --threads -2", "threads"},
+      {"continue --param l_T --from 0.3 --to 0.4 --max-step-time 0", "--max-step-time: 0"},
+      {"continue --param l_T --from 0.3 --to 0.4 --max-step-time nan", "--max-step-time"},
+      {"continue --param l_T --from 0.3 --to 0.4 --print-every 0", "--print-every"},
       {"continue --param l_T --from 0.3 --to 0.4 --csv /nonexistent/dir/x.csv", "--csv"},
       {"study fig11", "fig11"},
       {"study fig10 --out /nonexistent/dir", "--out"},
@@ -177,8 +282,25 @@ TEST(StudyCli, Fig10WritesThreeCsvFiles) {
   const std::string dir = TempDir("study_fig10");
   // One radius and coarse steps: the files and their shape, not the study's numbers
   // (fig10_study_test.cc checks those).
-  const CliResult r = RunCli("study fig10 --R 0.3 --step-scale 4 --quiet --out " + dir);
+  const CliResult r = RunCli("study fig10 --R 0.1,0.3 --step-scale 4 --quiet --out " + dir);
   ASSERT_EQ(r.exit_code, 0) << r.out;
+  // The table's columns line up: every row of a sweep as long as its header (the columns are
+  // right-aligned to their widest entry).
+  std::istringstream in(r.out);
+  std::string line;
+  std::size_t header = 0;
+  int rows = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("  R ", 0) == 0) {
+      header = line.size();
+    } else if (header > 0 && line.rfind("  0.", 0) == 0) {
+      EXPECT_EQ(line.size(), header) << r.out;
+      ++rows;
+    } else {
+      header = 0;
+    }
+  }
+  EXPECT_EQ(rows, 6) << r.out;  // two radii, three sweeps
   for (const char* name : {"l_T", "m_T", "psi"}) {
     const Csv csv = ParseCsv(ReadFile(dir + "/fig10_" + name + ".csv"));
     ASSERT_GE(csv.rows.size(), 5u) << name;

@@ -54,6 +54,7 @@ class ToyMap final : public ReturnMap {
     if (viability_) r.outcome = viability_(z, params_);
     if (!r.ok()) {
       r.message = "outside the toy map's viable region";
+      r.integration_steps = failure_steps_;
       return r;
     }
     r.z_next = map_(z, params_);
@@ -115,6 +116,9 @@ class ToyMap final : public ReturnMap {
   }
   std::unique_ptr<ReturnMap> Clone() const override { return std::make_unique<ToyMap>(*this); }
 
+  // The integrator steps a failing evaluation reports having taken (0 by default).
+  void set_failure_steps(long steps) { failure_steps_ = steps; }
+
  private:
   int dim_;
   Map map_;
@@ -122,6 +126,7 @@ class ToyMap final : public ReturnMap {
   Viability viability_;
   ToyParams params_;
   double p_lower_, p_upper_;
+  long failure_steps_ = 0;
 };
 
 inline SectionVector Vec(std::initializer_list<double> v) {

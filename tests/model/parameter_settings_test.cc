@@ -258,6 +258,21 @@ TEST(ParseAssignment, BadAssignmentsAreRefusedNamingTheField) {
               HasSubstr("--set m: 'abc'"));
 }
 
+TEST(ParseAssignment, CommasSeparateSeveralAndABadOneSetsNone) {
+  ParameterSettings s = ReadParameterFile(kTable1);
+  ParseAssignment("a=0.6,b=0.4", &s);
+  auto map = MakeReturnMap("torso_biped");
+  ApplySettings(s, map.get());
+  EXPECT_EQ(map->GetParameter("a"), 0.6);
+  EXPECT_EQ(map->GetParameter("b"), 0.4);
+  for (const std::string text : {"psi=0.05,m=abc", "psi=0.05,", "psi=0.05,,m=6"}) {
+    ParameterSettings t = TorsoBipedSettings();
+    EXPECT_THAT(InvalidArgumentMessage([&] { ParseAssignment(text, &t); }), HasSubstr("--set"))
+        << text;
+    EXPECT_TRUE(t.values.empty() && t.choices.empty()) << text;
+  }
+}
+
 TEST(ParseAssignment, GoodAssignmentsOverrideInOrder) {
   ParameterSettings s = ReadParameterFile(kTable1);
   ParseAssignment("m=6", &s);

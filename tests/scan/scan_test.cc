@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -80,7 +81,12 @@ TEST(ScanGridTest, ParsesAxesAndNumbersPointsWithTheLastAxisFastest) {
   EXPECT_EQ(g.line_length(), 51);
   EXPECT_EQ(g.Point(0), (std::vector<double>{-0.2, 0.0}));
   EXPECT_EQ(g.Point(1), (std::vector<double>{-0.2, 0.01}));
-  EXPECT_EQ(g.Point(51)[0], -0.2 + 0.3 / 60);
+  // Inner values are the decimals a person writes, not the arithmetic's last bits.
+  EXPECT_EQ(g.Point(51)[0], -0.195);
+  EXPECT_EQ(g.Point(39 * 51)[0], -0.005);  // lo + 39 (hi - lo) / 60 = -0.0050000000000000044
+  EXPECT_EQ(g.Point(40 * 51)[0], 0.0);
+  EXPECT_FALSE(std::signbit(g.Point(40 * 51)[0]));
+  EXPECT_EQ(g.Point(3)[1], 0.03);
   EXPECT_EQ(g.Point(g.size() - 1), (std::vector<double>{0.1, 0.5}));  // the ends exactly
   EXPECT_EQ(g.Spec(), "psi=-0.2:0.1:61,R=0:0.5:51");
   const Grid one = ParseGrid("m_T=5:5:1");

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -21,7 +22,8 @@ std::string_view ToString(BranchTermination t) {
     case BranchTermination::kPhysicalEnd: return "physical_end";
     case BranchTermination::kStepFailed: return "step_failed";
     case BranchTermination::kStepTooSmall: return "step_too_small";
-    case BranchTermination::kTurningPoint: return "turning_point";
+    case BranchTermination::kTurningPoint: return "fold";
+    case BranchTermination::kDegenerateGait: return "degenerate_gait";
     case BranchTermination::kMaxPoints: return "max_points";
     case BranchTermination::kStartFailed: return "start_failed";
     case BranchTermination::kSwitchFailed: return "switch_failed";
@@ -38,10 +40,30 @@ std::vector<const BranchEvent*> BranchSummary::EventsOf(BranchEventType type) co
   return out;
 }
 
+bool BranchSummary::CoveredRange(double* lo, double* hi) const {
+  bool any = false;
+  auto take = [&](double p) {
+    *lo = any ? std::min(*lo, p) : p;
+    *hi = any ? std::max(*hi, p) : p;
+    any = true;
+  };
+  for (const auto& p : points) take(p.parameter);
+  // A fold is the extreme of p between its two points.
+  for (const auto& e : events) {
+    if (e.z.size() > 0 && !e.multipliers.empty()) take(e.parameter);
+  }
+  return any;
+}
+
 std::string BranchSummary::BriefReport() const {
-  std::string out = fmt::format("branch {}{}: {} points, {} in [{}, {}]", label,
+  double lo = 0.0, hi = 0.0;
+  const std::string covered =
+      CoveredRange(&lo, &hi) ? fmt::format("{} from {:.6g} to {:.6g}", parameter, lo, hi)
+                             : fmt::format("no gait in {}", parameter);
+  std::string out = fmt::format("branch {}{}: {} points, {} (interval [{}, {}])", label,
                                 period > 1 ? fmt::format(" (period {})", period) : "",
-                                points.size(), parameter, FormatDouble(from), FormatDouble(to));
+                                points.size(), covered, FormatDouble(std::min(from, to)),
+                                FormatDouble(std::max(from, to)));
   int stable = 0;
   for (const auto& p : points) stable += p.stable ? 1 : 0;
   out += fmt::format(", {} stable", stable);
@@ -50,15 +72,33 @@ std::string BranchSummary::BriefReport() const {
       out += fmt::format("; {} at {} = {:.10g}", ToString(e.type), parameter, e.parameter);
     }
   }
-  out += fmt::format("; ends: {} / {}; {:.3f} s", ToString(backward_termination),
-                     ToString(termination), seconds);
+  out += fmt::format("; ends: {} / {}; {:.3f} s", EndName(backward_termination, true),
+                     EndName(termination, false), seconds);
   return out;
+}
+
+// The name of one end of the branch: the event type of a physical end (the outcome a
+// researcher reads: singularity, fall, no_heel_strike), else the termination.
+std::string BranchSummary::EndName(BranchTermination t, bool backward) const {
+  if (t != BranchTermination::kPhysicalEnd) return std::string(ToString(t));
+  // The physical end event of that leg: the first event (backward) or the last.
+  const BranchEvent* end = nullptr;
+  for (const auto& e : events) {
+    if (e.termination != BranchTermination::kPhysicalEnd) continue;
+    if (end == nullptr || !backward) end = &e;
+  }
+  return end == nullptr ? std::string(ToString(t)) : std::string(ToString(end->type));
 }
 
 std::string BranchSummary::FullReport() const {
   std::string out = fmt::format(
       "Branch {} (period {}) in {} from {} to {}, method {}\n", label, period, parameter,
       FormatDouble(from), FormatDouble(to), ToString(method));
+  double lo = 0.0, hi = 0.0;
+  if (CoveredRange(&lo, &hi)) {
+    out += fmt::format("  covers        {} = {} .. {}\n", parameter, FormatDouble(lo),
+                       FormatDouble(hi));
+  }
   if (!origin.empty()) out += "  origin        " + origin + "\n";
   for (const auto& [name, value] : settings) {
     out += fmt::format("  setting       {} = {}\n", name, FormatDouble(value));
@@ -131,7 +171,11 @@ void ReportStart(const ContinuationOptions& o, const Point& start) {
   pr.label = o.label;
   pr.points = 1;
   pr.parameter = start.p;
-  pr.stable = start.multipliers.front().abs < 1.0;
+  pr.max_multiplier_abs = start.multipliers.front().abs;
+  pr.stable = pr.max_multiplier_abs < 1.0;
+  const GaitFigures f = FiguresOf(start.record);
+  pr.speed = f.speed;
+  pr.period = f.period;
   o.progress(pr);
 }
 

@@ -94,7 +94,9 @@ Row EventRow(const BranchEvent& e, int n) {
   r.multipliers = &e.multipliers;
   r.arclength = e.arclength;
   r.bracket = e.bracket;
-  if (!IsBifurcation(e.type)) r.termination = std::string(ToString(e.termination));
+  if (e.termination != BranchTermination::kNotRun) {
+    r.termination = std::string(ToString(e.termination));
+  }
   r.message = e.message;
   return r;
 }
@@ -127,11 +129,79 @@ std::string BranchesCsv(const std::vector<BranchSummary>& branches, const Return
   return out;
 }
 
-std::string BranchesText(const std::vector<BranchSummary>& branches) {
+std::string BranchesText(const std::vector<BranchSummary>& branches, int every) {
   std::string out;
   for (const auto& b : branches) out += b.BriefReport() + "\n";
   out += "\n";
-  for (const auto& b : branches) out += b.FullReport() + "\n";
+  for (const auto& b : branches) out += b.FullReport() + "\n" + BranchTable(b, every) + "\n";
+  return out;
+}
+
+std::string_view TableLabel(const BranchEvent& e) {
+  switch (e.type) {
+    case BranchEventType::kFold: return "LP";
+    case BranchEventType::kPeriodDoubling: return "PD";
+    case BranchEventType::kNeimarkSacker: return "NS";
+    default: return "EP";
+  }
+}
+
+namespace {
+
+// What a special point is, in the table's last column.
+std::string TableNote(const BranchEvent& e) {
+  if (e.termination == BranchTermination::kPhysicalEnd) return std::string(ToString(e.type));
+  if (e.termination != BranchTermination::kNotRun) {
+    std::string note(ToString(e.termination));
+    if (e.termination == BranchTermination::kTurningPoint) note += " (natural continuation ends)";
+    return note;
+  }
+  std::string note = fmt::format("{}, mu = {:+.6f}", ToString(e.type), e.critical.re);
+  if (e.critical.im != 0.0) note += fmt::format(" {:+.6f}i", e.critical.im);
+  if (!e.located) note += ", not located";
+  return note;
+}
+
+std::string TableRow(int pt, std::string_view ty, double p, const GaitFigures* f,
+                     double max_abs, bool stable, const std::string& note) {
+  std::string out = fmt::format("{:>6}  {:<2}  {:>14.8g}", pt, ty, p);
+  if (f != nullptr) {
+    out += fmt::format("  {:>11.6g}  {:>11.6g}  {:>11.8f}  {:<8}", f->speed, f->period, max_abs,
+                       stable ? "stable" : "unstable");
+  } else {
+    out += fmt::format("  {:>11}  {:>11}  {:>11}  {:<8}", "-", "-", "-", "-");
+  }
+  if (!note.empty()) out += "  " + note;
+  while (!out.empty() && out.back() == ' ') out.pop_back();
+  return out + "\n";
+}
+
+}  // namespace
+
+std::string BranchTable(const BranchSummary& b, int every) {
+  if (every < 1) every = 1;
+  std::string out = fmt::format("{:>6}  {:<2}  {:>14}  {:>11}  {:>11}  {:>11}  {}\n", "PT", "TY",
+                                b.parameter, "speed", "period", "max|mu|", "stability");
+  int row = 0;
+  auto events_after = [&](int i) {
+    for (const auto& e : b.events) {
+      if (e.after_point != i) continue;
+      ++row;
+      const bool gait = e.z.size() > 0 && !e.multipliers.empty();
+      out += TableRow(row, TableLabel(e), e.parameter, gait ? &e.figures : nullptr,
+                      gait ? e.multipliers.front().abs : 0.0, e.stable, TableNote(e));
+    }
+  };
+  events_after(-1);
+  const int n = static_cast<int>(b.points.size());
+  for (int i = 0; i < n; ++i) {
+    ++row;
+    const BranchPoint& p = b.points[static_cast<std::size_t>(i)];
+    if (i % every == 0 || i + 1 == n) {
+      out += TableRow(row, "", p.parameter, &p.figures, p.max_multiplier_abs, p.stable, "");
+    }
+    events_after(i);
+  }
   return out;
 }
 

@@ -86,6 +86,9 @@ bool ContinuationOptions::IsValid(std::string* why) const {
   if (!(switch_offset > 0 && switch_offset < 1))
     return fail(fmt::format("switch_offset = {} is out of range: allowed 0 < offset < 1",
                             switch_offset));
+  if (!(degenerate_fraction >= 0 && degenerate_fraction < 1))
+    return fail(fmt::format("degenerate_fraction = {} is out of range: allowed 0 <= f < 1 (0: off)",
+                            degenerate_fraction));
   std::string inner;
   if (!start_solver.IsValid(&inner)) return fail("start_solver: " + inner);
   return true;

@@ -11,8 +11,28 @@
 #include "gaitcont/poincare/fixed_point.h"
 #include "gaitcont/poincare/floquet.h"
 #include "gaitcont/poincare/gait.h"
+#include "gaitcont/sim/stance_loop.h"
 
 namespace gaitcont::internal {
+
+namespace {
+
+// The outcome and message of a failed step as the continuation names it: an integrator that
+// ran out of steps before the heel strike is the same stall as a step that does not strike
+// within the time limit (the gait slows down without bound), so both are no_heel_strike.
+StepOutcome NamedOutcome(const StepRecord& r, std::string* message) {
+  if (r.outcome == StepOutcome::kIntegratorFailure &&
+      r.integration_steps > kMaxIntegrationSteps) {
+    *message = fmt::format(
+        "no heel strike within {} integrator steps (t = {:.6g} s): the gait stalls",
+        kMaxIntegrationSteps, r.duration);
+    return StepOutcome::kNoHeelStrike;
+  }
+  *message = r.message;
+  return r.outcome;
+}
+
+}  // namespace
 
 BVec ParameterAxis(int n) {
   BVec e = BVec::Zero(n + 1);
@@ -104,10 +124,11 @@ bool Continuer::Evaluate(const BVec& y, Point* pt, Failure* f, bool with_dp) {
   }
   pt->has_dp = with_dp;
   if (!pt->record.ok()) {
+    std::string why;
     f->kind = Failure::kStep;
-    f->outcome = pt->record.outcome;
-    f->message = fmt::format("{} at {} = {}: {}", ToString(pt->record.outcome), o_.parameter,
-                             FormatDouble(pt->p), pt->record.message);
+    f->outcome = NamedOutcome(pt->record, &why);
+    f->message = fmt::format("{} at {} = {}: {}", ToString(f->outcome), o_.parameter,
+                             FormatDouble(pt->p), why);
     return false;
   }
   pt->F = pt->record.z_next - y.head(n_);
@@ -128,10 +149,10 @@ bool Continuer::Plain(const SectionVector& z, double p, SectionVector* out, Fail
   if (input_work != nullptr) *input_work = r.input_work;
   ++summary_->map_evaluations;
   if (!r.ok()) {
+    std::string why;
     f->kind = Failure::kStep;
-    f->outcome = r.outcome;
-    f->message = fmt::format("a finite-difference step in {} failed: {}", o_.parameter,
-                             r.message);
+    f->outcome = NamedOutcome(r, &why);
+    f->message = fmt::format("a finite-difference step in {} failed: {}", o_.parameter, why);
     return false;
   }
   *out = r.z_next;

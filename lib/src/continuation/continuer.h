@@ -174,6 +174,8 @@ class Continuer {
   StepResult AfterPoint(Walk* w, Point next, std::optional<double> bound, Leg* leg);
   void AdaptStep(int iterations, double* h) const;
   void Accept(Point pt, Leg* leg);
+  // A reason when the gait at pt has degenerated to standing still (degenerate_fraction).
+  std::optional<std::string> Degenerate(const Point& pt) const;
   void End(Leg* leg, const Point& last, BranchTermination t, std::string message);
 
   // Events and the boundary of the branch (event_location.cc).
@@ -192,6 +194,9 @@ class Continuer {
   double fd_step_ = 0.0;
   double current_p_ = 0.0;
   double start_ = std::numeric_limits<double>::quiet_NaN();
+  // The leg's start: its tangent's p-component (natural continuation's fold test) and its
+  // speed and step length (the scale of a degenerate gait).
+  double leg_start_tp_ = 1.0, start_speed_ = 0.0, start_step_length_ = 0.0;
   double qstart_ = std::numeric_limits<double>::quiet_NaN();
   int sign_ = 1;
 };

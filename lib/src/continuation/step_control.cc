@@ -10,10 +10,16 @@
 #include <cmath>
 #include <utility>
 
+#include "gaitcont/poincare/gait.h"
+
 namespace gaitcont::internal {
 
 void Continuer::RunLeg(const Point& start, int sign, Leg* leg) {
   sign_ = sign;
+  leg_start_tp_ = std::abs(start.tangent[n_]);
+  const GaitFigures f0 = FiguresOf(start.record);
+  start_speed_ = std::abs(f0.speed);
+  start_step_length_ = std::abs(f0.step_length);
   Walk w;
   w.base = start;
   w.h = h0_;
@@ -101,13 +107,23 @@ Continuer::StepResult Continuer::AfterFailure(Walk* w, const Failure& f, Leg* le
   }
   w->h *= 0.5;
   if (w->h < hmin_) {
+    // Natural continuation fails next to a fold, where the branch turns back in p: the
+    // tangent's p-component has fallen toward 0 (from the leg's start).
     const bool natural = o_.method == ContinuationMethod::kNaturalParameter;
+    const double tp = std::abs(w->base.tangent[n_]);
     r.kind = StepResult::kEnded;
-    r.termination = natural && std::abs(w->base.tangent[n_]) < 0.1
-                        ? BranchTermination::kTurningPoint
-                        : BranchTermination::kStepTooSmall;
-    r.message = fmt::format("no correction at steps down to {} (min_step): {}",
-                            FormatDouble(hmin_ * sigma_), f.message);
+    if (natural && (tp < 0.1 || tp < 0.25 * leg_start_tp_)) {
+      r.termination = BranchTermination::kTurningPoint;
+      r.message = fmt::format(
+          "fold near {} = {}: the branch turns back (tangent p-component {:.2g}, {:.2g} at the "
+          "start), which natural-parameter continuation cannot pass; pseudo-arclength "
+          "(arclength) passes it",
+          o_.parameter, FormatDouble(w->base.p), tp, leg_start_tp_);
+    } else {
+      r.termination = BranchTermination::kStepTooSmall;
+      r.message = fmt::format("no correction at steps down to {} (min_step): {}",
+                              FormatDouble(hmin_ * sigma_), f.message);
+    }
   }
   return r;
 }
@@ -130,9 +146,17 @@ Continuer::StepResult Continuer::AfterPoint(Walk* w, Point next, std::optional<d
   if (reversed) {
     r.kind = StepResult::kEnded;
     r.termination = BranchTermination::kTurningPoint;
-    r.message =
-        "natural-parameter continuation cannot pass the turning point here; use "
-        "pseudo-arclength";
+    r.message = fmt::format(
+        "fold near {} = {}: the branch turns back, which natural-parameter continuation "
+        "cannot pass; pseudo-arclength (arclength) passes it",
+        o_.parameter, FormatDouble(base.p));
+    return r;
+  }
+  // A gait that has degenerated to standing still ends the leg at the last proper gait.
+  if (const auto why = Degenerate(next)) {
+    r.kind = StepResult::kEnded;
+    r.termination = BranchTermination::kDegenerateGait;
+    r.message = *why;
     return r;
   }
   // A corrected point past a bound: the last point exactly on it.
@@ -191,16 +215,39 @@ void Continuer::Accept(Point pt, Leg* leg) {
     pr.label = o_.label;
     pr.points = static_cast<int>(leg->points.size());
     pr.parameter = p.p;
-    pr.stable = !p.multipliers.empty() && p.multipliers.front().abs < 1.0;
+    pr.max_multiplier_abs = p.multipliers.empty() ? 0.0 : p.multipliers.front().abs;
+    pr.stable = !p.multipliers.empty() && pr.max_multiplier_abs < 1.0;
+    const GaitFigures f = FiguresOf(p.record);
+    pr.speed = f.speed;
+    pr.period = f.period;
     o_.progress(pr);
   }
 }
 
+std::optional<std::string> Continuer::Degenerate(const Point& pt) const {
+  const double frac = o_.degenerate_fraction;
+  if (!(frac > 0) || !pt.record.ok()) return std::nullopt;
+  const GaitFigures f = FiguresOf(pt.record);
+  const bool slow = start_speed_ > 0 && std::abs(f.speed) < frac * start_speed_;
+  const bool short_step =
+      start_step_length_ > 0 && std::abs(f.step_length) < frac * start_step_length_;
+  if (!slow && !short_step) return std::nullopt;
+  return fmt::format(
+      "degenerate gait at {} = {}: the walker stands still (speed {:.3g}, step length {:.3g}; "
+      "below {:g} of the start's {:.3g} and {:.3g})",
+      o_.parameter, FormatDouble(pt.p), f.speed, f.step_length, frac, start_speed_,
+      start_step_length_);
+}
+
 void Continuer::End(Leg* leg, const Point& last, BranchTermination t, std::string message) {
-  BranchEvent e = EventAt(BranchEventType::kEnd, last);
+  const BranchEventType type =
+      t == BranchTermination::kTurningPoint ? BranchEventType::kFold : BranchEventType::kEnd;
+  BranchEvent e = EventAt(type, last);
   e.termination = t;
   e.message = message;
-  e.located = true;
+  // A fold met by natural continuation lies within about the last failed step beyond.
+  e.located = t != BranchTermination::kTurningPoint;
+  if (!e.located) e.bracket = hmin_ * sigma_;
   leg->events.push_back({std::move(e), static_cast<int>(leg->points.size()) + 1});
   leg->termination = t;
   leg->message = std::move(message);

@@ -36,7 +36,9 @@ void to_json(OrderedJson& j, const BranchEvent& e) {
   if (IsBifurcation(e.type)) {
     j["critical"] = e.critical;
     j["test_value"] = JsonNumber(e.test_value);
-  } else {
+  }
+  // The ends of a branch (a fold that natural continuation cannot pass is one).
+  if (!IsBifurcation(e.type) || e.termination != BranchTermination::kNotRun) {
     j["termination"] = std::string(ToString(e.termination));
     j["outcome"] = std::string(ToString(e.outcome));
   }

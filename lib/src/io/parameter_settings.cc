@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <utility>
 #include <sstream>
 #include <stdexcept>
 
@@ -249,6 +250,18 @@ ParameterSettings ReadParameterFile(const std::string& path, std::string_view mo
 }
 
 void ParseAssignment(std::string_view text, ParameterSettings* s) {
+  // "a=0.6,b=0.4": each in turn on a copy, kept only when all are good.
+  if (text.find(',') != std::string_view::npos) {
+    ParameterSettings all = *s;
+    std::size_t begin = 0;
+    while (begin <= text.size()) {
+      const std::size_t end = std::min(text.find(',', begin), text.size());
+      ParseAssignment(text.substr(begin, end - begin), &all);
+      begin = end + 1;
+    }
+    *s = std::move(all);
+    return;
+  }
   const std::size_t eq = text.find('=');
   if (eq == std::string_view::npos || eq == 0) {
     throw std::invalid_argument(

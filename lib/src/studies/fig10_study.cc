@@ -6,6 +6,8 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "gaitcont/continuation/branch_output.h"
 #include "gaitcont/continuation/gait_finder.h"
@@ -239,13 +241,16 @@ std::string Fig10Report(const Fig10Study& study) {
     const StudySweep& sw = study.sweeps[s];
     out += fmt::format("\n{} in [{}, {}], started at {}\n", sw.parameter, FormatDouble(sw.from),
                        FormatDouble(sw.to), FormatDouble(sw.start));
-    out += fmt::format("  {:<6} {:>7} {:>9} {:>22} {:>22} {:>9} {:>9}\n", "R", "points",
-                       "v(start)", "stable from (end)", "stable to (end)", "v(from)", "v(to)");
+    // The rows first, so that each column is as wide as its widest entry.
+    std::vector<std::vector<std::string>> rows = {
+        {"R", "points", "v(start)", "stable from (end)", "stable to (end)", "v(from)", "v(to)"}};
+    std::vector<std::string> notes;  // a row that is a sentence rather than columns
     for (std::size_t r = 0; r < study.foot_radii.size(); ++r) {
       const BranchSummary& b = study.branch(s, r);
+      const std::string radius = FormatDouble(study.foot_radii[r]);
       if (!b.IsSolutionUsable()) {
-        out += fmt::format("  {:<6} no gait at the start: {}\n", FormatDouble(study.foot_radii[r]),
-                           b.message);
+        rows.push_back({radius});
+        notes.push_back("no gait at the start: " + b.message);
         continue;
       }
       double v_start = 0.0;
@@ -254,15 +259,32 @@ std::string Fig10Report(const Fig10Study& study) {
       }
       const StableRange sr = StableRangeOf(b);
       if (!sr.exists) {
-        out += fmt::format("  {:<6} {:>7} {:>9.5f}   the start gait is unstable\n",
-                           FormatDouble(study.foot_radii[r]), b.points.size(), v_start);
+        rows.push_back(
+            {radius, fmt::format("{}", b.points.size()), fmt::format("{:.5f}", v_start)});
+        notes.push_back("the start gait is unstable");
         continue;
       }
-      out += fmt::format("  {:<6} {:>7} {:>9.5f} {:>22} {:>22} {:>9.5f} {:>9.5f}\n",
-                         FormatDouble(study.foot_radii[r]), b.points.size(), v_start,
-                         fmt::format("{:.6g} ({})", sr.lower, sr.lower_end),
-                         fmt::format("{:.6g} ({})", sr.upper, sr.upper_end), sr.speed_at_lower,
-                         sr.speed_at_upper);
+      rows.push_back({radius, fmt::format("{}", b.points.size()), fmt::format("{:.5f}", v_start),
+                      fmt::format("{:.6g} ({})", sr.lower, sr.lower_end),
+                      fmt::format("{:.6g} ({})", sr.upper, sr.upper_end),
+                      fmt::format("{:.5f}", sr.speed_at_lower),
+                      fmt::format("{:.5f}", sr.speed_at_upper)});
+      notes.emplace_back();
+    }
+    std::vector<std::size_t> width(7, 0);
+    for (const auto& row : rows) {
+      for (std::size_t k = 0; k < row.size(); ++k) width[k] = std::max(width[k], row[k].size());
+    }
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const auto& row = rows[i];
+      std::string line = "  ";
+      for (std::size_t k = 0; k < row.size(); ++k) {
+        // The radius left-aligned, the numbers and ranges right-aligned.
+        line += k == 0 ? fmt::format("{:<{}}", row[k], width[k])
+                       : fmt::format(" {:>{}}", row[k], width[k]);
+      }
+      if (i > 0 && !notes[i - 1].empty()) line += "  " + notes[i - 1];
+      out += line + "\n";
     }
   }
   return out;

@@ -20,7 +20,10 @@
 // narrower than event_tolerance in the parameter. A branch along which the step starts to fail
 // ends there: the boundary is located by bisection between the last good point and the
 // failing one, to end_tolerance, and named by the failure (controller singularity, fall,
-// no heel strike; an integrator failure or a non-finite state ends it as `end`/step_failed).
+// no heel strike; an integrator that runs out of steps before the heel strike is a stall, no
+// heel strike too; any other integrator failure or a non-finite state ends it as
+// `end`/step_failed). A branch whose gait degenerates to standing still (speed or step
+// length below degenerate_fraction of the start's) ends there as `end`/degenerate_gait.
 //
 // Bad options throw std::invalid_argument naming the field; numerical outcomes (no gait at
 // the start, a corrector that fails at the smallest step) are reported in the summary.
@@ -56,6 +59,9 @@ struct ContinuationProgress {
   int points = 0;          // points accepted so far
   double parameter = 0.0;  // at the last point
   bool stable = false;
+  double speed = 0.0;               // the gait figures of the last point
+  double period = 0.0;
+  double max_multiplier_abs = 0.0;  // the largest |multiplier| there
 };
 
 struct ContinuationOptions {
@@ -108,6 +114,9 @@ struct ContinuationOptions {
   // extra map evaluation per point); off: the monitor minimum is taken at the integrator's
   // steps and the drift is not tracked.
   bool refine_figures = false;
+  // A point whose speed or step length is below this fraction of the start gait's is a
+  // degenerate gait (the walker standing still): the branch ends before it. 0: never.
+  double degenerate_fraction = 1e-2;
   // The period-2 branch of a period doubling is started this far (inf-norm of z) from the
   // located period-1 point, along the critical eigenvector.
   double switch_offset = 1e-3;
@@ -128,7 +137,8 @@ enum class BranchTermination {
   kPhysicalEnd,     // beyond a located parameter the step fails (singularity, fall, ...)
   kStepFailed,      // ... fails numerically (integrator failure, non-finite state)
   kStepTooSmall,    // the corrector failed at steps below min_step (the message says why)
-  kTurningPoint,    // natural-parameter continuation met a fold it cannot pass
+  kTurningPoint,    // natural-parameter continuation met a fold it cannot pass ("fold")
+  kDegenerateGait,  // the gait degenerates to standing still (speed or step length -> 0)
   kMaxPoints,       // max_points accepted
   kStartFailed,     // no gait at the start (the start solver's message)
   kSwitchFailed,    // branch switching found no period-2 gait next to the period doubling
@@ -197,6 +207,14 @@ struct [[nodiscard]] BranchSummary {
   // A branch with at least one point (the start was found).
   bool IsSolutionUsable() const { return !points.empty(); }
   std::vector<const BranchEvent*> EventsOf(BranchEventType type) const;
+  // The parameter range the branch covers (its points and located events with a gait), not
+  // the interval asked for; false when it has no gait.
+  bool CoveredRange(double* lo, double* hi) const;
+  // How one end reads: a physical end by its event (singularity, fall, no_heel_strike), any
+  // other by its termination (reached_to, fold, degenerate_gait, ...).
+  std::string EndName(BranchTermination termination, bool backward) const;
+  // One line: the points, the range covered (and the interval asked for), the bifurcations,
+  // the ends.
   std::string BriefReport() const;
   std::string FullReport() const;
 };

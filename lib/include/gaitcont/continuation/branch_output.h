@@ -22,6 +22,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "gaitcont/continuation/branch.h"
@@ -30,7 +31,19 @@ namespace gaitcont {
 
 // `map` supplies the section names.
 std::string BranchesCsv(const std::vector<BranchSummary>& branches, const ReturnMap& map);
-// One BriefReport line per branch, then each branch's events.
-std::string BranchesText(const std::vector<BranchSummary>& branches);
+// One BriefReport line per branch, then each branch's report and its table (BranchTable).
+std::string BranchesText(const std::vector<BranchSummary>& branches, int every = 1);
+
+// The table of a branch, as AUTO prints one: a row per point and per event in branch order,
+//   PT   the row's number along the branch (its row among the branch's rows of the CSV)
+//   TY   the label of a special point: LP fold, PD period doubling, NS Neimark-Sacker, EP an
+//        end of the branch; empty for a regular point
+//   the parameter, speed, period, max |mu| and stability (stable / unstable), and for a
+//   special point what it is: an end's reason (reached_to, fold, no_heel_strike, fall,
+//   singularity, degenerate_gait, ...), a bifurcation's critical multiplier.
+// Only every `every`-th regular point is printed (and the last); special points always.
+std::string BranchTable(const BranchSummary& branch, int every = 1);
+// The label of an event in the table (LP, PD, NS, EP).
+std::string_view TableLabel(const BranchEvent& event);
 
 }  // namespace gaitcont

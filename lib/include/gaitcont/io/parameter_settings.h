@@ -32,7 +32,8 @@ ParameterSettings ReadParameterFile(const std::string& path, std::string_view mo
 ParameterSettings ParseParameterDocument(std::string_view text, std::string_view source,
                                          std::string_view model = {});
 
-// Adds one `KEY=VALUE` (from --set) to *settings, checked against the model's parameters.
+// Adds `KEY=VALUE` (from --set), or several separated by commas (`a=0.6,b=0.4`), to
+// *settings, checked against the model's parameters; a bad one leaves *settings unchanged.
 void ParseAssignment(std::string_view text, ParameterSettings* settings);
 
 // Applies the settings to the map (validated as a whole).

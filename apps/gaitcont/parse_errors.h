@@ -1,0 +1,23 @@
+// The command line's own words for CLI11's parse errors: an unknown subcommand or option
+// with the nearest name ("unknown subcommand 'gati' (did you mean 'gait'?)"), a flag given
+// more often than it may be ("--for: given 2 times; allowed once").
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+#include <vector>
+
+namespace gaitcont::cli {
+
+// The candidate nearest to `word` by edit distance (a swap of two neighbours is one edit),
+// when it is near enough to be a typing error (at most 2 edits, and at most half the word's
+// length); empty otherwise.
+std::string NearestName(const std::string& word, const std::vector<std::string>& candidates);
+
+// The message for a parse error of `app` (the program) given `args` (argv without the
+// program's name), without the "gaitcont: " in front.
+std::string ParseErrorMessage(const CLI::App& app, const CLI::ParseError& error,
+                              const std::vector<std::string>& args);
+
+}  // namespace gaitcont::cli

@@ -1,0 +1,85 @@
+// The command line's own parse errors: a mistyped subcommand or option with the nearest name,
+// a flag given twice named, and `--set` with several assignments at once.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "cli/cli_test_util.h"
+#include "gaitcont/models.h"
+
+namespace gaitcont {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
+using testing::CliResult;
+using testing::RunCliArgs;
+
+TEST(CommandLine, AMistypedSubcommandIsNamedWithTheNearestOne) {
+  const CliResult r = RunCliArgs({"gati"});
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("unknown subcommand 'gati' (did you mean 'gait'?)"));
+  // Nothing near: no suggestion.
+  const CliResult far = RunCliArgs({"xyzzyplugh"});
+  EXPECT_EQ(far.exit_code, 2) << far.out;
+  EXPECT_THAT(far.out, HasSubstr("unknown subcommand 'xyzzyplugh'"));
+  EXPECT_THAT(far.out, Not(HasSubstr("did you mean")));
+}
+
+TEST(CommandLine, AMistypedOptionIsNamedWithTheNearestOne) {
+  const CliResult r = RunCliArgs({"gait", "--sett", "psi=0.01"});
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("gait: unknown option '--sett' (did you mean '--set'?)"));
+  const CliResult eq = RunCliArgs({"continue", "--parm=l_T", "--from", "0", "--to", "1"});
+  EXPECT_EQ(eq.exit_code, 2) << eq.out;
+  EXPECT_THAT(eq.out, HasSubstr("unknown option '--parm' (did you mean '--param'?)"));
+}
+
+TEST(CommandLine, AFlagGivenTwiceIsNamed) {
+  const CliResult r = RunCliArgs({"continue", "--param", "l_T", "--from", "0", "--to", "1",
+                                  "--for", "R=0.1", "--for", "R=0.2"});
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("--for: given 2 times; allowed once"));
+}
+
+TEST(CommandLine, SetTakesSeveralAssignmentsSeparatedByCommas) {
+  const CliResult both = RunCliArgs({"simulate", "--steps", "1", "--set", "a=0.6,b=0.4"});
+  const CliResult apart =
+      RunCliArgs({"simulate", "--steps", "1", "--set", "a=0.6", "--set", "b=0.4"});
+  EXPECT_EQ(both.exit_code, apart.exit_code) << both.out;
+  EXPECT_EQ(both.out, apart.out);
+  const CliResult neither = RunCliArgs({"simulate", "--steps", "1"});
+  EXPECT_NE(both.out, neither.out);  // the assignments took effect
+  const CliResult bad = RunCliArgs({"simulate", "--steps", "1", "--set", "a=0.6,b"});
+  EXPECT_EQ(bad.exit_code, 2) << bad.out;
+  EXPECT_THAT(bad.out, HasSubstr("--set: 'b' is not KEY=VALUE"));
+}
+
+TEST(CommandLine, ModelsListsParametersInAlignedColumns) {
+  const CliResult r = RunCliArgs({"models"});
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  for (const ModelInfo& m : ListModels()) {
+    const std::size_t block = r.out.find(m.name + "\n");
+    ASSERT_NE(block, std::string::npos) << m.name;
+    // Each parameter's line: "default" and the description start in the same column.
+    std::size_t default_at = std::string::npos, description_at = std::string::npos;
+    for (const auto& p : m.parameters) {
+      const std::size_t start = r.out.find("\n    " + p.name + " ", block);
+      ASSERT_NE(start, std::string::npos) << p.name;
+      const std::string line = r.out.substr(start + 1, r.out.find('\n', start + 1) - start - 1);
+      const std::size_t d = line.find(" default "), e = line.rfind(p.description);
+      ASSERT_NE(e, std::string::npos) << line;
+      if (default_at == std::string::npos) {
+        default_at = d;
+        description_at = e;
+      }
+      EXPECT_EQ(d, default_at) << m.name << ": " << line;
+      EXPECT_EQ(e, description_at) << m.name << ": " << line;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace gaitcont
