@@ -1,4 +1,5 @@
-// gaitcont optimize: the fastest stable gait over named parameters at fixed tan(phi).
+// gaitcont optimize: the fastest (or most stable, or least costly at a target speed) stable
+// gait over named parameters at fixed tan(phi).
 #include <fmt/format.h>
 
 #include <iostream>
@@ -7,6 +8,7 @@
 #include "gaitcont/common/output_file.h"
 #include "gaitcont/optimize/gait_optimizer.h"
 #include "gaitcont/io/json.h"
+#include "gaitcont/io/parameter_document.h"
 #include "gaitcont/io/specs.h"
 
 namespace gaitcont::cli {
@@ -14,22 +16,34 @@ namespace gaitcont::cli {
 Command AddOptimizeCommand(CLI::App& app) {
   struct Args {
     ModelOptions model;
-    std::string vars = "psi,R", bounds, algorithm = "direct-l", json;
+    std::string vars = "psi,R", bounds, algorithm = "direct-l", json, save_params;
+    std::string objective = "speed";
     GaitOptimizationOptions options;
     bool no_polish = false, quiet = false;
   };
   auto args = std::make_shared<Args>();
   GaitOptimizationOptions& o = args->options;
   auto* sub = app.add_subcommand(
-      "optimize", "Maximise walking speed over named parameters: the fastest stable gait");
+      "optimize",
+      "Optimise a stable gait over named parameters: the fastest (default), the most stable, "
+      "or the least specific resistance at a target speed");
   args->model.Add(sub);
   sub->add_option("--vars", args->vars,
                   "Parameters to optimise, comma-separated (phi may be named too, but then "
                   "tan(phi) is not held fixed)")
       ->capture_default_str();
   sub->add_option("--bounds", args->bounds,
-                  "Bounds NAME=LOWER:UPPER,... (defaults psi=-0.3:0.3, R=0:0.5; other names "
-                  "need bounds)");
+                  "Bounds NAME=LOWER:UPPER,... in the parameters' units (see `gaitcont models`; "
+                  "defaults psi=-0.3:0.3 rad, R=0:0.5 m; other names need bounds)");
+  sub->add_option("--objective", args->objective,
+                  "speed (maximise v), stability_margin (maximise 1 - max |multiplier|) or "
+                  "specific_resistance (minimise it at --target-speed)")
+      ->capture_default_str();
+  sub->add_option("--target-speed", o.target_speed,
+                  "The speed of the specific_resistance objective (m/s)");
+  sub->add_option("--speed-tolerance", o.speed_tolerance,
+                  "How far from --target-speed the gait may walk (m/s)")
+      ->capture_default_str();
   sub->add_option("--algorithm", args->algorithm,
                   "cobyla (local, from the current parameters), direct-l (global, deterministic), "
                   "mlsl or isres (global, seeded)")
@@ -55,11 +69,15 @@ Command AddOptimizeCommand(CLI::App& app) {
   sub->add_flag("--no-polish", args->no_polish, "Skip the COBYLA polish after a global algorithm");
   sub->add_flag("--quiet", args->quiet, "No progress lines on stderr");
   sub->add_option("--json", args->json, "Write the result as JSON");
+  sub->add_option("--save-params", args->save_params,
+                  "Write the optimum's parameter set as a parameter file (YAML) that --params "
+                  "reads");
   sub->footer(
       "Exit status: 0 a feasible optimum was found, 3 none (the reason printed), 2 bad input.");
   return {sub, [args, sub]() {
             Args& a = *args;
             CheckFiles(*sub, {{"--json", a.json, FileUse::kOutput},
+                              {"--save-params", a.save_params, FileUse::kOutput},
                               {"--params", a.model.params_file, FileUse::kInput}});
             auto map = a.model.Build();
             GaitOptimizationOptions options = a.options;
@@ -74,30 +92,61 @@ Command AddOptimizeCommand(CLI::App& app) {
             options.optimizer.algorithm =
                 WithFlag("--algorithm", [&] { return OptimizationAlgorithmFromString(a.algorithm); });
             options.optimizer.polish = !a.no_polish;
+            options.objective =
+                WithFlag("--objective", [&] { return GaitObjectiveFromString(a.objective); });
+            if (options.objective != GaitObjective::kSpecificResistance &&
+                sub->get_option("--target-speed")->count() > 0) {
+              throw std::invalid_argument(
+                  "--target-speed: allowed only with --objective specific_resistance");
+            }
             std::string why;
             if (!options.IsValid(&why)) {
               throw std::invalid_argument(NameFlag(
                   why, {{"optimizer.max_global_evaluations", "--max-evaluations"},
                         {"optimizer.max_local_evaluations", "--max-local-evaluations"},
                         {"optimizer.xtol", "--xtol"}, {"optimizer.max_seconds", "--max-seconds"},
-                        {"margin", "--margin"}, {"min_thetaH_dot", "--min-thetaH-dot"}, {"variables", "--vars"}}));
+                        {"margin", "--margin"}, {"min_thetaH_dot", "--min-thetaH-dot"},
+                        {"variables", "--vars"}, {"target_speed", "--target-speed"},
+                        {"speed_tolerance", "--speed-tolerance"}}));
             }
             if (!a.quiet) {
               // Progress every 100 evaluations and at each change of phase.
               auto last_phase = std::make_shared<std::string>();
-              options.optimizer.progress = [last_phase](const OptimizerProgress& p) {
+              const GaitObjective objective = options.objective;
+              options.optimizer.progress = [last_phase, objective](const OptimizerProgress& p) {
                 if (p.phase != *last_phase || p.evaluations % 100 == 0) {
                   *last_phase = std::string(p.phase);
-                  std::cerr << fmt::format(
-                      "optimize: {} evaluation {}: best speed {}\n", p.phase, p.evaluations,
-                      p.feasible_found ? fmt::format("{:.9f} m/s", p.best_objective)
-                                       : std::string("(none feasible yet)"));
+                  std::string best = "(none feasible yet)";
+                  if (p.feasible_found) {
+                    best = objective == GaitObjective::kSpeed
+                               ? fmt::format("{:.9f} m/s", p.best_objective)
+                           : objective == GaitObjective::kStabilityMargin
+                               ? fmt::format("{:.9f}", p.best_objective)
+                               : fmt::format("{:.9f}", -p.best_objective);
+                  }
+                  std::cerr << fmt::format("optimize: {} evaluation {}: best {} {}\n", p.phase,
+                                           p.evaluations, ToString(objective), best);
                 }
               };
             }
             const GaitOptimizationSummary s = OptimizeGait(*map, options);
             std::cout << s.FullReport();
             if (!a.json.empty()) WriteFileAtomically(a.json, GaitOptimizationReportJson(*map, s));
+            if (!a.save_params.empty()) {
+              if (!s.feasible_found) {
+                std::cerr << "optimize: no optimum: --save-params not written\n";
+              } else {
+                auto best = map->Clone();
+                std::vector<std::pair<std::string, double>> values;
+                for (std::size_t i = 0; i < s.variables.size(); ++i) {
+                  values.emplace_back(s.variables[i].name, s.optimum[i]);
+                }
+                best->SetParameters(values, {});
+                const std::string comment = fmt::format(
+                    "gaitcont optimize: the {} ({})", ToString(s.objective), s.BriefReport());
+                WriteFileAtomically(a.save_params, ParameterDocumentText(*best, comment));
+              }
+            }
             return s.IsSolutionUsable() ? kExitOk : kExitNumericalFailure;
           }};
 }

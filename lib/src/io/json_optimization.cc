@@ -1,6 +1,10 @@
 // The JSON form of a gait optimisation and `gaitcont optimize --json` (io/json.h).
 #include <nlohmann/json.hpp>
 
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "gaitcont/io/json.h"
 #include "gaitcont/version.h"
 
@@ -32,6 +36,11 @@ void to_json(OrderedJson& j, const OptimizerPhase& p) {
 void to_json(OrderedJson& j, const GaitOptimizationSummary& s) {
   j = OrderedJson::object();
   j["model"] = s.model;
+  j["objective"] = std::string(ToString(s.objective));
+  if (s.objective == GaitObjective::kSpecificResistance) {
+    j["target_speed"] = JsonNumber(s.target_speed);
+    j["speed_tolerance"] = JsonNumber(s.speed_tolerance);
+  }
   OrderedJson vars = OrderedJson::array();
   OrderedJson bounds = OrderedJson::object();
   for (const auto& v : s.variables) {
@@ -40,6 +49,11 @@ void to_json(OrderedJson& j, const GaitOptimizationSummary& s) {
   }
   j["vars"] = std::move(vars);
   j["bounds"] = std::move(bounds);
+  OrderedJson units = OrderedJson::object();
+  for (std::size_t i = 0; i < s.variables.size() && i < s.units.size(); ++i) {
+    units[s.variables[i].name] = s.units[i];
+  }
+  j["units"] = std::move(units);
   j["algorithm"] = std::string(ToString(s.optimizer.algorithm));
   j["seed"] = s.seed;
   j["margin"] = JsonNumber(s.margin);
@@ -53,6 +67,8 @@ void to_json(OrderedJson& j, const GaitOptimizationSummary& s) {
   const bool have = ok && HasMultipliers(s.gait);
   auto if_ok = [ok](double v) { return ok ? JsonNumber(v) : OrderedJson(nullptr); };
   j["optimum"] = ok ? PointJson(s.variables, s.optimum) : OrderedJson(nullptr);
+  j["objective_value"] = if_ok(s.objective_value);
+  j["on_bounds"] = s.OnBounds();
   j["speed"] = if_ok(s.gait.figures.speed);
   j["max_multiplier_abs"] = have ? JsonNumber(s.gait.max_multiplier_abs()) : OrderedJson(nullptr);
   j["stable"] = ok && s.gait.stable();
@@ -77,6 +93,8 @@ void to_json(OrderedJson& j, const GaitOptimizationSummary& s) {
   j["evaluations"] = s.optimizer.evaluations;
   j["feasible_evaluations"] = s.optimizer.feasible_evaluations;
   j["undefined_evaluations"] = s.optimizer.undefined_evaluations;
+  j["points_solved"] = s.points_solved;
+  j["start_reused"] = s.start_reused;
   j["gait_solves"] = s.gait_solves;
   j["warm_starts"] = s.warm_starts;
   j["warm_start_failures"] = s.warm_start_failures;
@@ -92,7 +110,20 @@ void to_json(OrderedJson& j, const GaitOptimizationView& v) {
   j = OrderedJson::object();
   j["version"] = GAITCONT_VERSION;
   j.update(OrderedJson(v.summary));
-  j["params"] = JsonParams(v.map);
+  // `params`: the parameter set of the optimum (the start's when there is none), the one
+  // `--save-params` writes; `start_params`: the start's.
+  if (v.summary.feasible_found) {
+    auto best = v.map.Clone();
+    std::vector<std::pair<std::string, double>> values;
+    for (std::size_t i = 0; i < v.summary.variables.size(); ++i) {
+      values.emplace_back(v.summary.variables[i].name, v.summary.optimum[i]);
+    }
+    best->SetParameters(values, {});
+    j["params"] = JsonParams(*best);
+  } else {
+    j["params"] = JsonParams(v.map);
+  }
+  j["start_params"] = JsonParams(v.map);
   j["integrator"] = v.map.integrator();
 }
 

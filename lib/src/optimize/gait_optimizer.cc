@@ -13,8 +13,12 @@
 #include <stdexcept>
 
 #include "gaitcont/optimize/fixed_point_cache.h"
+#include "gait_optimizer_text.h"
 
 namespace gaitcont {
+
+using internal::ObjectiveTitle;
+using internal::PointText;
 
 namespace {
 
@@ -51,7 +55,17 @@ double Violation(const PointEvaluation& e) {
   return v;
 }
 
-// The gait optimiser's evaluator: parameters -> gait -> speed and constraints.
+// The value maximised for an objective (the specific resistance negated: minimised).
+double ObjectiveOf(GaitObjective objective, const GaitResult& g) {
+  switch (objective) {
+    case GaitObjective::kSpeed: return g.figures.speed;
+    case GaitObjective::kStabilityMargin: return 1.0 - g.max_multiplier_abs();
+    case GaitObjective::kSpecificResistance: return -g.figures.specific_resistance;
+  }
+  return g.figures.speed;
+}
+
+// The gait optimiser's evaluator: parameters -> gait -> objective and constraints.
 class GaitEvaluator {
  public:
   GaitEvaluator(const ReturnMap& map, const GaitOptimizationOptions& options,
@@ -65,6 +79,7 @@ class GaitEvaluator {
   std::vector<std::string> ConstraintNames() const {
     std::vector<std::string> names = {"stability_margin"};
     if (use_monitor_) names.push_back("min_thetaH_dot");
+    if (options_.objective == GaitObjective::kSpecificResistance) names.push_back("target_speed");
     return names;
   }
 
@@ -76,6 +91,7 @@ class GaitEvaluator {
   // Solves the gait at x (the variables' values) and evaluates the constraints.
   Solved Solve(const std::vector<double>& x) {
     Solved out;
+    ++summary_->points_solved;
     std::vector<std::pair<std::string, double>> values;
     for (std::size_t i = 0; i < x.size(); ++i)
       values.emplace_back(options_.variables[i].name, x[i]);
@@ -110,8 +126,9 @@ class GaitEvaluator {
   // Maximize uses (the first of the largest objectives among feasible points).
   PointEvaluation operator()(const std::vector<double>& x) {
     Solved s;
-    if (start_ && x == start_x_) {
+    if (start_ && x == start_x_ && summary_->start_reused == 0) {
       s = *start_;  // the start, solved already for the report
+      summary_->start_reused = 1;
     } else {
       s = Solve(x);
     }
@@ -194,10 +211,21 @@ class GaitEvaluator {
       e.note = "non-finite multipliers or monitor";
       return e;
     }
+    const bool sr = options_.objective == GaitObjective::kSpecificResistance;
+    if (sr && !(std::abs(fig.specific_resistance) <= kMaxSpecificResistance)) {
+      e.note = fmt::format("specific resistance {} beyond {}",
+                           FormatDouble(fig.specific_resistance),
+                           FormatDouble(kMaxSpecificResistance));
+      return e;
+    }
     e.defined = true;
-    e.objective = fig.speed;
+    e.objective = ObjectiveOf(options_.objective, g);
     e.constraints.push_back(f->max_abs - (1.0 - options_.margin));
     if (use_monitor_) e.constraints.push_back(options_.min_thetaH_dot - fig.thetaH_dot_min);
+    if (sr) {
+      e.constraints.push_back(std::abs(fig.speed - options_.target_speed) -
+                              options_.speed_tolerance);
+    }
     return e;
   }
 
@@ -222,58 +250,18 @@ class GaitEvaluator {
   std::vector<double> best_x_;
 };
 
-std::string PointText(const std::vector<OptimizationVariable>& vars, const std::vector<double>& x) {
-  std::string s;
-  for (std::size_t i = 0; i < vars.size() && i < x.size(); ++i) {
-    s += fmt::format("{}{} = {:.10g}", i > 0 ? ", " : "", vars[i].name, x[i]);
+// Below every feasible objective: speed > 0, 1 - max|mu| >= margin >= 0, and -specific
+// resistance >= -kMaxSpecificResistance.
+double InfeasibleValue(GaitObjective objective) {
+  switch (objective) {
+    case GaitObjective::kSpeed: return kInfeasibleSpeed;
+    case GaitObjective::kStabilityMargin: return -1.0;
+    case GaitObjective::kSpecificResistance: return -2.0 * kMaxSpecificResistance;
   }
-  return s;
-}
-
-std::string MultipliersLine(const GaitResult& g) {
-  const FloquetResult* f = g.floquet();
-  if (f == nullptr || !f->ok) return "(not available)";
-  std::string s;
-  for (const auto& m : f->multipliers) {
-    s += (s.empty() ? "" : ", ") +
-         (m.im == 0.0 ? fmt::format("{:+.6f}", m.re) : fmt::format("{:+.6f}{:+.6f}i", m.re, m.im));
-  }
-  return s;
+  return kInfeasibleSpeed;
 }
 
 }  // namespace
-
-std::vector<OptimizationVariable> GaitOptimizationOptions::DefaultVariables() {
-  return {{"psi", -0.3, 0.3}, {"R", 0.0, 0.5}};
-}
-
-FixedPointOptions GaitOptimizationOptions::DefaultGaitSolver() {
-  FixedPointOptions o;
-  o.solver = FixedPointSolverType::kNewton;
-  o.jacobian = JacobianMethod::kFiniteDifference;
-  return o;
-}
-
-bool GaitOptimizationOptions::IsValid(std::string* why) const {
-  auto fail = [why](std::string m) {
-    if (why) *why = std::move(m);
-    return false;
-  };
-  if (variables.empty()) return fail("variables: at least one variable is required");
-  if (!(margin >= 0.0 && margin < 1.0))
-    return fail(
-        fmt::format("margin = {} is out of range: allowed 0 <= margin < 1", FormatDouble(margin)));
-  if (std::isnan(min_thetaH_dot) || min_thetaH_dot == std::numeric_limits<double>::infinity())
-    return fail(fmt::format(
-        "min_thetaH_dot = {} is out of range: allowed a finite number (or -inf: no constraint)",
-        FormatDouble(min_thetaH_dot)));
-  if (cache_size < 1 || cache_size > 100000)
-    return fail(fmt::format("cache_size = {} is out of range: allowed 1..100000", cache_size));
-  std::string inner;
-  if (!optimizer.IsValid(&inner)) return fail("optimizer." + inner);
-  if (!gait_solver.IsValid(&inner)) return fail("gait_solver." + inner);
-  return true;
-}
 
 void CheckParameterNames(const ReturnMap& map, const std::vector<std::string>& names,
                          std::string_view field) {
@@ -357,7 +345,15 @@ GaitOptimizationSummary OptimizeGait(const ReturnMap& map, const GaitOptimizatio
 
   GaitOptimizationSummary s;
   s.model = std::string(map.model_name());
+  s.objective = options.objective;
+  s.target_speed = options.target_speed;
+  s.speed_tolerance = options.speed_tolerance;
   s.variables = options.variables;
+  for (const auto& v : options.variables) {
+    const auto infos = map.parameter_info();
+    const ParameterInfo* info = FindInfo(infos, v.name);
+    s.units.push_back(info != nullptr && info->unit != "-" ? info->unit : "");
+  }
   s.margin = options.margin;
   s.min_thetaH_dot = options.min_thetaH_dot;
   s.seed = options.optimizer.seed;
@@ -394,7 +390,7 @@ GaitOptimizationSummary OptimizeGait(const ReturnMap& map, const GaitOptimizatio
   problem.variables = options.variables;
   problem.start = clamped;
   problem.constraint_names = evaluator.ConstraintNames();
-  problem.infeasible_value = kInfeasibleSpeed;
+  problem.infeasible_value = InfeasibleValue(options.objective);
   problem.evaluate = [&evaluator](const std::vector<double>& x) { return evaluator(x); };
   s.optimizer = Maximize(problem, options.optimizer);
 
@@ -409,91 +405,44 @@ GaitOptimizationSummary OptimizeGait(const ReturnMap& map, const GaitOptimizatio
       s.gait = evaluator.Solve(s.optimum).gait;
     }
     s.speed = s.gait.figures.speed;
+    s.objective_value = options.objective == GaitObjective::kSpecificResistance
+                            ? s.gait.figures.specific_resistance
+                            : ObjectiveOf(options.objective, s.gait);
   }
   s.termination = s.optimizer.termination;
   s.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   if (s.feasible_found) {
+    std::string what;
+    switch (options.objective) {
+      case GaitObjective::kSpeed: what = fmt::format("v = {:.9f} m/s", s.speed); break;
+      case GaitObjective::kStabilityMargin:
+        what = fmt::format("1 - max |multiplier| = {:.9f} (v = {:.9f} m/s)", s.objective_value,
+                           s.speed);
+        break;
+      case GaitObjective::kSpecificResistance:
+        what = fmt::format("specific resistance {:.9f} at v = {:.9f} m/s (target {} +- {})",
+                           s.objective_value, s.speed, FormatDouble(s.target_speed),
+                           FormatDouble(s.speed_tolerance));
+        break;
+    }
     s.message = fmt::format(
-        "fastest stable gait v = {:.9f} m/s at {} (max |multiplier| {:.6f} <= {:.6f}, min "
-        "thetadot_H {:.6f} >= {}); {}",
-        s.speed, PointText(s.variables, s.optimum), s.gait.max_multiplier_abs(), 1.0 - s.margin,
-        s.gait.figures.thetaH_dot_min, FormatDouble(s.min_thetaH_dot), s.optimizer.message);
+        "{} {} at {} (max |multiplier| {:.6f} <= {:.6f}, min thetadot_H {:.6f} >= {}); {}",
+        ObjectiveTitle(options.objective), what, PointText(s.variables, s.optimum),
+        s.gait.max_multiplier_abs(), 1.0 - s.margin, s.gait.figures.thetaH_dot_min,
+        FormatDouble(s.min_thetaH_dot), s.optimizer.message);
+    for (const auto& b : s.OnBounds()) {
+      s.notes.push_back(b + ": the optimum may lie beyond it; widen --bounds if the model allows");
+    }
   } else {
-    s.message = "no stable gait found within the bounds: " + s.optimizer.message;
+    s.message = fmt::format("no stable gait{} found within the bounds: {}",
+                            options.objective == GaitObjective::kSpecificResistance
+                                ? fmt::format(" at v = {} +- {} m/s",
+                                              FormatDouble(options.target_speed),
+                                              FormatDouble(options.speed_tolerance))
+                                : std::string(),
+                            s.optimizer.message);
   }
   return s;
-}
-
-std::string GaitOptimizationSummary::BriefReport() const {
-  if (!feasible_found) {
-    return fmt::format("optimize {}: {} after {} evaluations ({:.3f} s): {}",
-                       ToString(optimizer.algorithm), ToString(termination), optimizer.evaluations,
-                       seconds, message);
-  }
-  return fmt::format("optimize {}: v = {:.9f} m/s at {} ({} evaluations, {:.3f} s, {})",
-                     ToString(optimizer.algorithm), speed, PointText(variables, optimum),
-                     optimizer.evaluations, seconds, ToString(termination));
-}
-
-std::string GaitOptimizationSummary::FullReport() const {
-  std::string out = fmt::format("gaitcont optimize — fastest stable gait of model {}\n\n", model);
-  out += "Variables and bounds\n";
-  for (const auto& v : variables) {
-    out +=
-        fmt::format("  {:<6} in [{}, {}]\n", v.name, FormatDouble(v.lower), FormatDouble(v.upper));
-  }
-  out += fmt::format("Constraints\n  a period-1 gait exists, max |multiplier| <= 1 - margin = {}",
-                     FormatDouble(1.0 - margin));
-  if (std::isfinite(min_thetaH_dot)) {
-    out += fmt::format(", min thetadot_H >= {} rad/s", FormatDouble(min_thetaH_dot));
-  }
-  out += "\n";
-  for (const auto& n : notes) out += "Note: " + n + "\n";
-
-  out += "\nStart\n";
-  out += fmt::format("  {}\n", PointText(variables, start));
-  if (start_gait.converged) {
-    out += fmt::format("  speed {:.9f} m/s, max |multiplier| {:.6f}, min thetadot_H {:.6f}{}\n",
-                       start_gait.figures.speed, start_gait.max_multiplier_abs(),
-                       start_gait.figures.thetaH_dot_min, start_feasible ? "" : " (infeasible)");
-  } else {
-    out += "  no gait: " + start_gait.fixed_point.message + "\n";
-  }
-
-  out += "\nOptimum\n";
-  if (feasible_found) {
-    for (std::size_t i = 0; i < variables.size(); ++i) {
-      out += fmt::format("  {:<6} = {:+.9f}\n", variables[i].name, optimum[i]);
-    }
-    const GaitFigures& f = gait.figures;
-    out += fmt::format("  speed v               = {:.9f} m/s\n", f.speed);
-    if (start_gait.converged) {
-      out += fmt::format("  gain over the start   = {:+.9f} m/s ({:+.2f} %)\n", gain(),
-                         100.0 * gain() / start_gait.figures.speed);
-    }
-    out += fmt::format("  period T              = {:.9f} s\n", f.period);
-    out += fmt::format("  step length dX_g      = {:.9f} m\n", f.step_length);
-    out += fmt::format("  specific resistance   = {:.9f}\n", f.specific_resistance);
-    out += fmt::format("  min thetadot_H        = {:.9f} rad/s\n", f.thetaH_dot_min);
-    out += fmt::format("  max |multiplier|      = {:.9f}\n", gait.max_multiplier_abs());
-    out += fmt::format("  multipliers           = {}\n", MultipliersLine(gait));
-    std::string z;
-    for (int i = 0; i < gait.fixed_point.z.size(); ++i) {
-      z += fmt::format("{}{:+.12f}", i > 0 ? ", " : "", gait.fixed_point.z[i]);
-    }
-    out += fmt::format("  fixed point z*        = ({})\n", z);
-  } else {
-    out += "  none: no evaluated point had a gait meeting every constraint\n";
-  }
-
-  out += "\n" + optimizer.FullReport();
-  out += fmt::format(
-      "  gait solves  {} ({} warm-started, {} of them failed; {} by walking from the default "
-      "start), {} inadmissible points, {} map evaluations\n",
-      gait_solves, warm_starts, warm_start_failures, cold_starts, inadmissible_points,
-      map_evaluations);
-  out += fmt::format("\nVerdict: {}\n", message);
-  return out;
 }
 
 }  // namespace gaitcont

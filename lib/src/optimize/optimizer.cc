@@ -559,9 +559,14 @@ std::string OptimizerSummary::FullReport() const {
     out += fmt::format("  phase {:<9} NLopt {:<12} {:>6} evaluations  {:.3f} s  -> {}\n", p.name,
                        p.nlopt_algorithm, p.evaluations, p.seconds, p.nlopt_result);
   }
+  // The distinct points add up: feasible + infeasible (defined, a constraint violated) +
+  // undefined; the repeated calls of NLopt at the point just evaluated are not among them.
   out += fmt::format(
-      "  evaluations  {} ({} feasible, {} undefined, {} repeated calls served from memory)\n",
-      evaluations, feasible_evaluations, undefined_evaluations, repeated_points);
+      "  evaluations  {} = {} feasible + {} infeasible + {} undefined (distinct points; besides, "
+      "{} repeated calls served from memory)\n",
+      evaluations, feasible_evaluations,
+      evaluations - feasible_evaluations - undefined_evaluations, undefined_evaluations,
+      repeated_points);
   out += fmt::format("  start        {}\n", Join(start, variables));
   if (feasible_found) {
     out += fmt::format("  best         {}  objective {:.12g}\n", Join(best_x, variables),

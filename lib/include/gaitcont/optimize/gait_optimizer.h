@@ -24,10 +24,16 @@
 // start. The warm start matters: at R = 0.5 the seed walker has stable gaits for psi up to
 // about 0.088 rad, but walking from the default start falls beyond psi ~ 0.05.
 //
+// Other objectives (GaitObjective): the largest stability margin 1 - max |multiplier| (the
+// fastest decay of perturbations), and the least specific resistance at a target speed
+// (|v - target_speed| <= speed_tolerance as a further constraint); the constraints above hold
+// for each.
+//
 // "Fixed tan(phi)": phi is held by default. Any numeric parameter may be optimised (phi too,
 // in which case the specific resistance is no longer fixed: the report says so).
 #pragma once
 
+#include <limits>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -40,7 +46,26 @@
 
 namespace gaitcont {
 
+// What the optimiser maximises (or minimises) over the feasible gaits.
+enum class GaitObjective {
+  kSpeed,               // "speed": the walking speed v (maximised)
+  kStabilityMargin,     // "stability_margin": 1 - max |multiplier| (maximised)
+  kSpecificResistance,  // "specific_resistance": at the target speed (minimised)
+};
+std::string_view ToString(GaitObjective objective);
+// Throws std::invalid_argument naming the allowed names.
+GaitObjective GaitObjectiveFromString(std::string_view name);
+
+// Gaits with a specific resistance above this count as having none (the penalty's base lies
+// below every feasible objective, optimize/optimizer.h).
+inline constexpr double kMaxSpecificResistance = 1e3;
+
 struct GaitOptimizationOptions {
+  GaitObjective objective = GaitObjective::kSpeed;
+  // For kSpecificResistance: the speed the gait must have (m/s), finite and > 0, within
+  // speed_tolerance (m/s, > 0).
+  double target_speed = std::numeric_limits<double>::quiet_NaN();
+  double speed_tolerance = 0.01;
   // The optimised parameters (numeric parameters of the map, each once) with bounds inside
   // each parameter's admissible range. Default: psi in [-0.3, 0.3] rad, R in [0, 0.5] m.
   std::vector<OptimizationVariable> variables = DefaultVariables();
@@ -76,7 +101,10 @@ struct GaitOptimizationOptions {
 struct [[nodiscard]] GaitOptimizationSummary {
   OptimizerSummary optimizer;  // algorithm, phases, NLopt's results, evaluations, best point
   std::string model;
+  GaitObjective objective = GaitObjective::kSpeed;
+  double target_speed = 0.0, speed_tolerance = 0.0;  // kSpecificResistance
   std::vector<OptimizationVariable> variables;
+  std::vector<std::string> units;  // of the variables, as the model states them
   double margin = 0.0;
   double min_thetaH_dot = 0.0;
   unsigned long seed = 0;          // of the stochastic algorithms (options.optimizer.seed)
@@ -94,8 +122,11 @@ struct [[nodiscard]] GaitOptimizationSummary {
   std::vector<double> optimum;  // in the order of `variables`
   GaitResult gait;              // its gait, exact multipliers included
   double speed = 0.0;
+  double objective_value = 0.0;  // the objective at the optimum (specific resistance: itself)
 
   // Work.
+  long points_solved = 0;        // parameter sets whose gait was solved (Solve calls)
+  long start_reused = 0;         // 1 when the first evaluation was the start, solved already
   long gait_solves = 0;          // SolveGait calls
   long warm_starts = 0;          // solves from a cached fixed point
   long warm_start_failures = 0;  // ... that did not converge
@@ -111,11 +142,14 @@ struct [[nodiscard]] GaitOptimizationSummary {
   double start_speed() const { return start_gait.converged ? start_gait.figures.speed : 0.0; }
   // v(optimum) - v(start); meaningful when both gaits exist.
   double gain() const { return speed - start_speed(); }
+  // The variables of the optimum that lie on a bound (within 1e-6 of the bound width), as
+  // "psi = 0.3 rad is on its upper bound"; empty without an optimum.
+  std::vector<std::string> OnBounds() const;
   std::string BriefReport() const;
   std::string FullReport() const;
 };
 
-// Maximises the walking speed of `map`'s gait over options.variables (the map is cloned and
+// Optimises options.objective of `map`'s gait over options.variables (the map is cloned and
 // not changed). Throws std::invalid_argument for bad options (unknown or duplicated names,
 // bounds outside a parameter's admissible range, ...); numerical outcomes are reported.
 GaitOptimizationSummary OptimizeGait(const ReturnMap& map, const GaitOptimizationOptions& options);

@@ -1,0 +1,74 @@
+// The options of the gait optimiser (optimize/gait_optimizer.h): the objectives' names, the
+// default variables and gait solver, and the check of the options.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "gaitcont/optimize/gait_optimizer.h"
+
+namespace gaitcont {
+
+std::string_view ToString(GaitObjective objective) {
+  switch (objective) {
+    case GaitObjective::kSpeed: return "speed";
+    case GaitObjective::kStabilityMargin: return "stability_margin";
+    case GaitObjective::kSpecificResistance: return "specific_resistance";
+  }
+  return "unknown";
+}
+
+GaitObjective GaitObjectiveFromString(std::string_view name) {
+  for (GaitObjective o : {GaitObjective::kSpeed, GaitObjective::kStabilityMargin,
+                          GaitObjective::kSpecificResistance}) {
+    if (name == ToString(o)) return o;
+  }
+  throw std::invalid_argument(fmt::format(
+      "objective '{}' is not allowed: one of speed, stability_margin, specific_resistance", name));
+}
+
+std::vector<OptimizationVariable> GaitOptimizationOptions::DefaultVariables() {
+  return {{"psi", -0.3, 0.3}, {"R", 0.0, 0.5}};
+}
+
+FixedPointOptions GaitOptimizationOptions::DefaultGaitSolver() {
+  FixedPointOptions o;
+  o.solver = FixedPointSolverType::kNewton;
+  o.jacobian = JacobianMethod::kFiniteDifference;
+  return o;
+}
+
+bool GaitOptimizationOptions::IsValid(std::string* why) const {
+  auto fail = [why](std::string m) {
+    if (why) *why = std::move(m);
+    return false;
+  };
+  if (variables.empty()) return fail("variables: at least one variable is required");
+  if (objective == GaitObjective::kSpecificResistance &&
+      !(std::isfinite(target_speed) && target_speed > 0.0))
+    return fail(fmt::format(
+        "target_speed = {} is out of range: the specific_resistance objective needs a finite "
+        "target speed > 0 (m/s)",
+        FormatDouble(target_speed)));
+  if (!(std::isfinite(speed_tolerance) && speed_tolerance > 0.0))
+    return fail(fmt::format(
+        "speed_tolerance = {} is out of range: allowed a finite number > 0 (m/s)",
+        FormatDouble(speed_tolerance)));
+  if (!(margin >= 0.0 && margin < 1.0))
+    return fail(
+        fmt::format("margin = {} is out of range: allowed 0 <= margin < 1", FormatDouble(margin)));
+  if (std::isnan(min_thetaH_dot) || min_thetaH_dot == std::numeric_limits<double>::infinity())
+    return fail(fmt::format(
+        "min_thetaH_dot = {} is out of range: allowed a finite number (or -inf: no constraint)",
+        FormatDouble(min_thetaH_dot)));
+  if (cache_size < 1 || cache_size > 100000)
+    return fail(fmt::format("cache_size = {} is out of range: allowed 1..100000", cache_size));
+  std::string inner;
+  if (!optimizer.IsValid(&inner)) return fail("optimizer." + inner);
+  if (!gait_solver.IsValid(&inner)) return fail("gait_solver." + inner);
+  return true;
+}
+
+}  // namespace gaitcont
