@@ -246,10 +246,13 @@ TEST(JsonTest, OptimizationWithoutAFeasiblePoint) {
   const OrderedJson j = GaitOptimizationView{*map, s};
   EXPECT_EQ(GaitOptimizationReportJson(*map, s), JsonText(j));
   const std::vector<std::string> keys = Keys(j);
-  ASSERT_GE(keys.size(), 3u);
+  ASSERT_GE(keys.size(), 4u);
   EXPECT_EQ(keys.front(), "version");
-  EXPECT_EQ(keys[keys.size() - 2], "params");
+  EXPECT_EQ(keys[keys.size() - 3], "params");
+  EXPECT_EQ(keys[keys.size() - 2], "start_params");
   EXPECT_EQ(keys.back(), "integrator");
+  // Without an optimum the parameter set is the start's.
+  EXPECT_EQ(j["params"], j["start_params"]);
   EXPECT_TRUE(j["min_thetaH_dot"].is_null());
   EXPECT_TRUE(j["optimum"].is_null());
   EXPECT_TRUE(j["speed"].is_null());
