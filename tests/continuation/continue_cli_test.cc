@@ -189,6 +189,30 @@ TEST(ContinueCli, AGaitComingToAStandstillEndsTheBranch) {
   EXPECT_EQ(csv.rows.front()[csv.Column("termination")], "degenerate_gait");
 }
 
+TEST(ContinueCli, AStallIsNoHeelStrikeWhicheverLimitItMeets) {
+  // m_T at R = 0.1: the gait slows down without bound near m_T = 10.8 kg. At the default
+  // 10 s the integrator runs out of steps first, at 3 s the time limit ends the step: both
+  // are the same stall, no_heel_strike, and the range covered is the branch's, not [0, 20].
+  const std::string common = "continue --param m_T --from 0 --to 20 --set R=0.1 --quiet ";
+  const CliResult slow = RunCli(common);
+  ASSERT_EQ(slow.exit_code, 0) << slow.out;
+  EXPECT_TRUE(std::regex_search(
+      slow.out, std::regex(R"(m_T from 0 to 10\.8\d* \(interval \[0, 20\]\), \d+ stable; )"
+                           R"(ends: reached_from / no_heel_strike)")))
+      << slow.out;
+  EXPECT_NE(slow.out.find("integrator steps (t = "), std::string::npos) << slow.out;
+  EXPECT_NE(slow.out.find("the gait stalls"), std::string::npos) << slow.out;
+  EXPECT_EQ(slow.out.find("step_failed"), std::string::npos) << slow.out;
+  const CliResult quick = RunCli(common + "--max-step-time 3");
+  ASSERT_EQ(quick.exit_code, 0) << quick.out;
+  EXPECT_TRUE(std::regex_search(
+      quick.out, std::regex(R"(m_T from 0 to 10\.7\d* \(interval \[0, 20\]\), \d+ stable; )"
+                            R"(ends: reached_from / no_heel_strike)")))
+      << quick.out;
+  EXPECT_NE(quick.out.find("no heel strike within the time limit of 3 s"), std::string::npos)
+      << quick.out;
+}
+
 TEST(ContinueCli, StopAtHelpAndErrorListTheSameEvents) {
   const CliResult help = RunCli("continue --help");
   EXPECT_NE(help.out.find("comma-separated: fold, period_doubling, neimark_sacker"),
