@@ -17,6 +17,7 @@
 
 #include "continuation/toy_maps.h"
 #include "gaitcont/continuation/bifurcation_curve.h"
+#include "gaitcont/sim/stance_loop.h"
 
 namespace gaitcont {
 namespace {
@@ -91,6 +92,37 @@ TEST(BifurcationCurveTest, FoldCurveOfTheHenonMapIsItsClosedForm) {
     EXPECT_NEAR(p.critical.re, 1.0, 1e-9);
     EXPECT_EQ(p.label, "") << "b = " << b;
   }
+}
+
+TEST(BifurcationCurveTest, AnIntegratorOutOfStepsEndsTheCurveAsNoHeelStrike) {
+  // The fold curve of the Henon map where the "walker" stalls for b > 0.4: the step there
+  // uses the integrator's whole step budget, the curve ends as a stall, no_heel_strike.
+  const double b0 = 0.3, a0 = -(1 - b0) * (1 - b0) / 4;
+  ToyMap map(
+      2,
+      [](const SectionVector& z, const ToyParams& q) {
+        return Vec({1.0 - q.p * z[0] * z[0] + z[1], q.c * z[0]});
+      },
+      [](const SectionVector& z, const ToyParams& q) {
+        SectionMatrix J(2, 2);
+        J << -2.0 * q.p * z[0], 1.0, q.c, 0.0;
+        return J;
+      },
+      ToyParams{a0, b0},
+      [](const SectionVector&, const ToyParams& q) {
+        return q.c > 0.4 ? StepOutcome::kIntegratorFailure : StepOutcome::kHeelStrike;
+      });
+  map.set_failure_steps(internal::kMaxIntegrationSteps + 1);
+  CurveStart s{a0, Vec({2 / (1 - b0), b0 * 2 / (1 - b0)})};
+  const CurveSummary c = ContinueBifurcationCurve(map, s, Options(CurveKind::kFold, 0.0, 0.6));
+  ASSERT_TRUE(c.IsSolutionUsable()) << c.FullReport();
+  // The end toward b = 0.6 (whichever direction of the curve that is).
+  const CurveEnd& e =
+      c.forward.termination == CurveTermination::kPhysicalEnd ? c.forward : c.backward;
+  EXPECT_EQ(e.termination, CurveTermination::kPhysicalEnd) << c.FullReport();
+  EXPECT_EQ(e.outcome, StepOutcome::kNoHeelStrike) << c.FullReport();
+  EXPECT_NE(e.message.find("the gait stalls"), std::string::npos) << c.FullReport();
+  for (const CurvePoint& p : c.points) EXPECT_LE(p.p2, 0.4);
 }
 
 TEST(BifurcationCurveTest, PeriodDoublingCurveOfTheHenonMapIsItsClosedForm) {

@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "failure_name.h"
 #include "gaitcont/common/interrupt.h"
 #include "gaitcont/model/parameter.h"
 
@@ -72,8 +73,7 @@ class Curve {
     *rec = work_->EvaluateWithJacobian(u.head(n_), &J);
     ++evaluations_;
     if (!rec->ok()) {
-      failure_outcome_ = rec->outcome;
-      failure_message_ = rec->message;
+      failure_outcome_ = internal::NamedOutcome(*rec, &failure_message_);
       parameters_refused_ = false;
       return false;
     }

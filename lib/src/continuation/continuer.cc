@@ -2,6 +2,7 @@
 // dF/dq = sigma dP/dp by central differences, the branch tangent, the multipliers and test
 // functions of a point, the first gait, and the gait figures of a point.
 #include "continuer.h"
+#include "failure_name.h"
 
 #include <fmt/format.h>
 
@@ -11,28 +12,8 @@
 #include "gaitcont/poincare/fixed_point.h"
 #include "gaitcont/poincare/floquet.h"
 #include "gaitcont/poincare/gait.h"
-#include "gaitcont/sim/stance_loop.h"
 
 namespace gaitcont::internal {
-
-namespace {
-
-// The outcome and message of a failed step as the continuation names it: an integrator that
-// ran out of steps before the heel strike is the same stall as a step that does not strike
-// within the time limit (the gait slows down without bound), so both are no_heel_strike.
-StepOutcome NamedOutcome(const StepRecord& r, std::string* message) {
-  if (r.outcome == StepOutcome::kIntegratorFailure &&
-      r.integration_steps > kMaxIntegrationSteps) {
-    *message = fmt::format(
-        "no heel strike within {} integrator steps (t = {:.6g} s): the gait stalls",
-        kMaxIntegrationSteps, r.duration);
-    return StepOutcome::kNoHeelStrike;
-  }
-  *message = r.message;
-  return r.outcome;
-}
-
-}  // namespace
 
 BVec ParameterAxis(int n) {
   BVec e = BVec::Zero(n + 1);
