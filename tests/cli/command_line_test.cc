@@ -3,6 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -12,9 +15,9 @@
 namespace gaitcont {
 namespace {
 
+using testing::CliResult;
 using ::testing::HasSubstr;
 using ::testing::Not;
-using testing::CliResult;
 using testing::RunCliArgs;
 
 TEST(CommandLine, AMistypedSubcommandIsNamedWithTheNearestOne) {
@@ -38,8 +41,8 @@ TEST(CommandLine, AMistypedOptionIsNamedWithTheNearestOne) {
 }
 
 TEST(CommandLine, AFlagGivenTwiceIsNamed) {
-  const CliResult r = RunCliArgs({"continue", "--param", "l_T", "--from", "0", "--to", "1",
-                                  "--for", "R=0.1", "--for", "R=0.2"});
+  const CliResult r = RunCliArgs({"continue", "--param", "l_T", "--from", "0", "--to", "1", "--for",
+                                  "R=0.1", "--for", "R=0.2"});
   EXPECT_EQ(r.exit_code, 2) << r.out;
   EXPECT_THAT(r.out, HasSubstr("--for: given 2 times; allowed once"));
 }
@@ -55,6 +58,26 @@ TEST(CommandLine, SetTakesSeveralAssignmentsSeparatedByCommas) {
   const CliResult bad = RunCliArgs({"simulate", "--steps", "1", "--set", "a=0.6,b"});
   EXPECT_EQ(bad.exit_code, 2) << bad.out;
   EXPECT_THAT(bad.out, HasSubstr("--set: 'b' is not KEY=VALUE"));
+}
+
+TEST(CommandLine, TrajectoryCsvNumbersAreTheShortestThatReadBack) {
+  const std::string dir = testing::TempDir("command_line_csv");
+  const CliResult r = RunCliArgs({"simulate", "--steps", "1", "--csv", dir + "/w.csv"});
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  std::istringstream in(testing::ReadFile(dir + "/w.csv"));
+  std::string line;
+  std::getline(in, line);  // the header
+  int fields = 0;
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    std::string cell;
+    while (std::getline(row, cell, ',')) {
+      const double v = std::stod(cell);
+      EXPECT_EQ(cell, fmt::format("{}", v));  // "0.2", not "0.20000000000000001"
+      ++fields;
+    }
+  }
+  EXPECT_GT(fields, 100);
 }
 
 TEST(CommandLine, ModelsListsParametersInAlignedColumns) {

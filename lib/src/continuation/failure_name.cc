@@ -8,11 +8,10 @@
 namespace gaitcont::internal {
 
 StepOutcome NamedOutcome(const StepRecord& r, std::string* message) {
-  if (r.outcome == StepOutcome::kIntegratorFailure &&
-      r.integration_steps > kMaxIntegrationSteps) {
-    *message = fmt::format(
-        "no heel strike within {} integrator steps (t = {:.6g} s): the gait stalls",
-        kMaxIntegrationSteps, r.duration);
+  if (r.outcome == StepOutcome::kIntegratorFailure && r.integration_steps > kMaxIntegrationSteps) {
+    *message =
+        fmt::format("no heel strike within {} integrator steps (t = {:.6g} s): the gait stalls",
+                    kMaxIntegrationSteps, r.duration);
     return StepOutcome::kNoHeelStrike;
   }
   *message = r.message;

@@ -22,8 +22,8 @@ std::string ParameterDocumentText(const ReturnMap& map, std::string_view comment
   for (const auto& i : infos) {
     const std::string value = FormatDouble(map.GetParameter(i.name));
     const std::string unit = i.unit == "-" || i.unit.empty() ? "" : fmt::format(" ({})", i.unit);
-    out += fmt::format("{:<{}} {:<22} # {}{}\n", i.name + ":", width + 1, value, i.description,
-                       unit);
+    out +=
+        fmt::format("{:<{}} {:<22} # {}{}\n", i.name + ":", width + 1, value, i.description, unit);
   }
   for (const auto& c : map.choice_info()) {
     out += fmt::format("{:<{}} {}\n", c.name + ":", width + 1, map.GetChoice(c.name));

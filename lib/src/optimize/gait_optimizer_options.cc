@@ -13,9 +13,12 @@ namespace gaitcont {
 
 std::string_view ToString(GaitObjective objective) {
   switch (objective) {
-    case GaitObjective::kSpeed: return "speed";
-    case GaitObjective::kStabilityMargin: return "stability_margin";
-    case GaitObjective::kSpecificResistance: return "specific_resistance";
+    case GaitObjective::kSpeed:
+      return "speed";
+    case GaitObjective::kStabilityMargin:
+      return "stability_margin";
+    case GaitObjective::kSpecificResistance:
+      return "specific_resistance";
   }
   return "unknown";
 }
@@ -53,9 +56,9 @@ bool GaitOptimizationOptions::IsValid(std::string* why) const {
         "target speed > 0 (m/s)",
         FormatDouble(target_speed)));
   if (!(std::isfinite(speed_tolerance) && speed_tolerance > 0.0))
-    return fail(fmt::format(
-        "speed_tolerance = {} is out of range: allowed a finite number > 0 (m/s)",
-        FormatDouble(speed_tolerance)));
+    return fail(
+        fmt::format("speed_tolerance = {} is out of range: allowed a finite number > 0 (m/s)",
+                    FormatDouble(speed_tolerance)));
   if (!(margin >= 0.0 && margin < 1.0))
     return fail(
         fmt::format("margin = {} is out of range: allowed 0 <= margin < 1", FormatDouble(margin)));

@@ -16,9 +16,12 @@ namespace internal {
 
 std::string ObjectiveTitle(GaitObjective objective) {
   switch (objective) {
-    case GaitObjective::kSpeed: return "fastest stable gait";
-    case GaitObjective::kStabilityMargin: return "most stable gait";
-    case GaitObjective::kSpecificResistance: return "least specific resistance at a target speed";
+    case GaitObjective::kSpeed:
+      return "fastest stable gait";
+    case GaitObjective::kStabilityMargin:
+      return "most stable gait";
+    case GaitObjective::kSpecificResistance:
+      return "least specific resistance at a target speed";
   }
   return "";
 }
@@ -56,11 +59,11 @@ std::vector<std::string> GaitOptimizationSummary::OnBounds() const {
     const double tol = 1e-6 * (v.upper - v.lower);
     const std::string unit = i < units.size() && !units[i].empty() ? " " + units[i] : "";
     if (optimum[i] - v.lower <= tol) {
-      out.push_back(fmt::format("{} = {}{} is on its lower bound", v.name,
-                                FormatDouble(optimum[i]), unit));
+      out.push_back(
+          fmt::format("{} = {}{} is on its lower bound", v.name, FormatDouble(optimum[i]), unit));
     } else if (v.upper - optimum[i] <= tol) {
-      out.push_back(fmt::format("{} = {}{} is on its upper bound", v.name,
-                                FormatDouble(optimum[i]), unit));
+      out.push_back(
+          fmt::format("{} = {}{} is on its upper bound", v.name, FormatDouble(optimum[i]), unit));
     }
   }
   return out;
@@ -95,8 +98,12 @@ std::string GaitOptimizationSummary::FullReport() const {
   }
   out += fmt::format("Objective\n  {}", ObjectiveTitle(objective));
   switch (objective) {
-    case GaitObjective::kSpeed: out += ": maximise the walking speed v\n"; break;
-    case GaitObjective::kStabilityMargin: out += ": maximise 1 - max |multiplier|\n"; break;
+    case GaitObjective::kSpeed:
+      out += ": maximise the walking speed v\n";
+      break;
+    case GaitObjective::kStabilityMargin:
+      out += ": maximise 1 - max |multiplier|\n";
+      break;
     case GaitObjective::kSpecificResistance:
       out += fmt::format(": minimise the specific resistance at |v - {}| <= {} m/s\n",
                          FormatDouble(target_speed), FormatDouble(speed_tolerance));
@@ -131,8 +138,8 @@ std::string GaitOptimizationSummary::FullReport() const {
                                                       : "  (on the upper bound)";
         }
       }
-      out += fmt::format("  {:<6} = {:+.9f}{}{}\n", variables[i].name, optimum[i], unit_of(i),
-                         mark);
+      out +=
+          fmt::format("  {:<6} = {:+.9f}{}{}\n", variables[i].name, optimum[i], unit_of(i), mark);
     }
     const GaitFigures& f = gait.figures;
     out += fmt::format("  speed v               = {:.9f} m/s\n", f.speed);
@@ -161,10 +168,10 @@ std::string GaitOptimizationSummary::FullReport() const {
   // How the counts add up: every parameter set solved is the start, an evaluation of NLopt's
   // (the first may be the start itself) or the optimum solved again.
   const long again = points_solved - 1 - (optimizer.evaluations - start_reused);
-  out += fmt::format(
-      "  points solved {} = 1 start + {} evaluations{}{}\n", points_solved, optimizer.evaluations,
-      start_reused > 0 ? " - 1 (the first evaluation was the start)" : "",
-      again > 0 ? fmt::format(" + {} (the optimum solved again)", again) : "");
+  out += fmt::format("  points solved {} = 1 start + {} evaluations{}{}\n", points_solved,
+                     optimizer.evaluations,
+                     start_reused > 0 ? " - 1 (the first evaluation was the start)" : "",
+                     again > 0 ? fmt::format(" + {} (the optimum solved again)", again) : "");
   out += fmt::format(
       "  of them       {} inadmissible (the model refused the parameters, nothing solved), {} "
       "with a gait solve\n",
