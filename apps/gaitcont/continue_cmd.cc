@@ -6,12 +6,12 @@
 #include <iostream>
 
 #include "common.h"
+#include "gaitcont/common/output_file.h"
+#include "gaitcont/common/printable.h"
 #include "gaitcont/continuation/branch_output.h"
 #include "gaitcont/continuation/gait_finder.h"
-#include "gaitcont/common/output_file.h"
 #include "gaitcont/io/json.h"
 #include "gaitcont/io/parameter_settings.h"
-#include "gaitcont/common/printable.h"
 #include "gaitcont/version.h"
 
 namespace gaitcont::cli {
@@ -45,9 +45,9 @@ std::vector<BranchEventType> ParseStopAt(const std::string& text) {
       if (item == ToString(b)) t = b;
     }
     if (t == BranchEventType::kEnd) {
-      throw std::invalid_argument(fmt::format(
-          "--stop-at: '{}' is not allowed: a comma-separated list of {}", Printable(item),
-          kStopAtNames));
+      throw std::invalid_argument(
+          fmt::format("--stop-at: '{}' is not allowed: a comma-separated list of {}",
+                      Printable(item), kStopAtNames));
     }
     out.push_back(t);
     begin = end + 1;
@@ -58,10 +58,11 @@ std::vector<BranchEventType> ParseStopAt(const std::string& text) {
 // A progress line of a point as the table prints it: the branch, its points so far and the
 // last point's parameter, speed, period, max |mu| and stability.
 std::string ProgressLine(const ContinuationProgress& p, const std::string& param) {
-  return fmt::format("branch {}: {} points, {} = {:.8g}, speed {:.6g}, period {:.6g}, "
-                     "max|mu| {:.8f}, {}",
-                     p.label, p.points, param, p.parameter, p.speed, p.period,
-                     p.max_multiplier_abs, p.stable ? "stable" : "unstable");
+  return fmt::format(
+      "branch {}: {} points, {} = {:.8g}, speed {:.6g}, period {:.6g}, "
+      "max|mu| {:.8f}, {}",
+      p.label, p.points, param, p.parameter, p.speed, p.period, p.max_multiplier_abs,
+      p.stable ? "stable" : "unstable");
 }
 
 }  // namespace
@@ -126,77 +127,85 @@ Command AddContinueCommand(CLI::App& app) {
   sub->footer(
       "Exit status: 0 every branch started, 3 a branch found no gait at its start, 2 bad "
       "input.\nThe output does not depend on --threads.");
-  return {sub, [args, sub]() {
-            const Args& a = *args;
-            CheckFiles(*sub, {{"--csv", a.csv, FileUse::kOutput},
-                              {"--json", a.json, FileUse::kOutput},
-                              {"--params", a.model.params_file, FileUse::kInput}});
-            auto map = a.model.Build();
-            SetMaxStepTime(a.max_step_time, map.get());
-            ContinuationOptions o;
-            o.parameter = a.param;
-            o.from = a.from;
-            o.to = a.to;
-            o.start = a.start;
-            o.method = WithFlag("--method", [&] { return ContinuationMethodFromString(a.method); });
-            o.initial_step = a.step;
-            if (!(a.max_step >= 0) || !std::isfinite(a.max_step)) {
-              throw std::invalid_argument(fmt::format(
-                  "--max-step: {} is out of range: allowed > 0 (0 or absent: --step's)", a.max_step));
-            }
-            o.max_step = a.max_step > 0 ? a.max_step : a.step;
-            if (a.max_step > 0 && a.step > a.max_step) o.initial_step = a.max_step;
-            o.min_step = a.min_step;
-            o.max_points = a.max_points;
-            o.refine_figures = a.refine;
-            std::optional<SectionVector> guess;
-            if (!a.guess.empty()) guess = ParseSection(a.guess, *map, "--guess");
-            // The branch starts at the parameter set's own value when it lies in the interval,
-            // else at the nearer end (reached from the parameter set's gait by homotopy).
-            if (std::isnan(a.start) && std::isfinite(a.from) && std::isfinite(a.to) && !a.param.empty()) {
-              o.start = WithFlag("--param",
-                                 [&] { return DefaultBranchStart(*map, a.param, a.from, a.to); });
-            }
-            if (!a.stop_at.empty()) o.stop_at = ParseStopAt(a.stop_at);
-            std::string why;
-            if (!o.IsValid(&why)) {
-              throw std::invalid_argument(NameFlag(
-                  why, {{"from", "--from"}, {"to", "--to"}, {"start", "--start"}, {"initial_step", "--step"},
-                        {"max_step", "--max-step"}, {"min_step", "--min-step"}, {"max_points", "--max-points"},
-                        {"threads", "--threads"}, {"parameter", "--param"},
-                        {"steps", "--min-step <= --step <= --max-step"}}));
-            }
-            std::vector<BranchJob> jobs;
-            if (!a.family.empty()) {
-              std::string name;
-              std::vector<double> values;
-              ParseFamily(a.family, &name, &values);
-              jobs = FamilyJobs(o, name, values, a.period2);
-            } else {
-              BranchJob job;
-              job.label = fmt::format("{}", a.param);
-              job.options = o;
-              job.switch_period_doubling = a.period2;
-              jobs.push_back(std::move(job));
-            }
-            // The first gait of every branch by the gait finder, followed from the base gait.
-            UseGaitFinder(*map, o, guess, &jobs);
-            ThrottledProgress progress("continue", a.quiet);
-            const std::string param = a.param;
-            const auto branches =
-                RunBranches(*map, jobs, a.threads, [&](const ContinuationProgress& p) {
-                  progress.Maybe([&] { return ProgressLine(p, param); });
-                });
-            std::cout << fmt::format("gaitcont {} — continuation of model {} in {}\n\n",
-                                     GAITCONT_VERSION, map->model_name(), a.param);
-            std::cout << BranchesText(branches, a.every);
-            if (!a.csv.empty()) WriteFileAtomically(a.csv, BranchesCsv(branches, *map));
-            if (!a.json.empty()) WriteFileAtomically(a.json, BranchesJson(branches, *map, o));
-            for (const auto& b : branches) {
-              if (!b.IsSolutionUsable()) return kExitNumericalFailure;
-            }
-            return kExitOk;
-          }};
+  return {
+      sub, [args, sub]() {
+        const Args& a = *args;
+        CheckFiles(*sub, {{"--csv", a.csv, FileUse::kOutput},
+                          {"--json", a.json, FileUse::kOutput},
+                          {"--params", a.model.params_file, FileUse::kInput}});
+        auto map = a.model.Build();
+        SetMaxStepTime(a.max_step_time, map.get());
+        ContinuationOptions o;
+        o.parameter = a.param;
+        o.from = a.from;
+        o.to = a.to;
+        o.start = a.start;
+        o.method = WithFlag("--method", [&] { return ContinuationMethodFromString(a.method); });
+        o.initial_step = a.step;
+        if (!(a.max_step >= 0) || !std::isfinite(a.max_step)) {
+          throw std::invalid_argument(fmt::format(
+              "--max-step: {} is out of range: allowed > 0 (0 or absent: --step's)", a.max_step));
+        }
+        o.max_step = a.max_step > 0 ? a.max_step : a.step;
+        if (a.max_step > 0 && a.step > a.max_step) o.initial_step = a.max_step;
+        o.min_step = a.min_step;
+        o.max_points = a.max_points;
+        o.refine_figures = a.refine;
+        std::optional<SectionVector> guess;
+        if (!a.guess.empty()) guess = ParseSection(a.guess, *map, "--guess");
+        // The branch starts at the parameter set's own value when it lies in the interval,
+        // else at the nearer end (reached from the parameter set's gait by homotopy).
+        if (std::isnan(a.start) && std::isfinite(a.from) && std::isfinite(a.to) &&
+            !a.param.empty()) {
+          o.start =
+              WithFlag("--param", [&] { return DefaultBranchStart(*map, a.param, a.from, a.to); });
+        }
+        if (!a.stop_at.empty()) o.stop_at = ParseStopAt(a.stop_at);
+        std::string why;
+        if (!o.IsValid(&why)) {
+          throw std::invalid_argument(
+              NameFlag(why, {{"from", "--from"},
+                             {"to", "--to"},
+                             {"start", "--start"},
+                             {"initial_step", "--step"},
+                             {"max_step", "--max-step"},
+                             {"min_step", "--min-step"},
+                             {"max_points", "--max-points"},
+                             {"threads", "--threads"},
+                             {"parameter", "--param"},
+                             {"steps", "--min-step <= --step <= --max-step"}}));
+        }
+        std::vector<BranchJob> jobs;
+        if (!a.family.empty()) {
+          std::string name;
+          std::vector<double> values;
+          ParseFamily(a.family, &name, &values);
+          jobs = FamilyJobs(o, name, values, a.period2);
+        } else {
+          BranchJob job;
+          job.label = fmt::format("{}", a.param);
+          job.options = o;
+          job.switch_period_doubling = a.period2;
+          jobs.push_back(std::move(job));
+        }
+        // The first gait of every branch by the gait finder, followed from the base gait.
+        UseGaitFinder(*map, o, guess, &jobs);
+        ThrottledProgress progress("continue", a.quiet);
+        const std::string param = a.param;
+        const auto branches =
+            RunBranches(*map, jobs, a.threads, [&](const ContinuationProgress& p) {
+              progress.Maybe([&] { return ProgressLine(p, param); });
+            });
+        std::cout << fmt::format("gaitcont {} — continuation of model {} in {}\n\n",
+                                 GAITCONT_VERSION, map->model_name(), a.param);
+        std::cout << BranchesText(branches, a.every);
+        if (!a.csv.empty()) WriteFileAtomically(a.csv, BranchesCsv(branches, *map));
+        if (!a.json.empty()) WriteFileAtomically(a.json, BranchesJson(branches, *map, o));
+        for (const auto& b : branches) {
+          if (!b.IsSolutionUsable()) return kExitNumericalFailure;
+        }
+        return kExitOk;
+      }};
 }
 
 }  // namespace gaitcont::cli

@@ -14,7 +14,8 @@
 namespace gaitcont::cli {
 
 Command AddModelsCommand(CLI::App& app) {
-  auto* sub = app.add_subcommand("models", "List the models with their parameters, units and defaults");
+  auto* sub =
+      app.add_subcommand("models", "List the models with their parameters, units and defaults");
   return {sub, []() {
             for (const auto& m : ListModels()) {
               std::cout << fmt::format("{}\n  {}\n", m.name, m.description);
@@ -23,8 +24,8 @@ Command AddModelsCommand(CLI::App& app) {
               // One row per parameter and choice, the columns as wide as their widest entry.
               std::vector<std::array<std::string, 5>> rows;
               for (const auto& p : m.parameters) {
-                rows.push_back({p.name, p.unit, FormatDouble(p.default_value), p.RangeText(),
-                                p.description});
+                rows.push_back(
+                    {p.name, p.unit, FormatDouble(p.default_value), p.RangeText(), p.description});
               }
               for (const auto& c : m.choices) {
                 std::string vals;

@@ -6,10 +6,10 @@
 
 #include "common.h"
 #include "gaitcont/common/output_file.h"
-#include "gaitcont/optimize/gait_optimizer.h"
 #include "gaitcont/io/json.h"
 #include "gaitcont/io/parameter_document.h"
 #include "gaitcont/io/specs.h"
+#include "gaitcont/optimize/gait_optimizer.h"
 
 namespace gaitcont::cli {
 
@@ -89,8 +89,8 @@ Command AddOptimizeCommand(CLI::App& app) {
                                                   : ParseBounds(a.bounds, "--bounds"),
                                  "--bounds");
             CheckVariables(*map, options.variables, "--bounds");
-            options.optimizer.algorithm =
-                WithFlag("--algorithm", [&] { return OptimizationAlgorithmFromString(a.algorithm); });
+            options.optimizer.algorithm = WithFlag(
+                "--algorithm", [&] { return OptimizationAlgorithmFromString(a.algorithm); });
             options.optimizer.polish = !a.no_polish;
             options.objective =
                 WithFlag("--objective", [&] { return GaitObjectiveFromString(a.objective); });
@@ -101,13 +101,16 @@ Command AddOptimizeCommand(CLI::App& app) {
             }
             std::string why;
             if (!options.IsValid(&why)) {
-              throw std::invalid_argument(NameFlag(
-                  why, {{"optimizer.max_global_evaluations", "--max-evaluations"},
-                        {"optimizer.max_local_evaluations", "--max-local-evaluations"},
-                        {"optimizer.xtol", "--xtol"}, {"optimizer.max_seconds", "--max-seconds"},
-                        {"margin", "--margin"}, {"min_thetaH_dot", "--min-thetaH-dot"},
-                        {"variables", "--vars"}, {"target_speed", "--target-speed"},
-                        {"speed_tolerance", "--speed-tolerance"}}));
+              throw std::invalid_argument(
+                  NameFlag(why, {{"optimizer.max_global_evaluations", "--max-evaluations"},
+                                 {"optimizer.max_local_evaluations", "--max-local-evaluations"},
+                                 {"optimizer.xtol", "--xtol"},
+                                 {"optimizer.max_seconds", "--max-seconds"},
+                                 {"margin", "--margin"},
+                                 {"min_thetaH_dot", "--min-thetaH-dot"},
+                                 {"variables", "--vars"},
+                                 {"target_speed", "--target-speed"},
+                                 {"speed_tolerance", "--speed-tolerance"}}));
             }
             if (!a.quiet) {
               // Progress every 100 evaluations and at each change of phase.
@@ -142,8 +145,8 @@ Command AddOptimizeCommand(CLI::App& app) {
                   values.emplace_back(s.variables[i].name, s.optimum[i]);
                 }
                 best->SetParameters(values, {});
-                const std::string comment = fmt::format(
-                    "gaitcont optimize: the {} ({})", ToString(s.objective), s.BriefReport());
+                const std::string comment = fmt::format("gaitcont optimize: the {} ({})",
+                                                        ToString(s.objective), s.BriefReport());
                 WriteFileAtomically(a.save_params, ParameterDocumentText(*best, comment));
               }
             }

@@ -75,8 +75,8 @@ TEST(OptimizeCliTest, DefaultRunJsonHasTheDocumentedKeysAndMatchesTheLibrary) {
   const long undefined = j["undefined_evaluations"].get<long>();
   EXPECT_THAT(r.out, HasSubstr(fmt::format("evaluations  {} = {} feasible + {} infeasible + {} "
                                            "undefined",
-                                           evaluations, feasible, evaluations - feasible - undefined,
-                                           undefined)));
+                                           evaluations, feasible,
+                                           evaluations - feasible - undefined, undefined)));
   // `params` are the optimum's parameter set, `start_params` the start's.
   EXPECT_EQ(j["params"]["R"].get<double>(), s.optimum[1]);
   EXPECT_EQ(j["params"]["psi"].get<double>(), s.optimum[0]);
@@ -87,15 +87,15 @@ TEST(OptimizeCliTest, TheSavedOptimumReadsBackAsAParameterFile) {
   const std::string dir = TempDir("optimize_save");
   const CliResult r = RunCli(
       "optimize --quiet --vars psi --bounds psi=-0.1:0.2 --algorithm cobyla --set R=0.4 "
-      "--json " + dir + "/o.json --save-params " + dir + "/best.yaml");
+      "--json " +
+      dir + "/o.json --save-params " + dir + "/best.yaml");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const auto j = nlohmann::json::parse(ReadFile(dir + "/o.json"));
   const std::string yaml = ReadFile(dir + "/best.yaml");
   EXPECT_THAT(yaml, HasSubstr("model: torso_biped\n"));
   EXPECT_THAT(yaml, HasSubstr("# gaitcont optimize: the speed"));
   // The gait of the saved parameters is the optimum's, to the solver's accuracy.
-  const CliResult g =
-      RunCli("gait --params " + dir + "/best.yaml --json " + dir + "/g.json");
+  const CliResult g = RunCli("gait --params " + dir + "/best.yaml --json " + dir + "/g.json");
   ASSERT_EQ(g.exit_code, 0) << g.out;
   const auto gj = nlohmann::json::parse(ReadFile(dir + "/g.json"));
   EXPECT_EQ(gj["params"]["psi"].get<double>(), j["optimum"]["psi"].get<double>());
@@ -103,8 +103,10 @@ TEST(OptimizeCliTest, TheSavedOptimumReadsBackAsAParameterFile) {
   EXPECT_EQ(gj["params"], j["params"]);
   EXPECT_NEAR(gj["speed"].get<double>(), j["speed"].get<double>(), 1e-9);
   // No optimum: no file.
-  const CliResult none = RunCli("optimize --quiet --margin 0.9 --max-evaluations 40 "
-                                "--max-local-evaluations 40 --save-params " + dir + "/no.yaml");
+  const CliResult none = RunCli(
+      "optimize --quiet --margin 0.9 --max-evaluations 40 "
+      "--max-local-evaluations 40 --save-params " +
+      dir + "/no.yaml");
   EXPECT_EQ(none.exit_code, 3) << none.out;
   EXPECT_FALSE(std::filesystem::exists(dir + "/no.yaml"));
 }
@@ -113,7 +115,8 @@ TEST(OptimizeCliTest, TheStabilityMarginObjectiveFindsAMoreStableGait) {
   const std::string dir = TempDir("optimize_margin");
   const CliResult r = RunCli(
       "optimize --quiet --objective stability_margin --vars psi --bounds psi=-0.1:0.08 "
-      "--algorithm cobyla --json " + dir + "/o.json");
+      "--algorithm cobyla --json " +
+      dir + "/o.json");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   EXPECT_THAT(r.out, HasSubstr("gaitcont optimize — most stable gait of model torso_biped"));
   const auto j = nlohmann::json::parse(ReadFile(dir + "/o.json"));

@@ -2,6 +2,10 @@
 // or partial, and no temporary file behind.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <array>
 #include <chrono>
 #include <csignal>
@@ -11,10 +15,6 @@
 #include <string>
 #include <thread>
 #include <vector>
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "cli/cli_test_util.h"
 
@@ -70,7 +70,8 @@ CliResult Interrupted(const std::vector<std::string>& args, double* seconds) {
   }
   // A sanitised build on a loaded machine can take seconds to reach main().
   const auto start = std::chrono::steady_clock::now();
-  while (!CatchesSigint(pid) && std::chrono::steady_clock::now() - start < std::chrono::seconds(60)) {
+  while (!CatchesSigint(pid) &&
+         std::chrono::steady_clock::now() - start < std::chrono::seconds(60)) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
@@ -99,10 +100,10 @@ void ExpectNothingWritten(const std::string& dir) {
 TEST(Interrupt, ContinuationStopsAndWritesNothing) {
   const std::string dir = TempDir("interrupt_continue");
   double s = 0;
-  const CliResult r = Interrupted({"continue", "--param", "l_T", "--from", "0", "--to", "1", "--step", "1e-6",
-                                   "--max-step", "1e-6", "--quiet", "--csv", dir + "/b.csv", "--json",
-                                   dir + "/b.json"},
-                                  &s);
+  const CliResult r = Interrupted(
+      {"continue", "--param", "l_T", "--from", "0", "--to", "1", "--step", "1e-6", "--max-step",
+       "1e-6", "--quiet", "--csv", dir + "/b.csv", "--json", dir + "/b.json"},
+      &s);
   EXPECT_EQ(r.exit_code, 130) << r.out;
   EXPECT_NE(r.out.find("interrupted"), std::string::npos) << r.out;
   // A few map evaluations to wind down after the signal.
@@ -113,8 +114,9 @@ TEST(Interrupt, ContinuationStopsAndWritesNothing) {
 TEST(Interrupt, OptimisationStopsAndWritesNothing) {
   const std::string dir = TempDir("interrupt_optimize");
   double s = 0;
-  const CliResult r = Interrupted(
-      {"optimize", "--algorithm", "isres", "--max-evaluations", "1000000", "--quiet", "--json", dir + "/o.json"}, &s);
+  const CliResult r = Interrupted({"optimize", "--algorithm", "isres", "--max-evaluations",
+                                   "1000000", "--quiet", "--json", dir + "/o.json"},
+                                  &s);
   EXPECT_EQ(r.exit_code, 130) << r.out;
   EXPECT_NE(r.out.find("interrupted"), std::string::npos) << r.out;
   EXPECT_LT(s, 5.0);
@@ -124,7 +126,8 @@ TEST(Interrupt, OptimisationStopsAndWritesNothing) {
 TEST(Interrupt, StudyStopsAndWritesNothing) {
   const std::string dir = TempDir("interrupt_study");
   double s = 0;
-  const CliResult r = Interrupted({"study", "fig10", "--step-scale", "0.01", "--quiet", "--out", dir}, &s);
+  const CliResult r =
+      Interrupted({"study", "fig10", "--step-scale", "0.01", "--quiet", "--out", dir}, &s);
   EXPECT_EQ(r.exit_code, 130) << r.out;
   EXPECT_NE(r.out.find("interrupted"), std::string::npos) << r.out;
   EXPECT_LT(s, 5.0);

@@ -16,18 +16,30 @@ namespace gaitcont {
 
 std::string_view ToString(BranchTermination t) {
   switch (t) {
-    case BranchTermination::kReachedTo: return "reached_to";
-    case BranchTermination::kReachedFrom: return "reached_from";
-    case BranchTermination::kStopEvent: return "stop_event";
-    case BranchTermination::kPhysicalEnd: return "physical_end";
-    case BranchTermination::kStepFailed: return "step_failed";
-    case BranchTermination::kStepTooSmall: return "step_too_small";
-    case BranchTermination::kTurningPoint: return "fold";
-    case BranchTermination::kDegenerateGait: return "degenerate_gait";
-    case BranchTermination::kMaxPoints: return "max_points";
-    case BranchTermination::kStartFailed: return "start_failed";
-    case BranchTermination::kSwitchFailed: return "switch_failed";
-    case BranchTermination::kNotRun: return "not_run";
+    case BranchTermination::kReachedTo:
+      return "reached_to";
+    case BranchTermination::kReachedFrom:
+      return "reached_from";
+    case BranchTermination::kStopEvent:
+      return "stop_event";
+    case BranchTermination::kPhysicalEnd:
+      return "physical_end";
+    case BranchTermination::kStepFailed:
+      return "step_failed";
+    case BranchTermination::kStepTooSmall:
+      return "step_too_small";
+    case BranchTermination::kTurningPoint:
+      return "fold";
+    case BranchTermination::kDegenerateGait:
+      return "degenerate_gait";
+    case BranchTermination::kMaxPoints:
+      return "max_points";
+    case BranchTermination::kStartFailed:
+      return "start_failed";
+    case BranchTermination::kSwitchFailed:
+      return "switch_failed";
+    case BranchTermination::kNotRun:
+      return "not_run";
   }
   return "unknown";
 }
@@ -57,13 +69,13 @@ bool BranchSummary::CoveredRange(double* lo, double* hi) const {
 
 std::string BranchSummary::BriefReport() const {
   double lo = 0.0, hi = 0.0;
-  const std::string covered =
-      CoveredRange(&lo, &hi) ? fmt::format("{} from {:.6g} to {:.6g}", parameter, lo, hi)
-                             : fmt::format("no gait in {}", parameter);
-  std::string out = fmt::format("branch {}{}: {} points, {} (interval [{}, {}])", label,
-                                period > 1 ? fmt::format(" (period {})", period) : "",
-                                points.size(), covered, FormatDouble(std::min(from, to)),
-                                FormatDouble(std::max(from, to)));
+  const std::string covered = CoveredRange(&lo, &hi)
+                                  ? fmt::format("{} from {:.6g} to {:.6g}", parameter, lo, hi)
+                                  : fmt::format("no gait in {}", parameter);
+  std::string out =
+      fmt::format("branch {}{}: {} points, {} (interval [{}, {}])", label,
+                  period > 1 ? fmt::format(" (period {})", period) : "", points.size(), covered,
+                  FormatDouble(std::min(from, to)), FormatDouble(std::max(from, to)));
   int stable = 0;
   for (const auto& p : points) stable += p.stable ? 1 : 0;
   out += fmt::format(", {} stable", stable);
@@ -91,9 +103,9 @@ std::string BranchSummary::EndName(BranchTermination t, bool backward) const {
 }
 
 std::string BranchSummary::FullReport() const {
-  std::string out = fmt::format(
-      "Branch {} (period {}) in {} from {} to {}, method {}\n", label, period, parameter,
-      FormatDouble(from), FormatDouble(to), ToString(method));
+  std::string out =
+      fmt::format("Branch {} (period {}) in {} from {} to {}, method {}\n", label, period,
+                  parameter, FormatDouble(from), FormatDouble(to), ToString(method));
   double lo = 0.0, hi = 0.0;
   if (CoveredRange(&lo, &hi)) {
     out += fmt::format("  covers        {} = {} .. {}\n", parameter, FormatDouble(lo),
@@ -107,17 +119,15 @@ std::string BranchSummary::FullReport() const {
                      start_solve.BriefReport());
   out += fmt::format("  points        {} ({} rejected steps)\n", points.size(), rejected_steps);
   for (const auto& e : events) {
-    out += fmt::format("  {:<15} {} = {:.12g} (bracket {:.1e}){}{}\n", ToString(e.type),
-                       parameter, e.parameter, e.bracket,
-                       IsBifurcation(e.type)
-                           ? fmt::format(", critical multiplier {:+.6f} {:+.6f}i", e.critical.re,
-                                         e.critical.im)
-                           : "",
+    out += fmt::format("  {:<15} {} = {:.12g} (bracket {:.1e}){}{}\n", ToString(e.type), parameter,
+                       e.parameter, e.bracket,
+                       IsBifurcation(e.type) ? fmt::format(", critical multiplier {:+.6f} {:+.6f}i",
+                                                           e.critical.re, e.critical.im)
+                                             : "",
                        e.message.empty() ? "" : ": " + e.message);
   }
   out += fmt::format("  toward to     {}: {}\n", ToString(termination), message);
-  out += fmt::format("  toward from   {}: {}\n", ToString(backward_termination),
-                     backward_message);
+  out += fmt::format("  toward from   {}: {}\n", ToString(backward_termination), backward_message);
   out += fmt::format("  evaluations   {} of P, {} of P with DP; {:.3f} s\n", map_evaluations,
                      jacobian_evaluations, seconds);
   return out;
@@ -179,8 +189,7 @@ void ReportStart(const ContinuationOptions& o, const Point& start) {
   o.progress(pr);
 }
 
-void Assemble(Continuer& c, const Point& start, const Leg& back, const Leg& fwd,
-              BranchSummary* s) {
+void Assemble(Continuer& c, const Point& start, const Leg& back, const Leg& fwd, BranchSummary* s) {
   const int nb = static_cast<int>(back.points.size());
   // Backward events: leg position k lies between leg points k-1 and k (k = 0: the start);
   // merged, leg point j (start = 0) has index nb - j.

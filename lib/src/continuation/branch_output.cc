@@ -139,10 +139,14 @@ std::string BranchesText(const std::vector<BranchSummary>& branches, int every) 
 
 std::string_view TableLabel(const BranchEvent& e) {
   switch (e.type) {
-    case BranchEventType::kFold: return "LP";
-    case BranchEventType::kPeriodDoubling: return "PD";
-    case BranchEventType::kNeimarkSacker: return "NS";
-    default: return "EP";
+    case BranchEventType::kFold:
+      return "LP";
+    case BranchEventType::kPeriodDoubling:
+      return "PD";
+    case BranchEventType::kNeimarkSacker:
+      return "NS";
+    default:
+      return "EP";
   }
 }
 
@@ -162,8 +166,8 @@ std::string TableNote(const BranchEvent& e) {
   return note;
 }
 
-std::string TableRow(int pt, std::string_view ty, double p, const GaitFigures* f,
-                     double max_abs, bool stable, const std::string& note) {
+std::string TableRow(int pt, std::string_view ty, double p, const GaitFigures* f, double max_abs,
+                     bool stable, const std::string& note) {
   std::string out = fmt::format("{:>6}  {:<2}  {:>14.8g}", pt, ty, p);
   if (f != nullptr) {
     out += fmt::format("  {:>11.6g}  {:>11.6g}  {:>11.8f}  {:<8}", f->speed, f->period, max_abs,

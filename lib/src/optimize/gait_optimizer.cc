@@ -12,8 +12,8 @@
 #include <optional>
 #include <stdexcept>
 
-#include "gaitcont/optimize/fixed_point_cache.h"
 #include "gait_optimizer_text.h"
+#include "gaitcont/optimize/fixed_point_cache.h"
 
 namespace gaitcont {
 
@@ -58,9 +58,12 @@ double Violation(const PointEvaluation& e) {
 // The value maximised for an objective (the specific resistance negated: minimised).
 double ObjectiveOf(GaitObjective objective, const GaitResult& g) {
   switch (objective) {
-    case GaitObjective::kSpeed: return g.figures.speed;
-    case GaitObjective::kStabilityMargin: return 1.0 - g.max_multiplier_abs();
-    case GaitObjective::kSpecificResistance: return -g.figures.specific_resistance;
+    case GaitObjective::kSpeed:
+      return g.figures.speed;
+    case GaitObjective::kStabilityMargin:
+      return 1.0 - g.max_multiplier_abs();
+    case GaitObjective::kSpecificResistance:
+      return -g.figures.specific_resistance;
   }
   return g.figures.speed;
 }
@@ -213,9 +216,9 @@ class GaitEvaluator {
     }
     const bool sr = options_.objective == GaitObjective::kSpecificResistance;
     if (sr && !(std::abs(fig.specific_resistance) <= kMaxSpecificResistance)) {
-      e.note = fmt::format("specific resistance {} beyond {}",
-                           FormatDouble(fig.specific_resistance),
-                           FormatDouble(kMaxSpecificResistance));
+      e.note =
+          fmt::format("specific resistance {} beyond {}", FormatDouble(fig.specific_resistance),
+                      FormatDouble(kMaxSpecificResistance));
       return e;
     }
     e.defined = true;
@@ -254,9 +257,12 @@ class GaitEvaluator {
 // resistance >= -kMaxSpecificResistance.
 double InfeasibleValue(GaitObjective objective) {
   switch (objective) {
-    case GaitObjective::kSpeed: return kInfeasibleSpeed;
-    case GaitObjective::kStabilityMargin: return -1.0;
-    case GaitObjective::kSpecificResistance: return -2.0 * kMaxSpecificResistance;
+    case GaitObjective::kSpeed:
+      return kInfeasibleSpeed;
+    case GaitObjective::kStabilityMargin:
+      return -1.0;
+    case GaitObjective::kSpecificResistance:
+      return -2.0 * kMaxSpecificResistance;
   }
   return kInfeasibleSpeed;
 }
@@ -414,7 +420,9 @@ GaitOptimizationSummary OptimizeGait(const ReturnMap& map, const GaitOptimizatio
   if (s.feasible_found) {
     std::string what;
     switch (options.objective) {
-      case GaitObjective::kSpeed: what = fmt::format("v = {:.9f} m/s", s.speed); break;
+      case GaitObjective::kSpeed:
+        what = fmt::format("v = {:.9f} m/s", s.speed);
+        break;
       case GaitObjective::kStabilityMargin:
         what = fmt::format("1 - max |multiplier| = {:.9f} (v = {:.9f} m/s)", s.objective_value,
                            s.speed);
@@ -434,13 +442,13 @@ GaitOptimizationSummary OptimizeGait(const ReturnMap& map, const GaitOptimizatio
       s.notes.push_back(b + ": the optimum may lie beyond it; widen --bounds if the model allows");
     }
   } else {
-    s.message = fmt::format("no stable gait{} found within the bounds: {}",
-                            options.objective == GaitObjective::kSpecificResistance
-                                ? fmt::format(" at v = {} +- {} m/s",
-                                              FormatDouble(options.target_speed),
-                                              FormatDouble(options.speed_tolerance))
-                                : std::string(),
-                            s.optimizer.message);
+    s.message =
+        fmt::format("no stable gait{} found within the bounds: {}",
+                    options.objective == GaitObjective::kSpecificResistance
+                        ? fmt::format(" at v = {} +- {} m/s", FormatDouble(options.target_speed),
+                                      FormatDouble(options.speed_tolerance))
+                        : std::string(),
+                    s.optimizer.message);
   }
   return s;
 }

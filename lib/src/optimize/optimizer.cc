@@ -108,7 +108,8 @@ class Run {
     if (e.defined) {
       GAITCONT_DEMAND(static_cast<int>(e.constraints.size()) == m(),
                       fmt::format("the evaluator returned {} constraint values, the problem "
-                                  "declares {}", e.constraints.size(), m()));
+                                  "declares {}",
+                                  e.constraints.size(), m()));
       bool finite = std::isfinite(e.objective);
       for (double c : e.constraints) finite = finite && std::isfinite(c);
       if (!finite) {
@@ -564,9 +565,8 @@ std::string OptimizerSummary::FullReport() const {
   out += fmt::format(
       "  evaluations  {} = {} feasible + {} infeasible + {} undefined (distinct points; besides, "
       "{} repeated calls served from memory)\n",
-      evaluations, feasible_evaluations,
-      evaluations - feasible_evaluations - undefined_evaluations, undefined_evaluations,
-      repeated_points);
+      evaluations, feasible_evaluations, evaluations - feasible_evaluations - undefined_evaluations,
+      undefined_evaluations, repeated_points);
   out += fmt::format("  start        {}\n", Join(start, variables));
   if (feasible_found) {
     out += fmt::format("  best         {}  objective {:.12g}\n", Join(best_x, variables),

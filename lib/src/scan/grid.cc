@@ -5,9 +5,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <string>
 #include <stdexcept>
-
+#include <string>
 
 namespace gaitcont {
 

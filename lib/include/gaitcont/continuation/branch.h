@@ -49,7 +49,7 @@ enum class ContinuationMethod {
   kPseudoArclength,   // passes turning points
   kNaturalParameter,  // p stepped directly; stops at a turning point
 };
-std::string_view ToString(ContinuationMethod method);  // "arclength", "natural"
+std::string_view ToString(ContinuationMethod method);                    // "arclength", "natural"
 ContinuationMethod ContinuationMethodFromString(std::string_view name);  // throws
 
 // Reported after every accepted point (from the thread computing the branch; RunBranches
@@ -59,7 +59,7 @@ struct ContinuationProgress {
   int points = 0;          // points accepted so far
   double parameter = 0.0;  // at the last point
   bool stable = false;
-  double speed = 0.0;               // the gait figures of the last point
+  double speed = 0.0;  // the gait figures of the last point
   double period = 0.0;
   double max_multiplier_abs = 0.0;  // the largest |multiplier| there
 };
@@ -153,9 +153,9 @@ struct BranchPoint {
   GaitFigures figures;
   std::vector<Multiplier> multipliers;  // sorted by modulus, largest first
   double max_multiplier_abs = 0.0;
-  bool stable = false;                  // every |multiplier| < 1
-  double residual = 0.0;                // ||P(z) - z||_inf
-  double arclength = 0.0;               // signed, from the start point, in parameter units
+  bool stable = false;     // every |multiplier| < 1
+  double residual = 0.0;   // ||P(z) - z||_inf
+  double arclength = 0.0;  // signed, from the start point, in parameter units
   int corrector_iterations = 0;
 };
 
