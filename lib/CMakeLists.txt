@@ -10,6 +10,7 @@ file(GLOB GAITCONT_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/continuation/*.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/src/optimize/*.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/src/scan/*.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/analysis/*.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cc)
 # A shared library: the command line, the Python module and every model plugin
 # (docs/plugins.md) then share one copy of the process-wide state (the model registry, the

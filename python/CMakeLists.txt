@@ -22,6 +22,7 @@ pybind11_add_module(gaitcont_python MODULE NO_EXTRAS
   src/branch.cc
   src/optimize.cc
   src/curve.cc
+  src/analysis.cc
 )
 set_target_properties(gaitcont_python PROPERTIES
   OUTPUT_NAME _gaitcont

@@ -24,7 +24,7 @@ LAYERS = [
     ("sim",),                # integration of one step of a hybrid model
     ("poincare",),           # return maps, fixed points, Floquet multipliers, walks
     ("continuation",),       # branches, bifurcations, the gait finder
-    ("optimize", "scan"),    # design optimisation, design maps and basins
+    ("optimize", "scan", "analysis"),  # optimisation, design maps, gait analysis
     ("models.h",),           # the model registry, plugins (models.h, register_model.h, plugin.h)
     ("io",),                 # parameter files, reports, JSON, figures
     ("studies",),            # the paper's studies built on all of the above

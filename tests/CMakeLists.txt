@@ -53,7 +53,7 @@ if(TARGET gaitcont_cli)
   add_subdirectory(cli)
 endif()
 # Suites that live in their own folders and bring their own conditions.
-foreach(suite scan plugin python robustness fuzz install)
+foreach(suite scan analysis plugin python robustness fuzz install)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
     add_subdirectory(${suite})
   endif()

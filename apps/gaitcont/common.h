@@ -104,5 +104,9 @@ Command AddContinueCommand(CLI::App& app);
 Command AddStudyCommand(CLI::App& app);
 Command AddScanCommand(CLI::App& app);
 Command AddCurveCommand(CLI::App& app);
+Command AddSensitivityCommand(CLI::App& app);
+Command AddLyapunovCommand(CLI::App& app);
+Command AddOrbitCommand(CLI::App& app);
+Command AddFloorStepsCommand(CLI::App& app);
 
 }  // namespace gaitcont::cli

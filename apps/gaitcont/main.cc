@@ -46,6 +46,10 @@ int Main(int argc, char** argv) {
       AddStudyCommand(app),
       AddScanCommand(app),
       AddCurveCommand(app),
+      AddSensitivityCommand(app),
+      AddLyapunovCommand(app),
+      AddOrbitCommand(app),
+      AddFloorStepsCommand(app),
   };
   try {
     app.parse(argc, argv);

@@ -117,3 +117,19 @@ class Curve(Result):
 
 class Optimization(Result):
     """The fastest stable gait found (gaitcont.optimize)."""
+
+
+class Sensitivity(Result):
+    """The gait sensitivity norm of a gait (gaitcont.sensitivity)."""
+
+
+class Lyapunov(Result):
+    """Lyapunov exponents of the return map along a walk (gaitcont.lyapunov)."""
+
+
+class OrbitDiagram(Result):
+    """An orbit diagram over one parameter (gaitcont.orbit)."""
+
+
+class FloorSteps(Result):
+    """The largest step down and up a gait survives (gaitcont.floor_steps)."""

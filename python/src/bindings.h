@@ -114,5 +114,6 @@ void BindGait(py::module_& m);
 void BindBranch(py::module_& m);
 void BindOptimize(py::module_& m);
 void BindCurve(py::module_& m);
+void BindAnalysis(py::module_& m);
 
 }  // namespace gaitcont::python

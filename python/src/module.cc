@@ -14,4 +14,5 @@ PYBIND11_MODULE(_gaitcont, m) {
   gp::BindBranch(m);
   gp::BindOptimize(m);
   gp::BindCurve(m);
+  gp::BindAnalysis(m);
 }

@@ -72,6 +72,17 @@ class TorsoBiped {
   // The root theta1 = -theta2 counts only after mid-stance, the legs apart (theta_H > 0);
   // theta1 = theta2 (scuffing at mid-stance) is ignored as in the paper.
   bool GuardArmed(const State& x) const { return x[0] > 0.0 && x[0] - x[1] > 0.0; }
+  // The floor-height hook (sim/floor_step.h): the height of the swing foot's lowest point
+  // above the stance foot's ground line, along the slope normal. Both foot-circle centres are
+  // (l - R)(cos theta_i) below the hip, the stance one R above its ground: the swing foot's
+  // lowest point is (l - R)(cos theta1 - cos theta2) high, zero on the guard theta1 = -theta2.
+  double SwingFootHeight(const State& x) const {
+    return (p_.l() - p_.R) * (std::cos(x[0]) - std::cos(x[1]));
+  }
+  Eigen::Matrix<double, 1, 4> SwingFootHeightGradient(const State& x) const {
+    const double lR = p_.l() - p_.R;
+    return {-lR * std::sin(x[0]), lR * std::sin(x[1]), 0.0, 0.0};
+  }
 
   template <class T>
   Eigen::Matrix<T, 4, 1> Reset(const Eigen::Matrix<T, 4, 1>& x_minus) const {

@@ -18,6 +18,7 @@
 
 #include "gaitcont/model/hybrid_model.h"
 #include "gaitcont/poincare/return_map.h"
+#include "gaitcont/sim/floor_step.h"
 #include "gaitcont/sim/hybrid_step.h"
 
 namespace gaitcont {
@@ -61,6 +62,43 @@ class ModelReturnMap final : public ReturnMap {
     }
     return rec;
   }
+
+  StepRecord EvaluateFromState(const StateVector& x0, double floor_height,
+                               StateMatrix* jacobian,
+                               StateVector* height_derivative) const override {
+    if (x0.size() != M::kStateDim || !x0.allFinite()) {
+      throw std::invalid_argument(fmt::format("state must be {} finite numbers for model {}",
+                                              M::kStateDim, M::kName));
+    }
+    if (!std::isfinite(floor_height)) {
+      throw std::invalid_argument("floor_height must be a finite number");
+    }
+    const typename M::State x(x0);
+    StepRecord rec;
+    if constexpr (HasFloorHeight<M>) {
+      // At height 0 the model's own guard: the floor's guard has the same zero set there
+      // (docs/writing-a-model.md), and the step is then bit for bit the map's.
+      if (floor_height == 0.0) {
+        rec = Step(model_, x, jacobian);
+      } else {
+        rec = Step(FloorStepModel<M>(model_, floor_height), x, jacobian);
+      }
+      if (rec.ok() && height_derivative != nullptr) {
+        *height_derivative = FloorHeightDerivative(model_, typename M::State(rec.x_minus));
+      }
+    } else {
+      if (floor_height != 0.0 || height_derivative != nullptr) {
+        throw std::invalid_argument(fmt::format(
+            "model {} does not declare the floor-height hook (SwingFootHeight): floor-height "
+            "disturbances are not available for it",
+            M::kName));
+      }
+      rec = Step(model_, x, jacobian);
+    }
+    FinishRecord(model_.Project(x), &rec);
+    return rec;
+  }
+  bool has_floor_height() const override { return HasFloorHeight<M>; }
 
   StepRecord SampleStep(const StateVector& x0, double t_offset, double x_offset, double dt,
                         const TrajectorySink& sink) const override {
@@ -192,6 +230,23 @@ class ModelReturnMap final : public ReturnMap {
           fmt::join(M::SectionNames(), ", "), M::kName));
     }
     return typename M::Section(z);
+  }
+  // One step of `model` (M or M on a displaced floor) from x, with its state Jacobian when
+  // `jacobian` is given.
+  template <class Model>
+  StepRecord Step(const Model& model, const typename M::State& x, StateMatrix* jacobian) const {
+    if (jacobian == nullptr) {
+      StepExtras extras;
+      return SimulateStep(model, x, integrator_, extras);
+    }
+    Eigen::Matrix<double, M::kStateDim, M::kStateDim> J;
+    StepRecord rec = SimulateStepWithJacobian(model, x, integrator_, &J);
+    if (rec.ok()) {
+      jacobian->resize(M::kStateDim, M::kStateDim);
+      for (int i = 0; i < M::kStateDim; ++i)
+        for (int j = 0; j < M::kStateDim; ++j) (*jacobian)(i, j) = J(i, j);
+    }
+    return rec;
   }
   void FinishRecord(const SectionVector& z, StepRecord* rec) const {
     rec->z_start = z;

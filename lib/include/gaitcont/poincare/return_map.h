@@ -25,6 +25,10 @@
 
 namespace gaitcont {
 
+// A state-to-state Jacobian (d x_plus / d x0), heap-free like StateVector.
+using StateMatrix =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxStateDim, kMaxStateDim>;
+
 // Receives trajectory samples: time and the model's trajectory row.
 using TrajectorySink = std::function<void(double t, const std::vector<double>& row)>;
 // Receives trajectory samples as states.
@@ -58,6 +62,24 @@ class ReturnMap {
     (void)sink;
     throw std::logic_error("this return map does not sample states");
   }
+
+  // One step from a full state x0 (which need not lie on the section, e.g. after a disturbed
+  // step), its heel strike on a floor `floor_height` higher than the stance foot's (0: the
+  // model's own guard; nonzero only when has_floor_height(), sim/floor_step.h). With
+  // `jacobian`, d x_plus / d x0 (variational equations, saltation, reset); with
+  // `height_derivative`, d x_plus / d floor_height (requires has_floor_height()). The record's
+  // z_start is Project(x0). Throws std::invalid_argument for a bad x0 or an unsupported height.
+  virtual StepRecord EvaluateFromState(const StateVector& x0, double floor_height,
+                                       StateMatrix* jacobian,
+                                       StateVector* height_derivative) const {
+    (void)x0;
+    (void)floor_height;
+    (void)jacobian;
+    (void)height_derivative;
+    throw std::logic_error("this return map does not step from full states");
+  }
+  // Whether the model declares the floor-height hook (SwingFootHeight, sim/floor_step.h).
+  virtual bool has_floor_height() const { return false; }
 
   virtual StateVector Embed(const SectionVector& z) const = 0;
   virtual SectionVector Project(const StateVector& x) const = 0;

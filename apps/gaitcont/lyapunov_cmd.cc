@@ -1,0 +1,75 @@
+// gaitcont lyapunov: the Lyapunov exponents of the return map along a walk (QR method with
+// the exact Jacobians).
+#include <fmt/format.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "common.h"
+#include "gaitcont/analysis/lyapunov.h"
+#include "gaitcont/common/output_file.h"
+#include "gaitcont/io/analysis_output.h"
+#include "gaitcont/version.h"
+
+namespace gaitcont::cli {
+
+Command AddLyapunovCommand(CLI::App& app) {
+  struct Args {
+    ModelOptions model;
+    std::string initial, json;
+    int transient = LyapunovOptions{}.transient;
+    int steps = LyapunovOptions{}.steps;
+  };
+  auto args = std::make_shared<Args>();
+  auto* sub = app.add_subcommand(
+      "lyapunov", "Lyapunov exponents of the return map along a walk (QR method, exact "
+                  "Jacobians); on a stable gait log |mu| of its multipliers");
+  args->model.Add(sub);
+  sub->add_option("--initial", args->initial,
+                  "Section state the walk starts from (default: the model's start)");
+  sub->add_option("--transient", args->transient, "Steps walked before counting")
+      ->capture_default_str()
+      ->check(IntegerIn(0, 1000000));
+  sub->add_option("--steps", args->steps, "Steps counted")
+      ->capture_default_str()
+      ->check(IntegerIn(1, 10000000));
+  sub->add_option("--json", args->json, "Write the result as JSON");
+  sub->footer(
+      "Exit status: 0 the exponents, 3 the walk failed (fall, singularity: the step and its\n"
+      "outcome printed), 2 bad input. Ctrl-C stops it (exit 130, nothing written).");
+  return {sub, [args, sub]() {
+            const Args& a = *args;
+            CheckFiles(*sub, {{"--json", a.json, FileUse::kOutput},
+                              {"--params", a.model.params_file, FileUse::kInput}});
+            auto map = a.model.Build();
+            const SectionVector z0 = a.initial.empty()
+                                         ? map->DefaultStart()
+                                         : ParseSection(a.initial, *map, "--initial");
+            LyapunovOptions o;
+            o.transient = a.transient;
+            o.steps = a.steps;
+            const LyapunovResult l = LyapunovExponents(*map, z0, o);
+            ThrowIfInterrupted();
+            std::cout << fmt::format("gaitcont {} — Lyapunov exponents of model {}\n\n",
+                                     GAITCONT_VERSION, map->model_name());
+            std::cout << fmt::format("walk      {} transient steps, then {} counted\n",
+                                     o.transient, o.steps);
+            if (!l.ok) {
+              std::cout << fmt::format("\nno exponents: {}\n", l.message);
+            } else {
+              std::cout << "exponents (per step, natural log; exp = the multipliers' moduli "
+                           "on a periodic gait)\n";
+              for (double e : l.exponents) {
+                std::cout << fmt::format("  {:+.12f}   exp = {:.12f}\n", e, std::exp(e));
+              }
+              std::cout << fmt::format("largest   {:+.12f} ({})\n", l.largest(),
+                                       l.largest() < 0 ? "the walk contracts onto its attractor"
+                                                       : "not negative: no contraction (chaos "
+                                                         "when the walk stays bounded)");
+            }
+            if (!a.json.empty()) WriteFileAtomically(a.json, LyapunovJson(*map, z0, o, l));
+            return l.ok ? kExitOk : kExitNumericalFailure;
+          }};
+}
+
+}  // namespace gaitcont::cli

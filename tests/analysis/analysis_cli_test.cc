@@ -1,0 +1,107 @@
+// The analysis commands (sensitivity, lyapunov, orbit, floor-steps): results equal to the
+// library's, JSON under the number rule, bad input refused with exit 2 naming the flag, a
+// numerical failure exit 3 with no numbers that look like a result.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "analysis/analysis_test_util.h"
+#include "cli/cli_test_util.h"
+#include "gaitcont/analysis/gait_sensitivity.h"
+#include "gaitcont/analysis/lyapunov.h"
+
+namespace gaitcont {
+namespace {
+
+using testing::ReadFile;
+using testing::RunCliArgs;
+using testing::TableOneFile;
+using testing::TempDir;
+
+TEST(AnalysisCliTest, SensitivityJsonIsTheLibrarysNorm) {
+  const std::string dir = TempDir("analysis_cli_sensitivity");
+  const std::string json = dir + "/gsn.json";
+  const auto r = RunCliArgs({"sensitivity", "--params", TableOneFile(), "--disturbances",
+                             "floor,push:thetadot1", "--json", json});
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("disturbance floor: norm"), std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(ReadFile(json));
+  ASSERT_TRUE(j["sensitivity"]["ok"].get<bool>());
+  // The library on the same gait (the defaults are Table I, the CLI's integrator defaults).
+  auto map = MakeReturnMap("torso_biped");
+  const GaitResult g = analysis_test::SolveOrDie(*map);
+  SensitivityOptions o;
+  o.disturbances = {ParseDisturbance(*map, "floor"), ParseDisturbance(*map, "push:thetadot1")};
+  const SensitivityResult s = GaitSensitivity(*map, g.fixed_point.z, o);
+  ASSERT_TRUE(s.ok);
+  // Both start from the fixed point to 1e-12 (the gait finder's and SolveGait's solves):
+  // the norms agree to ~1e-10 relative.
+  for (int k = 0; k < 2; ++k) {
+    const double cli = j["sensitivity"]["responses"][k]["norm"].get<double>();
+    EXPECT_NEAR(cli, s.responses[k].norm, 1e-8 * s.responses[k].norm);
+  }
+}
+
+TEST(AnalysisCliTest, LyapunovOnTheTableOneGait) {
+  const std::string dir = TempDir("analysis_cli_lyapunov");
+  const std::string json = dir + "/l.json";
+  const auto r = RunCliArgs({"lyapunov", "--params", TableOneFile(), "--transient", "150",
+                             "--steps", "100", "--json", json});
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const auto j = nlohmann::json::parse(ReadFile(json));
+  const double largest = j["lyapunov"]["largest"].get<double>();
+  // log |mu_max| of the Table I gait (exact multipliers, README): 0.645911270020.
+  EXPECT_NEAR(largest, std::log(0.645911270020), 1e-6);
+}
+
+TEST(AnalysisCliTest, FailuresAndBadInput) {
+  // A walk that fails in its first step: exit 3, no exponents printed.
+  auto r = RunCliArgs({"lyapunov", "--initial", "-0.2,0.3,-0.5", "--steps", "10"});
+  EXPECT_EQ(r.exit_code, 3) << r.out;
+  EXPECT_NE(r.out.find("no exponents"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("largest"), std::string::npos) << r.out;
+  r = RunCliArgs({"lyapunov", "--steps", "0"});
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("--steps"), std::string::npos) << r.out;
+  r = RunCliArgs({"sensitivity", "--disturbances", "wind"});
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("--disturbances"), std::string::npos) << r.out;
+  r = RunCliArgs({"sensitivity", "--model", "rimless_wheel", "--disturbances", "floor"});
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  r = RunCliArgs({"sensitivity", "--indicators", "cadence"});
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("--indicators"), std::string::npos) << r.out;
+  r = RunCliArgs({"orbit", "--param", "gamma", "--from", "0.05", "--to", "0.05"});
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  r = RunCliArgs({"orbit", "--param", "slope", "--from", "0.05", "--to", "0.06"});
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("--param"), std::string::npos) << r.out;
+  r = RunCliArgs({"floor-steps", "--model", "rimless_wheel"});
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  r = RunCliArgs({"floor-steps", "--max-height", "-1"});
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("--max-height"), std::string::npos) << r.out;
+}
+
+TEST(AnalysisCliTest, OrbitCsvAndFloorSteps) {
+  const std::string dir = TempDir("analysis_cli_orbit");
+  const std::string csv = dir + "/orbit.csv";
+  const std::string params = std::string(GAITCONT_DATA_DIR) + "/params/compass_gait.yaml";
+  auto r = RunCliArgs({"orbit", "--params", params, "--param", "gamma", "--from", "0.05",
+                       "--to", "0.06", "--points", "3", "--transient", "200", "--keep", "4",
+                       "--quiet", "--csv", csv});
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const std::string text = ReadFile(csv);
+  EXPECT_EQ(text.substr(0, text.find('\n')), "gamma,k,ok,period,theta1,thetadot1,thetadot2");
+  // 3 values x 4 kept states, plus the header.
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 13);
+  r = RunCliArgs({"floor-steps", "--params", TableOneFile(), "--max-height", "0.1",
+                  "--tolerance", "1e-3", "--recovery-steps", "100"});
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("step down"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("step up"), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace gaitcont

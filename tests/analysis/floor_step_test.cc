@@ -1,0 +1,120 @@
+// Steps onto a displaced floor (sim/floor_step.h, ReturnMap::EvaluateFromState): the model's
+// own step at height 0, the heel strike where the swing foot meets the displaced floor, the
+// exact derivative of the post-impact state with respect to the height, and models without
+// the hook refusing floor disturbances.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "analysis/analysis_test_util.h"
+#include "gaitcont/analysis/disturbance.h"
+
+namespace gaitcont {
+namespace {
+
+using analysis_test::SolveOrDie;
+using analysis_test::TableOne;
+
+// The heel strike's time is located to 1e-14 s (IntegratorOptions) with rates ~1 rad/s: the
+// foot's height there is the floor's to ~1e-13 m; 1e-11 leaves room for the round-off of the
+// stick figure's sums.
+constexpr double kStrikeHeightTolerance = 1e-11;
+// Central differences of x_plus over the height with s = 1e-4 m: truncation s^2 |x'''| ~ 1e-8
+// and integration error (rtol 1e-12) over 2s ~ 1e-8; 1e-6 relative to max(1, |dx/dh|)
+// leaves a factor of 50.
+constexpr double kDerivativeTolerance = 1e-6;
+
+TEST(FloorStepTest, HeightZeroIsTheMapsOwnStep) {
+  auto map = TableOne();
+  const GaitResult g = SolveOrDie(*map);
+  const StepRecord a = map->Evaluate(g.fixed_point.z);
+  const StepRecord b = map->EvaluateFromState(map->Embed(g.fixed_point.z), 0.0, nullptr, nullptr);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(a.z_next, b.z_next);  // the same code path, bit for bit
+  EXPECT_EQ(a.duration, b.duration);
+}
+
+TEST(FloorStepTest, TheSwingFootStrikesTheDisplacedFloor) {
+  auto map = TableOne();
+  const GaitResult g = SolveOrDie(*map);
+  const StepRecord nominal = map->Evaluate(g.fixed_point.z);
+  for (double h : {-0.01, -0.002, 0.002, 0.01}) {
+    const StepRecord r = map->EvaluateFromState(map->Embed(g.fixed_point.z), h, nullptr, nullptr);
+    ASSERT_TRUE(r.ok()) << h << ": " << r.message;
+    // The swing foot's lowest point from the stick figure (its own geometry, model/drawing.h):
+    // the swing foot's circle's centre less its radius, relative to the stance foot's ground.
+    double lowest = std::nan("");
+    for (const Shape& s : map->Draw(r.x_minus, 0.0)) {
+      if (s.role == std::string("swing_foot")) lowest = s.z0 - s.radius;
+    }
+    EXPECT_NEAR(lowest, h, kStrikeHeightTolerance) << h;
+    // A floor that rises ahead is met earlier, one that falls away later.
+    if (h > 0) {
+      EXPECT_LT(r.duration, nominal.duration);
+    } else {
+      EXPECT_GT(r.duration, nominal.duration);
+    }
+    // After the strike the state is off the section: theta1 + theta2 = 0 is the level guard.
+    EXPECT_GT(std::abs(r.x_plus[0] + r.x_plus[1]), 1e-4) << h;
+  }
+}
+
+TEST(FloorStepTest, ExactHeightDerivativeMatchesCentralDifferences) {
+  auto map = TableOne();
+  const GaitResult g = SolveOrDie(*map);
+  const StateVector x = map->Embed(g.fixed_point.z);
+  StateMatrix J;
+  StateVector b;
+  const StepRecord r = map->EvaluateFromState(x, 0.0, &J, &b);
+  ASSERT_TRUE(r.ok());
+  const double s = 1e-4;
+  const StepRecord p = map->EvaluateFromState(x, s, nullptr, nullptr);
+  const StepRecord m = map->EvaluateFromState(x, -s, nullptr, nullptr);
+  ASSERT_TRUE(p.ok() && m.ok());
+  const StateVector fd = (p.x_plus - m.x_plus) / (2 * s);
+  ASSERT_EQ(b.size(), fd.size());
+  for (int i = 0; i < b.size(); ++i) {
+    EXPECT_NEAR(b[i], fd[i], kDerivativeTolerance * std::max(1.0, std::abs(fd[i]))) << i;
+  }
+  // The state Jacobian restricted to the section is DP.
+  SectionMatrix DP;
+  ASSERT_TRUE(map->EvaluateWithJacobian(g.fixed_point.z, &DP).ok());
+  const auto* model = map.get();
+  for (int j = 0; j < map->dim(); ++j) {
+    SectionVector e = SectionVector::Zero(map->dim());
+    e[j] = 1.0;
+    const StateVector dx = map->Embed(g.fixed_point.z + e) - map->Embed(g.fixed_point.z);
+    const SectionVector col = model->Project(StateVector(J * dx));
+    for (int i = 0; i < map->dim(); ++i) EXPECT_NEAR(col[i], DP(i, j), 1e-12) << i << "," << j;
+  }
+}
+
+TEST(FloorStepTest, ModelsWithoutTheHookRefuseFloorDisturbances) {
+  auto wheel = MakeReturnMap("rimless_wheel");
+  EXPECT_FALSE(wheel->has_floor_height());
+  const StateVector x = wheel->Embed(wheel->DefaultStart());
+  EXPECT_THROW((void)wheel->EvaluateFromState(x, 0.01, nullptr, nullptr), std::invalid_argument);
+  try {
+    (void)ParseDisturbance(*wheel, "floor", "--disturbance");
+    FAIL() << "floor accepted for the rimless wheel";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("--disturbance"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("push:NAME with NAME one of thetadot"),
+              std::string::npos)
+        << e.what();
+  }
+  // A push is generic.
+  const Disturbance d = ParseDisturbance(*wheel, "push:thetadot");
+  EXPECT_EQ(d.kind, Disturbance::Kind::kPush);
+  EXPECT_EQ(d.coordinate, 0);
+  // The torso biped has the hook; a push names a section coordinate.
+  auto biped = TableOne();
+  EXPECT_TRUE(biped->has_floor_height());
+  EXPECT_EQ(ParseDisturbance(*biped, "push:thetadot2").coordinate, 2);
+  EXPECT_THROW((void)ParseDisturbance(*biped, "push:nope"), std::invalid_argument);
+  EXPECT_THROW((void)ParseDisturbance(*biped, "wind"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace gaitcont
