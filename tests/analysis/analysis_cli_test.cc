@@ -94,8 +94,12 @@ TEST(AnalysisCliTest, OrbitCsvAndFloorSteps) {
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const std::string text = ReadFile(csv);
   EXPECT_EQ(text.substr(0, text.find('\n')), "gamma,k,ok,period,theta1,thetadot1,thetadot2");
-  // 3 values x 4 kept states, plus the header.
-  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 13);
+  // From the model's default start the compass gait walks at 0.05 and 0.055 rad and falls at
+  // 0.06 (its basin is narrow): 4 kept states each for the first two values, then one row
+  // for the fall carrying no numbers but the parameter, plus the header.
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 10) << text;
+  EXPECT_NE(text.find("\n0.059999999999999998,,0,,,,\n"), std::string::npos) << text;
+  EXPECT_NE(r.out.find("step 5: fall"), std::string::npos) << r.out;
   r = RunCliArgs({"floor-steps", "--params", TableOneFile(), "--max-height", "0.1",
                   "--tolerance", "1e-3", "--recovery-steps", "100"});
   ASSERT_EQ(r.exit_code, 0) << r.out;
