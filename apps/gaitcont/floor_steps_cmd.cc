@@ -15,12 +15,13 @@ namespace {
 
 std::string Line(const char* what, const FloorStepLimit& l, const FloorStepLimitOptions& o) {
   if (!l.bracketed) {
-    return fmt::format("{:<10} at least {:.6g} (recovered from --max-height itself, in {} "
-                       "steps)\n", what, l.height, l.recovery_steps);
+    return fmt::format(
+        "{:<10} at least {:.6g} (recovered from --max-height itself, in {} "
+        "steps)\n",
+        what, l.height, l.recovery_steps);
   }
-  return fmt::format("{:<10} {:.6g} (back within {:g} of z* in {} steps); {:.6g} fails: {}\n",
-                     what, l.height, o.recovery_tolerance, l.recovery_steps, l.failed_height,
-                     l.failure);
+  return fmt::format("{:<10} {:.6g} (back within {:g} of z* in {} steps); {:.6g} fails: {}\n", what,
+                     l.height, o.recovery_tolerance, l.recovery_steps, l.failed_height, l.failure);
 }
 
 }  // namespace
@@ -32,13 +33,13 @@ Command AddFloorStepsCommand(CLI::App& app) {
     FloorStepLimitOptions o;
   };
   auto args = std::make_shared<Args>();
-  auto* sub = app.add_subcommand(
-      "floor-steps", "The largest single step down and step up of the floor the gait recovers "
-                     "from (bisection over simulated walks)");
+  auto* sub =
+      app.add_subcommand("floor-steps",
+                         "The largest single step down and step up of the floor the gait recovers "
+                         "from (bisection over simulated walks)");
   args->model.Add(sub);
   sub->add_option("--guess", args->guess, "Initial guess of the fixed point, tried first");
-  sub->add_option("--max-height", args->o.max_height,
-                  "Largest height tried (model length unit)")
+  sub->add_option("--max-height", args->o.max_height, "Largest height tried (model length unit)")
       ->capture_default_str();
   sub->add_option("--tolerance", args->o.height_tolerance, "Bisection's final width")
       ->capture_default_str();
@@ -60,14 +61,16 @@ Command AddFloorStepsCommand(CLI::App& app) {
             auto map = a.model.Build();
             std::string why;
             if (!a.o.IsValid(&why)) {
-              throw std::invalid_argument(NameFlag(
-                  why, {{"max_height", "--max-height"}, {"height_tolerance", "--tolerance"},
-                        {"recovery_tolerance", "--recovery-tolerance"}}));
+              throw std::invalid_argument(
+                  NameFlag(why, {{"max_height", "--max-height"},
+                                 {"height_tolerance", "--tolerance"},
+                                 {"recovery_tolerance", "--recovery-tolerance"}}));
             }
             if (!map->has_floor_height()) {
               throw std::invalid_argument(fmt::format(
                   "--model: {} declares no floor-height hook (SwingFootHeight): floor steps "
-                  "are not available for it", map->model_name()));
+                  "are not available for it",
+                  map->model_name()));
             }
             const GaitResult g = FindAnalysisGait(*map, a.guess, "floor-steps");
             if (!g.converged) return kExitNumericalFailure;

@@ -2,8 +2,10 @@
 // the exact Jacobians).
 #include <fmt/format.h>
 
+#include <chrono>
 #include <cmath>
 #include <iostream>
+#include <memory>
 
 #include "common.h"
 #include "gaitcont/analysis/lyapunov.h"
@@ -19,11 +21,13 @@ Command AddLyapunovCommand(CLI::App& app) {
     std::string initial, json;
     int transient = LyapunovOptions{}.transient;
     int steps = LyapunovOptions{}.steps;
+    bool quiet = false;
   };
   auto args = std::make_shared<Args>();
-  auto* sub = app.add_subcommand(
-      "lyapunov", "Lyapunov exponents of the return map along a walk (QR method, exact "
-                  "Jacobians); on a stable gait log |mu| of its multipliers");
+  auto* sub =
+      app.add_subcommand("lyapunov",
+                         "Lyapunov exponents of the return map along a walk (QR method, exact "
+                         "Jacobians); on a stable gait log |mu| of its multipliers");
   args->model.Add(sub);
   sub->add_option("--initial", args->initial,
                   "Section state the walk starts from (default: the model's start)");
@@ -34,6 +38,7 @@ Command AddLyapunovCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(IntegerIn(1, 10000000));
   sub->add_option("--json", args->json, "Write the result as JSON");
+  sub->add_flag("--quiet", args->quiet, "No progress on stderr");
   sub->footer(
       "Exit status: 0 the exponents, 3 the walk failed (fall, singularity: the step and its\n"
       "outcome printed), 2 bad input. Ctrl-C stops it (exit 130, nothing written).");
@@ -42,18 +47,29 @@ Command AddLyapunovCommand(CLI::App& app) {
             CheckFiles(*sub, {{"--json", a.json, FileUse::kOutput},
                               {"--params", a.model.params_file, FileUse::kInput}});
             auto map = a.model.Build();
-            const SectionVector z0 = a.initial.empty()
-                                         ? map->DefaultStart()
-                                         : ParseSection(a.initial, *map, "--initial");
+            const SectionVector z0 = a.initial.empty() ? map->DefaultStart()
+                                                       : ParseSection(a.initial, *map, "--initial");
             LyapunovOptions o;
             o.transient = a.transient;
             o.steps = a.steps;
+            const auto t0 = std::chrono::steady_clock::now();
+            if (!a.quiet) {
+              auto last = std::make_shared<std::chrono::steady_clock::time_point>(t0);
+              o.progress = [last, t0](int done, int total) {
+                const auto now = std::chrono::steady_clock::now();
+                if (now - *last < std::chrono::milliseconds(500)) return;
+                *last = now;
+                std::cerr << fmt::format("lyapunov: {:.1f} s, {} of {} steps\n",
+                                         std::chrono::duration<double>(now - t0).count(), done,
+                                         total);
+              };
+            }
             const LyapunovResult l = LyapunovExponents(*map, z0, o);
             ThrowIfInterrupted();
             std::cout << fmt::format("gaitcont {} — Lyapunov exponents of model {}\n\n",
                                      GAITCONT_VERSION, map->model_name());
-            std::cout << fmt::format("walk      {} transient steps, then {} counted\n",
-                                     o.transient, o.steps);
+            std::cout << fmt::format("walk      {} transient steps, then {} counted\n", o.transient,
+                                     o.steps);
             if (!l.ok) {
               std::cout << fmt::format("\nno exponents: {}\n", l.message);
             } else {

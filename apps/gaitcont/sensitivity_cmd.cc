@@ -27,11 +27,13 @@ std::string Report(const ReturnMap& map, const SensitivityResult& s) {
   std::string r = fmt::format("gaitcont {} — gait sensitivity norm of model {}\n\n",
                               GAITCONT_VERSION, map.model_name());
   r += "fixed point z*     (";
-  for (int i = 0; i < s.z_star.size(); ++i) r += fmt::format("{}{:.12f}", i ? ", " : "", s.z_star[i]);
+  for (int i = 0; i < s.z_star.size(); ++i)
+    r += fmt::format("{}{:.12f}", i ? ", " : "", s.z_star[i]);
   r += fmt::format(")\nmax |multiplier|   {:.12f}\n", s.max_multiplier_abs);
   if (!s.ok) return r + fmt::format("\nno sensitivity norm: {}\n", s.message);
   std::string names;
-  for (Indicator i : s.indicators) names += fmt::format("{}{}", names.empty() ? "" : ", ", ToString(i));
+  for (Indicator i : s.indicators)
+    names += fmt::format("{}{}", names.empty() ? "" : ", ", ToString(i));
   r += fmt::format("indicators e_k    ({})\n\n", names);
   for (const DisturbanceResponse& d : s.responses) {
     r += fmt::format("disturbance {}: norm ||de/dd||_2 = {:.9g} (sum over {} steps)\n",
@@ -56,9 +58,10 @@ Command AddSensitivityCommand(CLI::App& app) {
     double fd_step = SensitivityOptions{}.fd_step;
   };
   auto args = std::make_shared<Args>();
-  auto* sub = app.add_subcommand(
-      "sensitivity", "Gait sensitivity norm: the linearised response of step time, length and "
-                     "speed to a floor-height change or a push (Hobbelen and Wisse 2007)");
+  auto* sub =
+      app.add_subcommand("sensitivity",
+                         "Gait sensitivity norm: the linearised response of step time, length and "
+                         "speed to a floor-height change or a push (Hobbelen and Wisse 2007)");
   args->model.Add(sub);
   sub->add_option("--guess", args->guess, "Initial guess of the fixed point, tried first");
   sub->add_option("--disturbances", args->disturbances,
@@ -93,13 +96,14 @@ Command AddSensitivityCommand(CLI::App& app) {
             }
             std::string why;
             if (!o.IsValid(&why)) {
-              throw std::invalid_argument(
-                  NameFlag(why, {{"fd_step", "--fd-step"}, {"indicators", "--indicators"},
-                                 {"disturbances", "--disturbances"}}));
+              throw std::invalid_argument(NameFlag(why, {{"fd_step", "--fd-step"},
+                                                         {"indicators", "--indicators"},
+                                                         {"disturbances", "--disturbances"}}));
             }
             const GaitResult g = FindAnalysisGait(*map, a.guess, "sensitivity");
             if (!g.converged) return kExitNumericalFailure;
             const SensitivityResult s = GaitSensitivity(*map, g.fixed_point.z, o);
+            ThrowIfInterrupted();
             std::cout << Report(*map, s);
             if (!a.json.empty()) WriteFileAtomically(a.json, SensitivityJson(*map, s));
             return s.ok ? kExitOk : kExitNumericalFailure;

@@ -41,11 +41,10 @@ void Merge(py::dict* d, const OrderedJson& j) {
   for (auto item : ToPythonDict(j)) (*d)[item.first] = item.second;
 }
 
-#define GAITCONT_COMMON_ARGS                                                               \
-  py::arg("params") = py::none(), py::kw_only(), py::arg("model") = py::none(),             \
-      py::arg("set") = py::none(), py::arg("rtol") = io.rtol, py::arg("atol") = io.atol,    \
-      py::arg("integrator") = std::string(ToString(io.method)),                            \
-      py::arg("max_time") = io.max_time
+#define GAITCONT_COMMON_ARGS                                                         \
+  py::arg("params") = py::none(), py::kw_only(), py::arg("model") = py::none(),      \
+  py::arg("set") = py::none(), py::arg("rtol") = io.rtol, py::arg("atol") = io.atol, \
+  py::arg("integrator") = std::string(ToString(io.method)), py::arg("max_time") = io.max_time
 
 }  // namespace
 
@@ -55,15 +54,16 @@ void BindAnalysis(py::module_& m) {
       "sensitivity",
       [](const py::object& params, const py::object& model, const py::object& set, double rtol,
          double atol, const std::string& integrator, double max_time, const py::object& guess,
-         const std::vector<std::string>& disturbances,
-         const std::vector<std::string>& indicators, double fd_step) {
+         const std::vector<std::string>& disturbances, const std::vector<std::string>& indicators,
+         double fd_step) {
         Params p = ResolveParams(params, model, set);
         ReturnMap& map = *p.map;
         ApplyIntegrator(&map, rtol, atol, integrator, max_time);
         SensitivityOptions o;
         o.fd_step = fd_step;
         o.indicators.clear();
-        for (const auto& i : indicators) o.indicators.push_back(IndicatorFromString(i, "indicators"));
+        for (const auto& i : indicators)
+          o.indicators.push_back(IndicatorFromString(i, "indicators"));
         for (const auto& d : disturbances) {
           o.disturbances.push_back(ParseDisturbance(map, d, "disturbances"));
         }
@@ -180,17 +180,16 @@ first, per step), largest, steps, z_end, map_evaluations.
         d["ok"] = ok;
         d["messages"] = messages;
         py::array_t<double> s = Array(states);
-        d["states"] = s.reshape({static_cast<py::ssize_t>(od.columns.size()),
-                                 static_cast<py::ssize_t>(o.keep),
-                                 static_cast<py::ssize_t>(map.dim())});
+        d["states"] =
+            s.reshape({static_cast<py::ssize_t>(od.columns.size()),
+                       static_cast<py::ssize_t>(o.keep), static_cast<py::ssize_t>(map.dim())});
         return MakeResult("OrbitDiagram", d);
       },
       GAITCONT_COMMON_ARGS, py::arg("param"), py::arg("from_"), py::arg("to"),
       py::arg("points") = OrbitDiagramOptions{}.points,
       py::arg("transient") = OrbitDiagramOptions{}.transient,
       py::arg("keep") = OrbitDiagramOptions{}.keep, py::arg("start") = py::none(),
-      py::arg("period_tolerance") = OrbitDiagramOptions{}.period_tolerance,
-      py::arg("threads") = 0,
+      py::arg("period_tolerance") = OrbitDiagramOptions{}.period_tolerance, py::arg("threads") = 0,
       R"doc(
 The orbit diagram over `param` from `from_` to `to` (`points` values), as `gaitcont orbit`:
 each value walked `transient` steps from `start` (default: the model's start), then `keep`

@@ -3,7 +3,9 @@
 // numerical failure exit 3 with no numbers that look like a result.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "analysis/analysis_test_util.h"
@@ -88,9 +90,9 @@ TEST(AnalysisCliTest, OrbitCsvAndFloorSteps) {
   const std::string dir = TempDir("analysis_cli_orbit");
   const std::string csv = dir + "/orbit.csv";
   const std::string params = std::string(GAITCONT_DATA_DIR) + "/params/compass_gait.yaml";
-  auto r = RunCliArgs({"orbit", "--params", params, "--param", "gamma", "--from", "0.05",
-                       "--to", "0.06", "--points", "3", "--transient", "200", "--keep", "4",
-                       "--quiet", "--csv", csv});
+  auto r =
+      RunCliArgs({"orbit", "--params", params, "--param", "gamma", "--from", "0.05", "--to", "0.06",
+                  "--points", "3", "--transient", "200", "--keep", "4", "--quiet", "--csv", csv});
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const std::string text = ReadFile(csv);
   EXPECT_EQ(text.substr(0, text.find('\n')), "gamma,k,ok,period,theta1,thetadot1,thetadot2");
@@ -100,11 +102,48 @@ TEST(AnalysisCliTest, OrbitCsvAndFloorSteps) {
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 10) << text;
   EXPECT_NE(text.find("\n0.059999999999999998,,0,,,,\n"), std::string::npos) << text;
   EXPECT_NE(r.out.find("step 5: fall"), std::string::npos) << r.out;
-  r = RunCliArgs({"floor-steps", "--params", TableOneFile(), "--max-height", "0.1",
-                  "--tolerance", "1e-3", "--recovery-steps", "100"});
+  r = RunCliArgs({"floor-steps", "--params", TableOneFile(), "--max-height", "0.1", "--tolerance",
+                  "1e-3", "--recovery-steps", "100"});
   ASSERT_EQ(r.exit_code, 0) << r.out;
   EXPECT_NE(r.out.find("step down"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("step up"), std::string::npos) << r.out;
+}
+
+// Ctrl-C: `timeout -s INT --preserve-status 0.5` delivers SIGINT after 0.5 s to a run that
+// needs minutes (an orbit diagram of 10^4 values, 10^7 Lyapunov steps); it exits 130 within a
+// few map evaluations and writes nothing.
+testing::CliResult Interrupted(const std::string& args, double* seconds) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string cmd =
+      std::string("timeout -s INT --preserve-status 0.5 ") + GAITCONT_CLI + " " + args + " 2>&1";
+  testing::CliResult r;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (p == nullptr) return r;
+  char buf[4096];
+  std::size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  const int status = ::pclose(p);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  *seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+TEST(AnalysisCliTest, CtrlCStopsAndWritesNothing) {
+  const std::string dir = TempDir("analysis_cli_interrupt");
+  const std::string compass = std::string(GAITCONT_DATA_DIR) + "/params/compass_gait.yaml";
+  for (const std::string& args : {"orbit --params " + compass +
+                                      " --param gamma --from 0.05 --to 0.055 --points 10000 "
+                                      "--transient 100000 --quiet --csv " +
+                                      dir + "/o.csv --json " + dir + "/o.json",
+                                  "lyapunov --steps 10000000 --quiet --json " + dir + "/l.json"}) {
+    double s = 0;
+    const testing::CliResult r = Interrupted(args, &s);
+    EXPECT_EQ(r.exit_code, 130) << args << "\n" << r.out;
+    EXPECT_LT(s, 5.0) << args;
+    for (const auto& e : std::filesystem::directory_iterator(dir)) {
+      ADD_FAILURE() << "left behind: " << e.path();
+    }
+  }
 }
 
 }  // namespace

@@ -24,8 +24,15 @@ inline std::unique_ptr<ReturnMap> TableOne(double rtol = 1e-12) {
 // The compass gait (data/params/compass_gait.yaml) on a slope gamma.
 inline std::unique_ptr<ReturnMap> CompassGait(double gamma) {
   auto map = MakeReturnMap("torso_biped");
-  map->SetParameters({{"m", 5.0}, {"m_T", 10.0}, {"I", 0.0}, {"I_T", 0.0}, {"a", 0.5},
-                      {"b", 0.5}, {"l_T", 0.0}, {"R", 0.0}, {"gamma", gamma}},
+  map->SetParameters({{"m", 5.0},
+                      {"m_T", 10.0},
+                      {"I", 0.0},
+                      {"I_T", 0.0},
+                      {"a", 0.5},
+                      {"b", 0.5},
+                      {"l_T", 0.0},
+                      {"R", 0.0},
+                      {"gamma", gamma}},
                      {{"control", "passive"}});
   return map;
 }

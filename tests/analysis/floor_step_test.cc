@@ -100,8 +100,7 @@ TEST(FloorStepTest, ModelsWithoutTheHookRefuseFloorDisturbances) {
     FAIL() << "floor accepted for the rimless wheel";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("--disturbance"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("push:NAME with NAME one of thetadot"),
-              std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("push:NAME with NAME one of thetadot"), std::string::npos)
         << e.what();
   }
   // A push is generic.

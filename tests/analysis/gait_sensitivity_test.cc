@@ -45,8 +45,9 @@ std::vector<std::vector<double>> SimulatedResponse(const ReturnMap& map,
     for (std::size_t k = 0; k < plus.size() && k < minus.size(); ++k) {
       EXPECT_TRUE(plus[k].ok() && minus[k].ok()) << k;
       for (std::size_t i = 0; i < o.indicators.size(); ++i) {
-        e[k][i] = (IndicatorValue(o.indicators[i], plus[k]) -
-                   IndicatorValue(o.indicators[i], minus[k])) / (2 * eps);
+        e[k][i] =
+            (IndicatorValue(o.indicators[i], plus[k]) - IndicatorValue(o.indicators[i], minus[k])) /
+            (2 * eps);
       }
     }
     return e;

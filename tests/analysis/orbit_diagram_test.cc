@@ -119,6 +119,14 @@ TEST(OrbitDiagramTest, BadOptionsAreRefusedNamingTheField) {
     EXPECT_NE(std::string(e.what()).find("points"), std::string::npos) << e.what();
   }
   o.points = 3;
+  o.to = 2.0;  // beyond |gamma| < pi/2
+  try {
+    (void)ComputeOrbitDiagram(*map, o);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("gamma"), std::string::npos) << e.what();
+  }
+  o.to = 0.06;
   o.parameter = "slope";
   EXPECT_THROW((void)ComputeOrbitDiagram(*map, o), std::invalid_argument);
 }

@@ -7,8 +7,7 @@
 
 namespace gaitcont {
 
-Disturbance ParseDisturbance(const ReturnMap& map, std::string_view text,
-                             std::string_view field) {
+Disturbance ParseDisturbance(const ReturnMap& map, std::string_view text, std::string_view field) {
   const std::vector<std::string> names = map.section_names();
   Disturbance d;
   d.name = std::string(text);
@@ -32,9 +31,9 @@ Disturbance ParseDisturbance(const ReturnMap& map, std::string_view text,
       }
     }
   }
-  throw std::invalid_argument(fmt::format(
-      "{}: '{}' is not allowed: floor{} or push:NAME with NAME one of {}", field, text,
-      map.has_floor_height() ? "" : " (not for this model)", fmt::join(names, ", ")));
+  throw std::invalid_argument(
+      fmt::format("{}: '{}' is not allowed: floor{} or push:NAME with NAME one of {}", field, text,
+                  map.has_floor_height() ? "" : " (not for this model)", fmt::join(names, ", ")));
 }
 
 std::string_view ToString(Indicator indicator) {
@@ -53,8 +52,8 @@ Indicator IndicatorFromString(std::string_view text, std::string_view field) {
   for (Indicator i : {Indicator::kStepTime, Indicator::kStepLength, Indicator::kSpeed}) {
     if (ToString(i) == text) return i;
   }
-  throw std::invalid_argument(fmt::format(
-      "{}: '{}' is not allowed: one of step_time, step_length, speed", field, text));
+  throw std::invalid_argument(
+      fmt::format("{}: '{}' is not allowed: one of step_time, step_length, speed", field, text));
 }
 
 double IndicatorValue(Indicator indicator, const StepRecord& step) {

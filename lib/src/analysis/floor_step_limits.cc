@@ -16,8 +16,8 @@ bool FloorStepLimitOptions::IsValid(std::string* why) const {
     return false;
   };
   if (!(std::isfinite(max_height) && max_height > 0.0 && max_height <= 10.0)) {
-    return fail(fmt::format("max_height = {} is out of range: allowed 0 < max_height <= 10",
-                            max_height));
+    return fail(
+        fmt::format("max_height = {} is out of range: allowed 0 < max_height <= 10", max_height));
   }
   if (!(std::isfinite(height_tolerance) && height_tolerance >= 1e-12 &&
         height_tolerance < max_height)) {
@@ -26,13 +26,13 @@ bool FloorStepLimitOptions::IsValid(std::string* why) const {
         height_tolerance));
   }
   if (recovery_steps < 1 || recovery_steps > 1000000) {
-    return fail(fmt::format("recovery_steps = {} is out of range: allowed 1 .. 1000000",
-                            recovery_steps));
+    return fail(
+        fmt::format("recovery_steps = {} is out of range: allowed 1 .. 1000000", recovery_steps));
   }
   if (!(std::isfinite(recovery_tolerance) && recovery_tolerance >= 1e-14 &&
         recovery_tolerance <= 1e-2)) {
-    return fail(fmt::format(
-        "recovery_tolerance = {} is out of range: allowed 1e-14 .. 1e-2", recovery_tolerance));
+    return fail(fmt::format("recovery_tolerance = {} is out of range: allowed 1e-14 .. 1e-2",
+                            recovery_tolerance));
   }
   return true;
 }
@@ -104,13 +104,14 @@ FloorStepLimits LargestFloorSteps(const ReturnMap& map, const SectionVector& z_s
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("floor steps: " + why);
   if (!map.has_floor_height()) {
-    throw std::invalid_argument(fmt::format(
-        "model {} declares no floor-height hook (SwingFootHeight): floor steps are not "
-        "available for it",
-        map.model_name()));
+    throw std::invalid_argument(
+        fmt::format("model {} declares no floor-height hook (SwingFootHeight): floor steps are not "
+                    "available for it",
+                    map.model_name()));
   }
   if (z_star.size() != map.dim() || !z_star.allFinite()) {
-    throw std::invalid_argument(fmt::format("fixed point: {} finite numbers are needed", map.dim()));
+    throw std::invalid_argument(
+        fmt::format("fixed point: {} finite numbers are needed", map.dim()));
   }
   FloorStepLimits out;
   out.down = Limit(map, z_star, -1.0, options, &out.walks);

@@ -21,8 +21,8 @@ Values Indicators(const std::vector<Indicator>& which, const StepRecord& r) {
 }
 
 // (I(+) - I(-)) / (2 s), or empty when a step failed.
-Values Central(const std::vector<Indicator>& which, const StepRecord& plus,
-               const StepRecord& minus, double s) {
+Values Central(const std::vector<Indicator>& which, const StepRecord& plus, const StepRecord& minus,
+               double s) {
   if (!plus.ok() || !minus.ok()) return {};
   const Values a = Indicators(which, plus), b = Indicators(which, minus);
   Values d(a.size());
@@ -46,12 +46,12 @@ bool SensitivityOptions::IsValid(std::string* why) const {
   if (indicators.empty()) return fail("indicators: at least one of step_time, step_length, speed");
   if (disturbances.empty()) return fail("disturbances: at least one (floor or push:NAME)");
   if (!(std::isfinite(fd_step) && fd_step >= 1e-8 && fd_step <= 1e-2)) {
-    return fail(fmt::format("fd_step = {} is out of range: allowed 1e-8 <= fd_step <= 1e-2",
-                            fd_step));
+    return fail(
+        fmt::format("fd_step = {} is out of range: allowed 1e-8 <= fd_step <= 1e-2", fd_step));
   }
   if (max_steps < 10 || max_steps > 10000000) {
-    return fail(fmt::format(
-        "max_steps = {} is out of range: allowed 10 <= max_steps <= 10000000", max_steps));
+    return fail(fmt::format("max_steps = {} is out of range: allowed 10 <= max_steps <= 10000000",
+                            max_steps));
   }
   return true;
 }
@@ -61,7 +61,8 @@ SensitivityResult GaitSensitivity(const ReturnMap& map, const SectionVector& z_s
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("sensitivity: " + why);
   if (z_star.size() != map.dim() || !z_star.allFinite()) {
-    throw std::invalid_argument(fmt::format("fixed point: {} finite numbers are needed", map.dim()));
+    throw std::invalid_argument(
+        fmt::format("fixed point: {} finite numbers are needed", map.dim()));
   }
   SensitivityResult res;
   res.indicators = options.indicators;
@@ -145,8 +146,9 @@ SensitivityResult GaitSensitivity(const ReturnMap& map, const SectionVector& z_s
                   map.EvaluateFromState(x_star - bs * b, 0.0, nullptr, nullptr), bs);
       res.map_evaluations += 4;
       if (D.empty() || e1.empty()) {
-        res.message = "a step on a slightly displaced floor failed: the gait is at the edge "
-                      "of viability";
+        res.message =
+            "a step on a slightly displaced floor failed: the gait is at the edge "
+            "of viability";
         return res;
       }
       r.e.push_back(D);
@@ -170,8 +172,8 @@ SensitivityResult GaitSensitivity(const ReturnMap& map, const SectionVector& z_s
     }
     if (!decayed) {
       res.message = fmt::format(
-          "the response to {} did not decay within {} steps (max |multiplier| = {:.9g})",
-          d.name, options.max_steps, fl.max_abs);
+          "the response to {} did not decay within {} steps (max |multiplier| = {:.9g})", d.name,
+          options.max_steps, fl.max_abs);
       return res;
     }
     r.norm = std::sqrt(total);

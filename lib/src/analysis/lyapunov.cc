@@ -28,8 +28,7 @@ LyapunovResult LyapunovExponents(const ReturnMap& map, const SectionVector& z0,
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("lyapunov: " + why);
   if (z0.size() != map.dim() || !z0.allFinite()) {
-    throw std::invalid_argument(
-        fmt::format("start: {} finite numbers are needed", map.dim()));
+    throw std::invalid_argument(fmt::format("start: {} finite numbers are needed", map.dim()));
   }
   const int n = map.dim();
   LyapunovResult res;
@@ -55,13 +54,15 @@ LyapunovResult LyapunovExponents(const ReturnMap& map, const SectionVector& z0,
         if (!(rii > 0.0) || !std::isfinite(rii)) {
           res.message = fmt::format(
               "step {}: the Jacobian maps a direction to zero or to a non-finite vector "
-              "(|R({},{})| = {})", k + 1, i, i, rii);
+              "(|R({},{})| = {})",
+              k + 1, i, i, rii);
           return res;
         }
         sums[static_cast<std::size_t>(i)] += std::log(rii);
       }
     }
     z = r.z_next;
+    if (options.progress && (k + 1) % 1000 == 0) options.progress(k + 1, total);
   }
   res.steps = options.steps;
   for (double s : sums) res.exponents.push_back(s / options.steps);

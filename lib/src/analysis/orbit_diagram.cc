@@ -20,8 +20,8 @@ bool OrbitDiagramOptions::IsValid(std::string* why) const {
     return false;
   };
   if (!(std::isfinite(from) && std::isfinite(to) && from != to)) {
-    return fail(fmt::format("from = {}, to = {}: two different finite values are needed", from,
-                            to));
+    return fail(
+        fmt::format("from = {}, to = {}: two different finite values are needed", from, to));
   }
   if (points < 2 || points > 100000) {
     return fail(fmt::format("points = {} is out of range: allowed 2 .. 100000", points));
@@ -32,14 +32,13 @@ bool OrbitDiagramOptions::IsValid(std::string* why) const {
   if (keep < 2 || keep > 100000) {
     return fail(fmt::format("keep = {} is out of range: allowed 2 .. 100000", keep));
   }
-  if (!(std::isfinite(period_tolerance) && period_tolerance >= 1e-14 &&
-        period_tolerance <= 1e-2)) {
-    return fail(fmt::format(
-        "period_tolerance = {} is out of range: allowed 1e-14 .. 1e-2", period_tolerance));
+  if (!(std::isfinite(period_tolerance) && period_tolerance >= 1e-14 && period_tolerance <= 1e-2)) {
+    return fail(fmt::format("period_tolerance = {} is out of range: allowed 1e-14 .. 1e-2",
+                            period_tolerance));
   }
   if (threads < 0 || threads > 1024) {
-    return fail(fmt::format("threads = {} is out of range: allowed 0 (all cores) .. 1024",
-                            threads));
+    return fail(
+        fmt::format("threads = {} is out of range: allowed 0 (all cores) .. 1024", threads));
   }
   return true;
 }
@@ -101,7 +100,12 @@ OrbitColumn Column(ReturnMap* map, const OrbitDiagramOptions& o, double value,
 OrbitDiagram ComputeOrbitDiagram(const ReturnMap& map, const OrbitDiagramOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("orbit: " + why);
-  (void)map.GetParameter(options.parameter);  // throws naming the known parameters
+  // Both ends inside the parameter's range (throws naming the parameter and its range).
+  {
+    auto probe = map.Clone();
+    probe->SetParameter(options.parameter, options.from);
+    probe->SetParameter(options.parameter, options.to);
+  }
   const SectionVector start = options.start ? *options.start : map.DefaultStart();
   if (start.size() != map.dim() || !start.allFinite()) {
     throw std::invalid_argument(fmt::format("start: {} finite numbers are needed", map.dim()));
@@ -122,7 +126,8 @@ OrbitDiagram ComputeOrbitDiagram(const ReturnMap& map, const OrbitDiagramOptions
         const int i = next.fetch_add(1);
         if (i >= n) return;
         const double t = static_cast<double>(i) / (n - 1);
-        const double value = i == n - 1 ? options.to : options.from + t * (options.to - options.from);
+        const double value =
+            i == n - 1 ? options.to : options.from + t * (options.to - options.from);
         OrbitColumn c = Column(work.get(), options, value, start);
         if (InterruptRequested()) return;
         const std::lock_guard<std::mutex> lock(mutex);

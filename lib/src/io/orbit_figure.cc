@@ -40,11 +40,12 @@ std::vector<std::string> RenderOrbitDiagram(const std::string& csv, const std::s
     throw std::invalid_argument(fmt::format("--figure: '{}' must end in .svg or .png", out));
   }
   CheckOutputPath(out, "--figure");
-  std::string s = ext == ".svg"
-                      ? fmt::format("set terminal svg size {},{} dynamic enhanced background "
-                                    "'#ffffff'\n", o.width, o.height)
-                      : fmt::format("set terminal pngcairo size {},{} enhanced\n", o.width,
-                                    o.height);
+  std::string s =
+      ext == ".svg" ? fmt::format(
+                          "set terminal svg size {},{} dynamic enhanced background "
+                          "'#ffffff'\n",
+                          o.width, o.height)
+                    : fmt::format("set terminal pngcairo size {},{} enhanced\n", o.width, o.height);
   // Columns of OrbitDiagramCsv: the parameter, k, ok, period, then the section coordinates.
   s += fmt::format(
       "set output {}\nset datafile separator ','\nset datafile missing ''\nset grid\n"

@@ -14,10 +14,10 @@
 namespace gaitcont {
 
 struct FloorStepLimitOptions {
-  double max_height = 0.2;          // the bracket's far end, model length unit (0 < h <= 10)
-  double height_tolerance = 1e-6;   // bisection's width (1e-12 <= tol < max_height)
-  int recovery_steps = 200;         // 1 .. 10^6
-  double recovery_tolerance = 1e-6; // 1e-14 .. 1e-2
+  double max_height = 0.2;           // the bracket's far end, model length unit (0 < h <= 10)
+  double height_tolerance = 1e-6;    // bisection's width (1e-12 <= tol < max_height)
+  int recovery_steps = 200;          // 1 .. 10^6
+  double recovery_tolerance = 1e-6;  // 1e-14 .. 1e-2
   bool IsValid(std::string* why) const;
 };
 

@@ -8,6 +8,7 @@
 // log |mu_max| (a test checks this); lambda_1 > 0 on a walk marks chaos.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,8 @@ namespace gaitcont {
 struct LyapunovOptions {
   int transient = 100;  // steps walked and QR-iterated before counting (0 .. 10^6)
   int steps = 1000;     // steps counted (1 .. 10^7)
+  // Called every 1000 steps (steps done, transient included; total).
+  std::function<void(int done, int total)> progress;
   bool IsValid(std::string* why) const;
 };
 

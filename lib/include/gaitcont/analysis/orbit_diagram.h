@@ -20,13 +20,13 @@
 namespace gaitcont {
 
 struct OrbitDiagramOptions {
-  std::string parameter;          // a parameter of the map
-  double from = 0.0, to = 0.0;    // the grid: `points` values from `from` to `to`, both ends
-  int points = 101;               // 2 .. 100000
-  int transient = 1000;           // steps walked before keeping (0 .. 10^7)
-  int keep = 64;                  // steps kept (2 .. 100000)
-  double period_tolerance = 1e-6; // relative (1e-14 .. 1e-2)
-  int threads = 0;                // 0: all cores
+  std::string parameter;               // a parameter of the map
+  double from = 0.0, to = 0.0;         // the grid: `points` values from `from` to `to`, both ends
+  int points = 101;                    // 2 .. 100000
+  int transient = 1000;                // steps walked before keeping (0 .. 10^7)
+  int keep = 64;                       // steps kept (2 .. 100000)
+  double period_tolerance = 1e-6;      // relative (1e-14 .. 1e-2)
+  int threads = 0;                     // 0: all cores
   std::optional<SectionVector> start;  // the walks' start (default: the model's DefaultStart)
   // Called after each value is done (done values, total), from the worker threads, serialised.
   std::function<void(int done, int total)> progress;
@@ -35,10 +35,10 @@ struct OrbitDiagramOptions {
 
 struct OrbitColumn {
   double value = 0.0;
-  bool ok = false;       // the walk completed every step
-  std::string message;   // why not (the failed step's outcome and number)
+  bool ok = false;                    // the walk completed every step
+  std::string message;                // why not (the failed step's outcome and number)
   std::vector<SectionVector> states;  // the kept section states, in order
-  int period = 0;        // 0: no period found (see the top of this file)
+  int period = 0;                     // 0: no period found (see the top of this file)
 };
 
 struct OrbitDiagram {

@@ -30,7 +30,9 @@
 //   Draw(x, x_offset)          the walker's shapes for animations;
 //   References()               reference gaits {name, params, optional guess} the gait finder
 //                              starts from (poincare/reference_gait.h);
-//   kNumPhases (K), FirstPhase(), PhaseName(p)   a step of several phases, below.
+//   kNumPhases (K), FirstPhase(), PhaseName(p)   a step of several phases, below;
+//   SwingFootHeight(x), SwingFootHeightGradient(x)  the floor-height hook of the
+//                              disturbance analyses (sim/floor_step.h).
 //
 // Multi-phase steps. With kNumPhases = K > 1 a step is the sequence of phases
 // FirstPhase(), ..., K - 1 (FirstPhase() defaults to 0, e.g. a parameter may lock a knee and

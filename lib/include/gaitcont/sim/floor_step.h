@@ -35,7 +35,7 @@ concept HasFloorHeight = requires(const M& m, const typename M::State& x) {
 
 // M with its heel strike on a floor `h` higher: everything is M's except the heel-strike guard.
 template <class M>
-  requires HasFloorHeight<M>
+requires HasFloorHeight<M>
 class FloorStepModel : public M {
  public:
   using State = typename M::State;
@@ -43,24 +43,18 @@ class FloorStepModel : public M {
   FloorStepModel(const M& model, double h) : M(model), h_(h) {}
   double floor_height() const { return h_; }
 
-  double Guard(const State& x) const
-    requires(NumPhases<M>() == 1)
-  {
+  double Guard(const State& x) const requires(NumPhases<M>() == 1) {
     return h_ - M::SwingFootHeight(x);
   }
   Eigen::Matrix<double, 1, M::kStateDim> GuardGradient(const State& x) const
-    requires(NumPhases<M>() == 1)
-  {
+      requires(NumPhases<M>() == 1) {
     return -M::SwingFootHeightGradient(x);
   }
-  double Guard(const State& x, int phase) const
-    requires(NumPhases<M>() > 1)
-  {
+  double Guard(const State& x, int phase) const requires(NumPhases<M>() > 1) {
     return phase == NumPhases<M>() - 1 ? h_ - M::SwingFootHeight(x) : M::Guard(x, phase);
   }
   Eigen::Matrix<double, 1, M::kStateDim> GuardGradient(const State& x, int phase) const
-    requires(NumPhases<M>() > 1)
-  {
+      requires(NumPhases<M>() > 1) {
     if (phase == NumPhases<M>() - 1) return -M::SwingFootHeightGradient(x);
     return M::GuardGradient(x, phase);
   }
@@ -71,9 +65,8 @@ class FloorStepModel : public M {
 
 // d x_plus / d h of a heel strike at x_minus on the floor of `model` (top of this file).
 template <class M>
-  requires HasFloorHeight<M>
-Eigen::Matrix<double, M::kStateDim, 1> FloorHeightDerivative(const M& model,
-                                                             const typename M::State& x_minus) {
+requires HasFloorHeight<M> Eigen::Matrix<double, M::kStateDim, 1> FloorHeightDerivative(
+    const M& model, const typename M::State& x_minus) {
   constexpr int N = M::kStateDim;
   const internal::PhaseModel<M> last(model, NumPhases<M>() - 1);
   const typename M::State f = last.template Flow<double>(x_minus);
