@@ -27,7 +27,7 @@
 // older plugin cannot follow. A plugin is loaded only when its string equals the host's: the
 // same plugin interface, the same gaitcont major.minor, the same C++ ABI (a std::string or a
 // std::function crosses the boundary).
-#define GAITCONT_PLUGIN_INTERFACE 1
+#define GAITCONT_PLUGIN_INTERFACE 2
 #define GAITCONT_PLUGIN_STRINGIFY_(x) #x
 #define GAITCONT_PLUGIN_STRINGIFY(x) GAITCONT_PLUGIN_STRINGIFY_(x)
 #define GAITCONT_PLUGIN_ABI                                                                 \
