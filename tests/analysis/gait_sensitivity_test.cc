@@ -99,6 +99,26 @@ TEST(GaitSensitivityTest, TableOneMatchesDirectSimulation) {
   EXPECT_LT(s.responses[0].e[0][0], 0.0);
 }
 
+// A second model through the same hook: the compass gait (point feet, the seed model's
+// limit) at 3 deg, whose swing foot meets the floor at a steeper angle than Table I's
+// semicircular feet.
+TEST(GaitSensitivityTest, CompassGaitMatchesDirectSimulation) {
+  auto map = CompassGait(3 * M_PI / 180);
+  IntegratorOptions io = map->integrator();
+  io.rtol = 1e-12;
+  io.atol = 1e-14;
+  map->set_integrator(io);
+  const GaitResult g = analysis_test::CompassGaitAt(*map);
+  ASSERT_TRUE(g.converged);
+  SensitivityOptions o;
+  o.disturbances = {ParseDisturbance(*map, "floor"), ParseDisturbance(*map, "push:thetadot1")};
+  const SensitivityResult s = GaitSensitivity(*map, g.fixed_point.z, o);
+  ASSERT_TRUE(s.ok) << s.message;
+  for (const DisturbanceResponse& r : s.responses) {
+    ExpectMatchesSimulation(*map, g.fixed_point.z, o, r);
+  }
+}
+
 TEST(GaitSensitivityTest, OneIndicatorIsItsOwnNorm) {
   auto map = TableOne();
   const GaitResult g = SolveOrDie(*map);
