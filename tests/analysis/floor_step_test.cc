@@ -20,10 +20,23 @@ using analysis_test::TableOne;
 // foot's height there is the floor's to ~1e-13 m; 1e-11 leaves room for the round-off of the
 // stick figure's sums.
 constexpr double kStrikeHeightTolerance = 1e-11;
-// Central differences of x_plus over the height with s = 1e-4 m: truncation s^2 |x'''| ~ 1e-8
-// and integration error (rtol 1e-12) over 2s ~ 1e-8; 1e-6 relative to max(1, |dx/dh|)
-// leaves a factor of 50.
+// Central differences of x_plus over the height, Richardson-extrapolated from steps s = 4e-5
+// and 2e-5 m: the strike moves fast with the floor (the foot meets it at a shallow angle), a
+// plain central difference at 1e-4 is off by ~1e-6 (measured on the kneed walker); the
+// extrapolation leaves s^4 terms (~1e-12) and the integration error (rtol 1e-12) over s,
+// ~1e-7. 1e-6 relative to max(1, |dx/dh|) leaves a factor of 10.
 constexpr double kDerivativeTolerance = 1e-6;
+
+StateVector HeightDerivativeByDifferences(const ReturnMap& map, const StateVector& x) {
+  auto central = [&](double s) {
+    const StepRecord p = map.EvaluateFromState(x, s, nullptr, nullptr);
+    const StepRecord m = map.EvaluateFromState(x, -s, nullptr, nullptr);
+    EXPECT_TRUE(p.ok() && m.ok());
+    return StateVector((p.x_plus - m.x_plus) / (2 * s));
+  };
+  const StateVector fine = central(2e-5), coarse = central(4e-5);
+  return StateVector((4 * fine - coarse) / 3);
+}
 
 TEST(FloorStepTest, HeightZeroIsTheMapsOwnStep) {
   auto map = TableOne();
@@ -68,11 +81,7 @@ TEST(FloorStepTest, ExactHeightDerivativeMatchesCentralDifferences) {
   StateVector b;
   const StepRecord r = map->EvaluateFromState(x, 0.0, &J, &b);
   ASSERT_TRUE(r.ok());
-  const double s = 1e-4;
-  const StepRecord p = map->EvaluateFromState(x, s, nullptr, nullptr);
-  const StepRecord m = map->EvaluateFromState(x, -s, nullptr, nullptr);
-  ASSERT_TRUE(p.ok() && m.ok());
-  const StateVector fd = (p.x_plus - m.x_plus) / (2 * s);
+  const StateVector fd = HeightDerivativeByDifferences(*map, x);
   ASSERT_EQ(b.size(), fd.size());
   for (int i = 0; i < b.size(); ++i) {
     EXPECT_NEAR(b[i], fd[i], kDerivativeTolerance * std::max(1.0, std::abs(fd[i]))) << i;
@@ -87,6 +96,42 @@ TEST(FloorStepTest, ExactHeightDerivativeMatchesCentralDifferences) {
     const StateVector dx = map->Embed(g.fixed_point.z + e) - map->Embed(g.fixed_point.z);
     const SectionVector col = model->Project(StateVector(J * dx));
     for (int i = 0; i < map->dim(); ++i) EXPECT_NEAR(col[i], DP(i, j), 1e-12) << i << "," << j;
+  }
+}
+
+// The kneed walker, a two-phase model: the floor moves its heel strike (the last phase) only.
+TEST(FloorStepTest, KneedWalkerStrikesTheDisplacedFloorInItsLastPhase) {
+  auto map = MakeReturnMap("kneed_walker");
+  IntegratorOptions io = map->integrator();
+  io.rtol = 1e-12;
+  io.atol = 1e-14;
+  map->set_integrator(io);
+  ASSERT_TRUE(map->has_floor_height());
+  const GaitResult g = SolveOrDie(*map);
+  const StateVector x = map->Embed(g.fixed_point.z);
+  const double gamma = map->GetParameter("gamma");
+  const double L = map->GetParameter("l_t") + map->GetParameter("l_s");
+  for (double h : {-0.005, 0.005}) {
+    const StepRecord r = map->EvaluateFromState(x, h, nullptr, nullptr);
+    ASSERT_TRUE(r.ok()) << r.message;
+    // The swing foot from the chain's positions, L e(q1) - l_t e(q2) - l_s e(q3) with
+    // e(q) = (-sin q, cos q) from the true vertical, projected on the slope's normal
+    // (sin gamma, cos gamma) (the slope descends towards +x).
+    auto e = [](double q) { return Eigen::Vector2d(-std::sin(q), std::cos(q)); };
+    const Eigen::Vector2d p_foot = L * e(r.x_minus[0]) -
+                                   map->GetParameter("l_t") * e(r.x_minus[1]) -
+                                   map->GetParameter("l_s") * e(r.x_minus[2]);
+    const double foot = p_foot.dot(Eigen::Vector2d(std::sin(gamma), std::cos(gamma)));
+    EXPECT_NEAR(foot, h, kStrikeHeightTolerance) << h;
+    // The knee is locked at the heel strike (the floor does not move the knee strike).
+    EXPECT_NEAR(r.x_minus[2], r.x_minus[1], 1e-12);
+  }
+  StateMatrix J;
+  StateVector b;
+  ASSERT_TRUE(map->EvaluateFromState(x, 0.0, &J, &b).ok());
+  const StateVector fd = HeightDerivativeByDifferences(*map, x);
+  for (int i = 0; i < b.size(); ++i) {
+    EXPECT_NEAR(b[i], fd[i], kDerivativeTolerance * std::max(1.0, std::abs(fd[i]))) << i;
   }
 }
 

@@ -119,6 +119,23 @@ TEST(GaitSensitivityTest, CompassGaitMatchesDirectSimulation) {
   }
 }
 
+// A two-phase model through the same hook: the kneed walker's default gait.
+TEST(GaitSensitivityTest, KneedWalkerMatchesDirectSimulation) {
+  auto map = MakeReturnMap("kneed_walker");
+  IntegratorOptions io = map->integrator();
+  io.rtol = 1e-12;
+  io.atol = 1e-14;
+  map->set_integrator(io);
+  const GaitResult g = SolveOrDie(*map);
+  SensitivityOptions o;
+  o.disturbances = {ParseDisturbance(*map, "floor"), ParseDisturbance(*map, "push:q1dot")};
+  const SensitivityResult s = GaitSensitivity(*map, g.fixed_point.z, o);
+  ASSERT_TRUE(s.ok) << s.message;
+  for (const DisturbanceResponse& r : s.responses) {
+    ExpectMatchesSimulation(*map, g.fixed_point.z, o, r);
+  }
+}
+
 TEST(GaitSensitivityTest, OneIndicatorIsItsOwnNorm) {
   auto map = TableOne();
   const GaitResult g = SolveOrDie(*map);

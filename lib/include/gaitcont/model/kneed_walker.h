@@ -241,6 +241,13 @@ class KneedWalker {
   // The knee strike counts wherever the knee straightens; the heel strike only with the
   // swing leg ahead (q2 > q1), which skips the scuffing crossing at legs together.
   bool GuardArmed(const State& x, int phase) const { return phase == kFreeKnee || x[1] > x[0]; }
+  // The floor-height hook (sim/floor_step.h): the swing foot's height above the slope, minus
+  // the heel-strike guard. The heel strike's reset holds anywhere the knee is locked: it
+  // balances the angular momenta about the swing foot and the hip wherever they are.
+  double SwingFootHeight(const State& x) const { return -Guard(x, kLockedKnee); }
+  Eigen::Matrix<double, 1, 6> SwingFootHeightGradient(const State& x) const {
+    return -GuardGradient(x, kLockedKnee);
+  }
 
   template <class T>
   Eigen::Matrix<T, 6, 1> Reset(const Eigen::Matrix<T, 6, 1>& x, int phase) const {
