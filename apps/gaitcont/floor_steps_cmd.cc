@@ -52,8 +52,8 @@ Command AddFloorStepsCommand(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--json", args->json, "Write the result as JSON");
   sub->footer(
-      "A floor-height change needs the model's floor-height hook (torso_biped has it). Exit\n"
-      "status: 0 both limits, 3 no gait, 2 bad input.");
+      "A floor-height change needs the model's floor-height hook (torso_biped, kneed_walker\n"
+      "and rimless_wheel have it). Exit status: 0 both limits, 3 no gait, 2 bad input.");
   return {sub, [args, sub]() {
             const Args& a = *args;
             CheckFiles(*sub, {{"--json", a.json, FileUse::kOutput},

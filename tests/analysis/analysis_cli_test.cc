@@ -69,7 +69,7 @@ TEST(AnalysisCliTest, FailuresAndBadInput) {
   r = RunCliArgs({"sensitivity", "--disturbances", "wind"});
   EXPECT_EQ(r.exit_code, 2) << r.out;
   EXPECT_NE(r.out.find("--disturbances"), std::string::npos) << r.out;
-  r = RunCliArgs({"sensitivity", "--model", "rimless_wheel", "--disturbances", "floor"});
+  r = RunCliArgs({"sensitivity", "--model", "simplest_walker", "--disturbances", "floor"});
   EXPECT_EQ(r.exit_code, 2) << r.out;
   r = RunCliArgs({"sensitivity", "--indicators", "cadence"});
   EXPECT_EQ(r.exit_code, 2) << r.out;
@@ -79,7 +79,7 @@ TEST(AnalysisCliTest, FailuresAndBadInput) {
   r = RunCliArgs({"orbit", "--param", "slope", "--from", "0.05", "--to", "0.06"});
   EXPECT_EQ(r.exit_code, 2) << r.out;
   EXPECT_NE(r.out.find("--param"), std::string::npos) << r.out;
-  r = RunCliArgs({"floor-steps", "--model", "rimless_wheel"});
+  r = RunCliArgs({"floor-steps", "--model", "simplest_walker"});
   EXPECT_EQ(r.exit_code, 2) << r.out;
   r = RunCliArgs({"floor-steps", "--max-height", "-1"});
   EXPECT_EQ(r.exit_code, 2) << r.out;

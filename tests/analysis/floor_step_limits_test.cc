@@ -41,8 +41,8 @@ TEST(FloorStepLimitsTest, TheLimitsSeparateRecoveryFromFailure) {
 }
 
 TEST(FloorStepLimitsTest, RefusesModelsWithoutTheHookAndBadOptions) {
-  auto wheel = MakeReturnMap("rimless_wheel");
-  EXPECT_THROW((void)LargestFloorSteps(*wheel, wheel->DefaultStart(), {}), std::invalid_argument);
+  auto walker = MakeReturnMap("simplest_walker");
+  EXPECT_THROW((void)LargestFloorSteps(*walker, walker->DefaultStart(), {}), std::invalid_argument);
   auto map = TableOne();
   FloorStepLimitOptions o;
   o.max_height = -1;

@@ -135,23 +135,61 @@ TEST(FloorStepTest, KneedWalkerStrikesTheDisplacedFloorInItsLastPhase) {
   }
 }
 
+// The rimless wheel: the next spoke's tip lands on the displaced floor, and the exact height
+// derivative against differences.
+TEST(FloorStepTest, RimlessWheelLandsItsNextSpokeOnTheDisplacedFloor) {
+  auto map = MakeReturnMap("rimless_wheel");
+  IntegratorOptions io = map->integrator();
+  io.rtol = 1e-12;
+  io.atol = 1e-14;
+  map->set_integrator(io);
+  ASSERT_TRUE(map->has_floor_height());
+  const GaitResult g = SolveOrDie(*map);
+  const StateVector x = map->Embed(g.fixed_point.z);
+  const double l = map->GetParameter("l"), alpha = map->GetParameter("alpha");
+  for (double h : {-0.02, 0.02}) {
+    const StepRecord r = map->EvaluateFromState(x, h, nullptr, nullptr);
+    ASSERT_TRUE(r.ok()) << r.message;
+    // The hub at l (-sin theta, cos theta) from the contact; the next spoke's tip l further
+    // along the direction at theta - 2 alpha, downwards.
+    const double hub = l * std::cos(r.x_minus[0]);
+    const double tip = hub - l * std::cos(r.x_minus[0] - 2 * alpha);
+    EXPECT_NEAR(tip, h, kStrikeHeightTolerance) << h;
+    // A lower floor is met later, with the stance spoke further past the normal.
+    if (h < 0) {
+      EXPECT_GT(r.x_minus[0], alpha);
+    } else {
+      EXPECT_LT(r.x_minus[0], alpha);
+    }
+  }
+  StateMatrix J;
+  StateVector b;
+  ASSERT_TRUE(map->EvaluateFromState(x, 0.0, &J, &b).ok());
+  const StateVector fd = HeightDerivativeByDifferences(*map, x);
+  for (int i = 0; i < b.size(); ++i) {
+    EXPECT_NEAR(b[i], fd[i], kDerivativeTolerance * std::max(1.0, std::abs(fd[i]))) << i;
+  }
+}
+
 TEST(FloorStepTest, ModelsWithoutTheHookRefuseFloorDisturbances) {
-  auto wheel = MakeReturnMap("rimless_wheel");
-  EXPECT_FALSE(wheel->has_floor_height());
-  const StateVector x = wheel->Embed(wheel->DefaultStart());
-  EXPECT_THROW((void)wheel->EvaluateFromState(x, 0.01, nullptr, nullptr), std::invalid_argument);
+  // The simplest walker's reset is written for the symmetric strike: no hook.
+  auto walker = MakeReturnMap("simplest_walker");
+  EXPECT_FALSE(walker->has_floor_height());
+  const StateVector x = walker->Embed(walker->DefaultStart());
+  EXPECT_THROW((void)walker->EvaluateFromState(x, 0.01, nullptr, nullptr), std::invalid_argument);
   try {
-    (void)ParseDisturbance(*wheel, "floor", "--disturbance");
-    FAIL() << "floor accepted for the rimless wheel";
+    (void)ParseDisturbance(*walker, "floor", "--disturbance");
+    FAIL() << "floor accepted for the simplest walker";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("--disturbance"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("push:NAME with NAME one of thetadot"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("push:NAME with NAME one of theta, thetadot, phidot"),
+              std::string::npos)
         << e.what();
   }
   // A push is generic.
-  const Disturbance d = ParseDisturbance(*wheel, "push:thetadot");
+  const Disturbance d = ParseDisturbance(*walker, "push:phidot");
   EXPECT_EQ(d.kind, Disturbance::Kind::kPush);
-  EXPECT_EQ(d.coordinate, 0);
+  EXPECT_EQ(d.coordinate, 2);
   // The torso biped has the hook; a push names a section coordinate.
   auto biped = TableOne();
   EXPECT_TRUE(biped->has_floor_height());

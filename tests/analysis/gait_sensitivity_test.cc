@@ -136,6 +136,23 @@ TEST(GaitSensitivityTest, KneedWalkerMatchesDirectSimulation) {
   }
 }
 
+// A one-dimensional section: the rimless wheel.
+TEST(GaitSensitivityTest, RimlessWheelMatchesDirectSimulation) {
+  auto map = MakeReturnMap("rimless_wheel");
+  IntegratorOptions io = map->integrator();
+  io.rtol = 1e-12;
+  io.atol = 1e-14;
+  map->set_integrator(io);
+  const GaitResult g = SolveOrDie(*map);
+  SensitivityOptions o;
+  o.disturbances = {ParseDisturbance(*map, "floor"), ParseDisturbance(*map, "push:thetadot")};
+  const SensitivityResult s = GaitSensitivity(*map, g.fixed_point.z, o);
+  ASSERT_TRUE(s.ok) << s.message;
+  for (const DisturbanceResponse& r : s.responses) {
+    ExpectMatchesSimulation(*map, g.fixed_point.z, o, r);
+  }
+}
+
 TEST(GaitSensitivityTest, OneIndicatorIsItsOwnNorm) {
   auto map = TableOne();
   const GaitResult g = SolveOrDie(*map);

@@ -66,7 +66,7 @@ def test_floor_steps_and_bad_input():
     with pytest.raises(ValueError, match="disturbances"):
         gaitcont.sensitivity(disturbances=["wind"])
     with pytest.raises(ValueError, match="floor"):
-        gaitcont.sensitivity(model="rimless_wheel", disturbances=["floor"])
+        gaitcont.sensitivity(model="simplest_walker", disturbances=["floor"])
     with pytest.raises(ValueError, match="steps"):
         gaitcont.lyapunov(steps=0)
     with pytest.raises(ValueError, match="points"):

@@ -121,6 +121,16 @@ class RimlessWheel {
   // theta = alpha is the only root of the guard inside a step: a wheel that does not reach it
   // stops first, which the failure function catches.
   bool GuardArmed(const State&) const { return true; }
+  // The floor-height hook (sim/floor_step.h): the next spoke's tip, at theta - 2 alpha from the
+  // slope normal, above the stance spoke's ground line: l (cos theta - cos(theta - 2 alpha)),
+  // zero on the guard theta = alpha. The reset holds wherever the next spoke lands: the spokes
+  // stay 2 alpha apart, so the transfer of support is the same on any floor.
+  double SwingFootHeight(const State& x) const {
+    return p_.l * (std::cos(x[0]) - std::cos(x[0] - 2 * p_.alpha));
+  }
+  Eigen::Matrix<double, 1, 2> SwingFootHeightGradient(const State& x) const {
+    return {p_.l * (-std::sin(x[0]) + std::sin(x[0] - 2 * p_.alpha)), 0.0};
+  }
 
   template <class T>
   Eigen::Matrix<T, 2, 1> Reset(const Eigen::Matrix<T, 2, 1>& x_minus) const {
