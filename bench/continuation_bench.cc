@@ -6,8 +6,8 @@
 #include <algorithm>
 
 #include "gaitcont/continuation/branch.h"
-#include "gaitcont/studies/fig10_study.h"
 #include "gaitcont/models.h"
+#include "gaitcont/studies/fig10_study.h"
 
 namespace {
 
@@ -33,7 +33,12 @@ void BM_Fig10Study(benchmark::State& state) {
   state.counters["map_evaluations"] = static_cast<double>(evaluations);
 }
 // Wall time is what the target is about: two threads share the work of 12 branches.
-BENCHMARK(BM_Fig10Study)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_Fig10Study)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(3);
 
 // One smooth branch (l_T from 0 to 1 m at Table I, 60 points and a period doubling).
 void BM_BranchLT(benchmark::State& state) {

@@ -52,9 +52,7 @@ struct DoublePendulum {
     dx[2] = (-3.0 * kG * std::sin(x[0]) - kG * std::sin(x[0] - 2.0 * x[1]) -
              2.0 * sd * (x[3] * x[3] + x[2] * x[2] * cd)) /
             den;
-    dx[3] = 2.0 * sd *
-            (2.0 * x[2] * x[2] + 2.0 * kG * std::cos(x[0]) + x[3] * x[3] * cd) /
-            den;
+    dx[3] = 2.0 * sd * (2.0 * x[2] * x[2] + 2.0 * kG * std::cos(x[0]) + x[3] * x[3] * cd) / den;
   }
 };
 
@@ -69,20 +67,18 @@ const State& Reference() {
     long unused = 0;
     State x = kInitialState;
     odeint::integrate_adaptive(
-        odeint::make_controlled(1e-15, 1e-15,
-                                odeint::runge_kutta_fehlberg78<State>()),
+        odeint::make_controlled(1e-15, 1e-15, odeint::runge_kutta_fehlberg78<State>()),
         DoublePendulum{&unused}, x, 0.0, kEndTime, 1e-4);
     return x;
   }();
   return reference;
 }
 
-void SetCounters(benchmark::State& state, long evaluations, long steps,
-                 const State& x) {
-  state.counters["rhs_evals"] = benchmark::Counter(
-      static_cast<double>(evaluations), benchmark::Counter::kAvgIterations);
-  state.counters["steps"] = benchmark::Counter(
-      static_cast<double>(steps), benchmark::Counter::kAvgIterations);
+void SetCounters(benchmark::State& state, long evaluations, long steps, const State& x) {
+  state.counters["rhs_evals"] =
+      benchmark::Counter(static_cast<double>(evaluations), benchmark::Counter::kAvgIterations);
+  state.counters["steps"] =
+      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kAvgIterations);
   state.counters["error"] = MaxAbsDiff(x, Reference());
 }
 
@@ -117,9 +113,9 @@ void RunOdeint(benchmark::State& state) {
   State x{};
   for (auto _ : state) {
     x = kInitialState;
-    steps += static_cast<long>(odeint::integrate_adaptive(
-        odeint::make_controlled(kTol, kTol, Stepper()),
-        DoublePendulum{&evaluations}, x, 0.0, kEndTime, 1e-3));
+    steps += static_cast<long>(
+        odeint::integrate_adaptive(odeint::make_controlled(kTol, kTol, Stepper()),
+                                   DoublePendulum{&evaluations}, x, 0.0, kEndTime, 1e-3));
     benchmark::DoNotOptimize(x);
   }
   SetCounters(state, evaluations, steps, x);

@@ -6,11 +6,11 @@
 #include <charconv>
 #include <filesystem>
 
-#include "gaitcont/continuation/gait_finder.h"
 #include "gaitcont/common/input_file.h"
 #include "gaitcont/common/output_file.h"
-#include "gaitcont/io/parameter_settings.h"
 #include "gaitcont/common/printable.h"
+#include "gaitcont/continuation/gait_finder.h"
+#include "gaitcont/io/parameter_settings.h"
 #include "gaitcont/models.h"
 
 namespace gaitcont::cli {
@@ -32,7 +32,8 @@ std::unique_ptr<ReturnMap> ModelOptions::Build() const {
   ParameterSettings s;
   if (!params_file.empty()) {
     s = ParseParameterDocument(
-        ReadInputFile(params_file, "--params", "the parameter file", kMaxParameterFileBytes), params_file, model);
+        ReadInputFile(params_file, "--params", "the parameter file", kMaxParameterFileBytes),
+        params_file, model);
   } else {
     s.model = model.empty() ? std::string(kDefaultModel) : model;
   }
@@ -78,7 +79,8 @@ CLI::Validator IntegerIn(long lo, long hi, std::string note) {
         const char* end = text.data() + text.size();
         const auto r = std::from_chars(text.data(), end, v);
         if (text.empty() || r.ec != std::errc() || r.ptr != end || v < lo || v > hi) {
-          return fmt::format("'{}' is not allowed: an integer {}..{}{}", Printable(text), lo, hi, note);
+          return fmt::format("'{}' is not allowed: an integer {}..{}{}", Printable(text), lo, hi,
+                             note);
         }
         return {};
       },
@@ -97,7 +99,8 @@ std::string FileIdentity(const std::string& path) {
                        static_cast<unsigned long long>(st.st_ino));
   }
   std::error_code ec;
-  const std::filesystem::path p = std::filesystem::weakly_canonical(std::filesystem::absolute(path), ec);
+  const std::filesystem::path p =
+      std::filesystem::weakly_canonical(std::filesystem::absolute(path), ec);
   return ec ? path : p.string();
 }
 
@@ -120,8 +123,8 @@ void CheckFiles(const CLI::App& sub, const std::vector<FileFlag>& files) {
       if (other_id != id || (f.use == FileUse::kInput && other->use == FileUse::kInput)) continue;
       const bool both_out = f.use == FileUse::kOutput && other->use == FileUse::kOutput;
       throw std::invalid_argument(fmt::format(
-          "{}: '{}' is the same file as {} '{}'{}: allowed a file of its own for each output", f.flag,
-          Printable(f.path), other->flag, Printable(other->path),
+          "{}: '{}' is the same file as {} '{}'{}: allowed a file of its own for each output",
+          f.flag, Printable(f.path), other->flag, Printable(other->path),
           both_out ? "" : (f.use == FileUse::kInput ? " (an output)" : " (an input)")));
     }
     seen.emplace_back(&f, id);

@@ -8,9 +8,9 @@
 #include <mutex>
 
 #include "common.h"
+#include "gaitcont/common/output_file.h"
 #include "gaitcont/continuation/branch_output.h"
 #include "gaitcont/continuation/gait_finder.h"
-#include "gaitcont/common/output_file.h"
 #include "gaitcont/io/json.h"
 #include "gaitcont/io/parameter_settings.h"
 #include "gaitcont/version.h"
@@ -103,90 +103,99 @@ Command AddContinueCommand(CLI::App& app) {
   sub->footer(
       "Exit status: 0 every branch started, 3 a branch found no gait at its start, 2 bad "
       "input.\nThe output does not depend on --threads.");
-  return {sub, [args, sub]() {
-            const Args& a = *args;
-            CheckFiles(*sub, {{"--csv", a.csv, FileUse::kOutput},
-                              {"--json", a.json, FileUse::kOutput},
-                              {"--params", a.model.params_file, FileUse::kInput}});
-            auto map = a.model.Build();
-            ContinuationOptions o;
-            o.parameter = a.param;
-            o.from = a.from;
-            o.to = a.to;
-            o.start = a.start;
-            o.method = WithFlag("--method", [&] { return ContinuationMethodFromString(a.method); });
-            o.initial_step = a.step;
-            if (!(a.max_step >= 0) || !std::isfinite(a.max_step)) {
-              throw std::invalid_argument(fmt::format(
-                  "--max-step: {} is out of range: allowed > 0 (0 or absent: --step's)", a.max_step));
-            }
-            o.max_step = a.max_step > 0 ? a.max_step : a.step;
-            if (a.max_step > 0 && a.step > a.max_step) o.initial_step = a.max_step;
-            o.min_step = a.min_step;
-            o.max_points = a.max_points;
-            o.refine_figures = a.refine;
-            std::optional<SectionVector> guess;
-            if (!a.guess.empty()) guess = ParseSection(a.guess, *map, "--guess");
-            // The branch starts at the parameter set's own value when it lies in the interval,
-            // else at the nearer end (reached from the parameter set's gait by homotopy).
-            if (std::isnan(a.start) && std::isfinite(a.from) && std::isfinite(a.to) && !a.param.empty()) {
-              o.start = WithFlag("--param",
-                                 [&] { return DefaultBranchStart(*map, a.param, a.from, a.to); });
-            }
-            if (!a.stop_at.empty()) {
-              std::string item;
-              for (std::size_t i = 0; i <= a.stop_at.size(); ++i) {
-                if (i == a.stop_at.size() || a.stop_at[i] == ',') {
-                  const BranchEventType t = WithFlag("--stop-at", [&] { return BranchEventTypeFromString(item); });
-                  if (!IsBifurcation(t)) {
-                    throw std::invalid_argument(fmt::format(
-                        "--stop-at: '{}' is not allowed: one of fold, period_doubling, "
-                        "neimark_sacker",
-                        item));
-                  }
-                  o.stop_at.push_back(t);
-                  item.clear();
-                } else {
-                  item += a.stop_at[i];
-                }
+  return {
+      sub, [args, sub]() {
+        const Args& a = *args;
+        CheckFiles(*sub, {{"--csv", a.csv, FileUse::kOutput},
+                          {"--json", a.json, FileUse::kOutput},
+                          {"--params", a.model.params_file, FileUse::kInput}});
+        auto map = a.model.Build();
+        ContinuationOptions o;
+        o.parameter = a.param;
+        o.from = a.from;
+        o.to = a.to;
+        o.start = a.start;
+        o.method = WithFlag("--method", [&] { return ContinuationMethodFromString(a.method); });
+        o.initial_step = a.step;
+        if (!(a.max_step >= 0) || !std::isfinite(a.max_step)) {
+          throw std::invalid_argument(fmt::format(
+              "--max-step: {} is out of range: allowed > 0 (0 or absent: --step's)", a.max_step));
+        }
+        o.max_step = a.max_step > 0 ? a.max_step : a.step;
+        if (a.max_step > 0 && a.step > a.max_step) o.initial_step = a.max_step;
+        o.min_step = a.min_step;
+        o.max_points = a.max_points;
+        o.refine_figures = a.refine;
+        std::optional<SectionVector> guess;
+        if (!a.guess.empty()) guess = ParseSection(a.guess, *map, "--guess");
+        // The branch starts at the parameter set's own value when it lies in the interval,
+        // else at the nearer end (reached from the parameter set's gait by homotopy).
+        if (std::isnan(a.start) && std::isfinite(a.from) && std::isfinite(a.to) &&
+            !a.param.empty()) {
+          o.start =
+              WithFlag("--param", [&] { return DefaultBranchStart(*map, a.param, a.from, a.to); });
+        }
+        if (!a.stop_at.empty()) {
+          std::string item;
+          for (std::size_t i = 0; i <= a.stop_at.size(); ++i) {
+            if (i == a.stop_at.size() || a.stop_at[i] == ',') {
+              const BranchEventType t =
+                  WithFlag("--stop-at", [&] { return BranchEventTypeFromString(item); });
+              if (!IsBifurcation(t)) {
+                throw std::invalid_argument(
+                    fmt::format("--stop-at: '{}' is not allowed: one of fold, period_doubling, "
+                                "neimark_sacker",
+                                item));
               }
-            }
-            std::string why;
-            if (!o.IsValid(&why)) {
-              throw std::invalid_argument(NameFlag(
-                  why, {{"from", "--from"}, {"to", "--to"}, {"start", "--start"}, {"initial_step", "--step"},
-                        {"max_step", "--max-step"}, {"min_step", "--min-step"}, {"max_points", "--max-points"},
-                        {"threads", "--threads"}, {"parameter", "--param"},
-                        {"steps", "--min-step <= --step <= --max-step"}}));
-            }
-            std::vector<BranchJob> jobs;
-            if (!a.family.empty()) {
-              std::string name;
-              std::vector<double> values;
-              ParseFamily(a.family, &name, &values);
-              jobs = FamilyJobs(o, name, values, a.period2);
+              o.stop_at.push_back(t);
+              item.clear();
             } else {
-              BranchJob job;
-              job.label = fmt::format("{}", a.param);
-              job.options = o;
-              job.switch_period_doubling = a.period2;
-              jobs.push_back(std::move(job));
+              item += a.stop_at[i];
             }
-            // The first gait of every branch by the gait finder, followed from the base gait.
-            UseGaitFinder(*map, o, guess, &jobs);
-            Progress progress(a.quiet);
-            const auto branches = RunBranches(
-                *map, jobs, a.threads, [&progress](const ContinuationProgress& p) { progress(p); });
-            std::cout << fmt::format("gaitcont {} — continuation of model {} in {}\n\n",
-                                     GAITCONT_VERSION, map->model_name(), a.param);
-            std::cout << BranchesText(branches);
-            if (!a.csv.empty()) WriteFileAtomically(a.csv, BranchesCsv(branches, *map));
-            if (!a.json.empty()) WriteFileAtomically(a.json, BranchesJson(branches, *map, o));
-            for (const auto& b : branches) {
-              if (!b.IsSolutionUsable()) return kExitNumericalFailure;
-            }
-            return kExitOk;
-          }};
+          }
+        }
+        std::string why;
+        if (!o.IsValid(&why)) {
+          throw std::invalid_argument(
+              NameFlag(why, {{"from", "--from"},
+                             {"to", "--to"},
+                             {"start", "--start"},
+                             {"initial_step", "--step"},
+                             {"max_step", "--max-step"},
+                             {"min_step", "--min-step"},
+                             {"max_points", "--max-points"},
+                             {"threads", "--threads"},
+                             {"parameter", "--param"},
+                             {"steps", "--min-step <= --step <= --max-step"}}));
+        }
+        std::vector<BranchJob> jobs;
+        if (!a.family.empty()) {
+          std::string name;
+          std::vector<double> values;
+          ParseFamily(a.family, &name, &values);
+          jobs = FamilyJobs(o, name, values, a.period2);
+        } else {
+          BranchJob job;
+          job.label = fmt::format("{}", a.param);
+          job.options = o;
+          job.switch_period_doubling = a.period2;
+          jobs.push_back(std::move(job));
+        }
+        // The first gait of every branch by the gait finder, followed from the base gait.
+        UseGaitFinder(*map, o, guess, &jobs);
+        Progress progress(a.quiet);
+        const auto branches = RunBranches(
+            *map, jobs, a.threads, [&progress](const ContinuationProgress& p) { progress(p); });
+        std::cout << fmt::format("gaitcont {} — continuation of model {} in {}\n\n",
+                                 GAITCONT_VERSION, map->model_name(), a.param);
+        std::cout << BranchesText(branches);
+        if (!a.csv.empty()) WriteFileAtomically(a.csv, BranchesCsv(branches, *map));
+        if (!a.json.empty()) WriteFileAtomically(a.json, BranchesJson(branches, *map, o));
+        for (const auto& b : branches) {
+          if (!b.IsSolutionUsable()) return kExitNumericalFailure;
+        }
+        return kExitOk;
+      }};
 }
 
 }  // namespace gaitcont::cli

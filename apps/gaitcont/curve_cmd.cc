@@ -32,8 +32,7 @@ Command AddCurveCommand(CLI::App& app) {
       ->required();
   sub->add_option("--param", args->param, "The first parameter (where the event is located)")
       ->required();
-  sub->add_option("--from", args->from,
-                  "Start of the interval of --param searched for the event");
+  sub->add_option("--from", args->from, "Start of the interval of --param searched for the event");
   sub->add_option("--to", args->to, "End of that interval");
   sub->add_option("--start-at", args->start_at,
                   "Start from the gait at this value of --param instead (corrected onto the "
@@ -108,8 +107,8 @@ Command AddCurveCommand(CLI::App& app) {
             }
             const CurveSummary c = ContinueBifurcationCurve(*map, start, o);
             std::cout << fmt::format("gaitcont {} — {} curve of model {} in ({}, {})\n\n",
-                                     GAITCONT_VERSION, ToString(o.kind), map->model_name(),
-                                     a.param, a.param2);
+                                     GAITCONT_VERSION, ToString(o.kind), map->model_name(), a.param,
+                                     a.param2);
             std::cout << c.FullReport();
             if (!a.csv.empty()) WriteFileAtomically(a.csv, CurveCsv(c, *map));
             if (!a.json.empty()) WriteFileAtomically(a.json, CurveJson(c, *map));

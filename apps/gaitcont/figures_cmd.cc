@@ -5,13 +5,13 @@
 #include <iostream>
 
 #include "common.h"
-#include "gaitcont/studies/fig10_study.h"
-#include "gaitcont/studies/fig10_figure.h"
-#include "gaitcont/io/figures.h"
 #include "gaitcont/common/output_file.h"
-#include "gaitcont/io/scan_figures.h"
+#include "gaitcont/io/figures.h"
 #include "gaitcont/io/parameter_settings.h"
+#include "gaitcont/io/scan_figures.h"
 #include "gaitcont/poincare/gait.h"
+#include "gaitcont/studies/fig10_figure.h"
+#include "gaitcont/studies/fig10_study.h"
 
 namespace gaitcont::cli {
 
@@ -37,9 +37,9 @@ std::vector<std::string> Fig10Files(const std::string& study_dir, const FigureOp
     for (const auto& s : sweeps) {
       const fs::path p = fs::path(study_dir) / ("fig10_" + s.parameter + ".csv");
       if (!fs::is_regular_file(p)) {
-        throw std::invalid_argument(fmt::format(
-            "--study: '{}' has no {} (write it with `gaitcont study fig10 --out {}`)", study_dir,
-            p.filename().string(), study_dir));
+        throw std::invalid_argument(
+            fmt::format("--study: '{}' has no {} (write it with `gaitcont study fig10 --out {}`)",
+                        study_dir, p.filename().string(), study_dir));
       }
       csvs.push_back(p.string());
     }
@@ -51,7 +51,8 @@ std::vector<std::string> Fig10Files(const std::string& study_dir, const FigureOp
     }
     std::cerr << "figures fig10: running the parametric study (gaitcont study fig10)...\n";
     const Fig10Study study = RunFig10Study(Fig10Options{});
-    for (std::size_t s = 0; s < study.sweeps.size(); ++s) WriteFileAtomically(csvs[s], Fig10Csv(study, s));
+    for (std::size_t s = 0; s < study.sweeps.size(); ++s)
+      WriteFileAtomically(csvs[s], Fig10Csv(study, s));
     files = csvs;
   }
   const auto images = RenderFig10(csvs, fig);
@@ -69,12 +70,13 @@ Command AddFiguresCommand(CLI::App& app) {
     FigureOptions fig;
   };
   auto args = std::make_shared<Args>();
-  auto* sub = app.add_subcommand(
-      "figures",
-      "Render Fig. 8 (trajectories), Fig. 9 (stick diagram), Fig. 10 (parametric study) and an animated GIF");
+  auto* sub = app.add_subcommand("figures",
+                                 "Render Fig. 8 (trajectories), Fig. 9 (stick diagram), Fig. 10 "
+                                 "(parametric study) and an animated GIF");
   args->model.Add(sub);
   sub->add_option("which", args->which,
-                  "fig8, fig9, fig10, animation, all (fig10: torso_biped only), or scan (heat maps of --csv)")
+                  "fig8, fig9, fig10, animation, all (fig10: torso_biped only), or scan (heat maps "
+                  "of --csv)")
       ->check(CLI::IsMember({"fig8", "fig9", "fig10", "animation", "all", "scan"}))
       ->capture_default_str();
   sub->add_option("--out", args->fig.out_dir, "Output directory")->capture_default_str();
@@ -82,11 +84,14 @@ Command AddFiguresCommand(CLI::App& app) {
       ->check(IntegerIn(1, 100))
       ->capture_default_str();
   sub->add_option("--guess", args->guess, "Initial guess of the fixed point (as for `gait`)");
-  sub->add_option("--study", args->study,
-                  "fig10: draw the CSVs of `study fig10 --out DIR` from DIR instead of running the study");
+  sub->add_option(
+      "--study", args->study,
+      "fig10: draw the CSVs of `study fig10 --out DIR` from DIR instead of running the study");
   sub->add_option("--csv", args->scan_csv, "scan: the CSV of `gaitcont scan` to draw as heat maps");
   AddSizeOptions(sub, &args->fig);
-  sub->footer("Needs gnuplot (Debian gnuplot-nox). Exit status: 0 figures written, 3 no gait, 2 bad input.");
+  sub->footer(
+      "Needs gnuplot (Debian gnuplot-nox). Exit status: 0 figures written, 3 no gait, 2 bad "
+      "input.");
   return {sub, [args, sub]() {
             const Args& a = *args;
             std::string why;
@@ -96,26 +101,31 @@ Command AddFiguresCommand(CLI::App& app) {
                               {"--params", a.model.params_file, FileUse::kInput}});
             if (a.which == "scan" || !a.scan_csv.empty()) {
               if (a.which != "scan") throw std::invalid_argument("--csv: only for `figures scan`");
-              if (a.scan_csv.empty()) throw std::invalid_argument("--csv: `figures scan` needs the scan's CSV");
+              if (a.scan_csv.empty())
+                throw std::invalid_argument("--csv: `figures scan` needs the scan's CSV");
               ScanFigureOptions so;
               so.out_dir = a.fig.out_dir;
               so.width = a.fig.width;
               so.height = a.fig.height;
               so.model = a.model.model.empty() ? std::string(kDefaultModel) : a.model.model;
-              for (const auto& f : RenderScanFigures(a.scan_csv, so)) std::cout << "wrote " << f << "\n";
+              for (const auto& f : RenderScanFigures(a.scan_csv, so))
+                std::cout << "wrote " << f << "\n";
               return kExitOk;
             }
             auto map = a.model.Build();
             const bool seed = map->model_name() == kDefaultModel;
             if (a.which == "fig10" && !seed) {
-              throw std::invalid_argument(fmt::format(
-                  "fig10: the parametric study is of the torso_biped model, not '{}'", map->model_name()));
+              throw std::invalid_argument(
+                  fmt::format("fig10: the parametric study is of the torso_biped model, not '{}'",
+                              map->model_name()));
             }
             if (!a.study.empty() && a.which != "fig10" && a.which != "all") {
               throw std::invalid_argument("--study: only for fig10 (or all)");
             }
             std::vector<std::string> files;
-            auto add = [&files](std::vector<std::string> f) { files.insert(files.end(), f.begin(), f.end()); };
+            auto add = [&files](std::vector<std::string> f) {
+              files.insert(files.end(), f.begin(), f.end());
+            };
             if (a.which == "fig10") {
               add(Fig10Files(a.study, a.fig));
               for (const auto& f : files) std::cout << "wrote " << f << "\n";
@@ -123,15 +133,19 @@ Command AddFiguresCommand(CLI::App& app) {
             }
             GaitOptions go;
             go.floquet_exact = false;
-            if (!a.guess.empty()) go.fixed_point.initial_guess = ParseSection(a.guess, *map, "--guess");
+            if (!a.guess.empty())
+              go.fixed_point.initial_guess = ParseSection(a.guess, *map, "--guess");
             const GaitResult g = SolveGait(*map, go);
             if (!g.converged) {
               std::cout << "No periodic gait to draw: " << g.fixed_point.message << "\n";
               return kExitNumericalFailure;
             }
-            if (a.which == "fig8" || a.which == "all") add(RenderFig8(*map, g.fixed_point.z, a.fig));
-            if (a.which == "fig9" || a.which == "all") add(RenderFig9(*map, g.fixed_point.z, a.fig));
-            if (a.which == "animation" || a.which == "all") add(RenderAnimation(*map, g.fixed_point.z, a.fig));
+            if (a.which == "fig8" || a.which == "all")
+              add(RenderFig8(*map, g.fixed_point.z, a.fig));
+            if (a.which == "fig9" || a.which == "all")
+              add(RenderFig9(*map, g.fixed_point.z, a.fig));
+            if (a.which == "animation" || a.which == "all")
+              add(RenderAnimation(*map, g.fixed_point.z, a.fig));
             if (a.which == "all" && seed) add(Fig10Files(a.study, a.fig));
             for (const auto& f : files) std::cout << "wrote " << f << "\n";
             return kExitOk;
@@ -144,14 +158,16 @@ Command AddPlotCommand(CLI::App& app) {
     FigureOptions fig;
   };
   auto args = std::make_shared<Args>();
-  auto* sub = app.add_subcommand("plot", "Plot columns of a `simulate`, `continue` or `study` CSV file");
+  auto* sub =
+      app.add_subcommand("plot", "Plot columns of a `simulate`, `continue` or `study` CSV file");
   sub->add_option("csv", args->csv, "The CSV file (header row of column names)")->required();
   sub->add_option("--x", args->x, "Column on the x axis")->required();
   sub->add_option("--y", args->y, "Column(s) on the y axis, comma-separated")->required();
   sub->add_option("--out", args->out, "Output image, .svg or .png")->required();
   sub->add_option("--title", args->title, "Title (default: the file name)");
   AddSizeOptions(sub, &args->fig);
-  sub->footer("A `stable` column draws stable points solid and unstable ones dashed. Needs gnuplot.");
+  sub->footer(
+      "A `stable` column draws stable points solid and unstable ones dashed. Needs gnuplot.");
   return {sub, [args, sub]() {
             const Args& a = *args;
             std::string why;
@@ -165,7 +181,8 @@ Command AddPlotCommand(CLI::App& app) {
               if (c == std::string::npos) break;
               start = c + 1;
             }
-            const auto files = RenderCsvPlot(a.csv, a.x, ys, a.out, a.title.empty() ? a.csv : a.title, a.fig);
+            const auto files =
+                RenderCsvPlot(a.csv, a.x, ys, a.out, a.title.empty() ? a.csv : a.title, a.fig);
             std::cout << "wrote " << files.front() << "\n";
             return kExitOk;
           }};

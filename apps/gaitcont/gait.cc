@@ -4,8 +4,8 @@
 #include <iostream>
 
 #include "common.h"
-#include "gaitcont/continuation/gait_finder.h"
 #include "gaitcont/common/output_file.h"
+#include "gaitcont/continuation/gait_finder.h"
 #include "gaitcont/io/json.h"
 #include "gaitcont/io/report.h"
 #include "gaitcont/poincare/gait.h"
@@ -23,7 +23,8 @@ Command AddGaitCommand(CLI::App& app) {
     std::string strategies = "guess,homotopy,warmup,multistart";
   };
   auto args = std::make_shared<Args>();
-  auto* sub = app.add_subcommand("gait", "Find the periodic gait, its figures and Floquet multipliers");
+  auto* sub =
+      app.add_subcommand("gait", "Find the periodic gait, its figures and Floquet multipliers");
   args->model.Add(sub);
   sub->add_option("--guess", args->guess,
                   "Initial guess of the fixed point (torso_biped: TH1,DTH1,DTH2), tried first");
@@ -38,7 +39,8 @@ Command AddGaitCommand(CLI::App& app) {
                   "Gait search strategies, tried in this order (a subset of guess, homotopy, "
                   "warmup, multistart)")
       ->capture_default_str();
-  sub->add_option("--solver", args->solver, "Fixed-point solver: newton or ceres")->capture_default_str();
+  sub->add_option("--solver", args->solver, "Fixed-point solver: newton or ceres")
+      ->capture_default_str();
   sub->add_option("--floquet", args->floquet,
                   "Multipliers by fd (finite differences), exact (variational equations), or both")
       ->capture_default_str();
@@ -59,8 +61,10 @@ Command AddGaitCommand(CLI::App& app) {
             auto map = a.model.Build();
             GaitFinderOptions fo;
             GaitOptions& go = fo.gait;
-            go.fixed_point.solver = WithFlag("--solver", [&] { return FixedPointSolverTypeFromString(a.solver); });
-            if (!a.guess.empty()) go.fixed_point.initial_guess = ParseSection(a.guess, *map, "--guess");
+            go.fixed_point.solver =
+                WithFlag("--solver", [&] { return FixedPointSolverTypeFromString(a.solver); });
+            if (!a.guess.empty())
+              go.fixed_point.initial_guess = ParseSection(a.guess, *map, "--guess");
             go.floquet_fd = a.floquet != "exact";
             go.floquet_exact = a.floquet != "fd";
             if (a.period < 1 || a.period > 8) {

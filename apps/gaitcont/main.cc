@@ -15,18 +15,19 @@
 #include <vector>
 
 #include "common.h"
-#include "stdout_buffer.h"
-#include "gaitcont/common/output_file.h"
 #include "gaitcont/common/interrupt.h"
+#include "gaitcont/common/output_file.h"
 #include "gaitcont/plugin.h"
 #include "gaitcont/version.h"
+#include "stdout_buffer.h"
 
 namespace {
 
 using namespace gaitcont::cli;
 
 int Main(int argc, char** argv) {
-  CLI::App app{"gaitcont: periodic gaits, stability and continuation of walking robots with impacts"};
+  CLI::App app{
+      "gaitcont: periodic gaits, stability and continuation of walking robots with impacts"};
   app.set_version_flag("--version", std::string("gaitcont ") + GAITCONT_VERSION);
   app.require_subcommand(1);
   std::vector<std::string> plugins;
@@ -36,20 +37,11 @@ int Main(int argc, char** argv) {
       ->type_name("FILE")
       ->allow_extra_args(false);
   const std::vector<Command> commands = {
-      AddSimulateCommand(app),
-      AddGaitCommand(app),
-      AddModelsCommand(app),
-      AddFiguresCommand(app),
-      AddPlotCommand(app),
-      AddOptimizeCommand(app),
-      AddContinueCommand(app),
-      AddStudyCommand(app),
-      AddScanCommand(app),
-      AddCurveCommand(app),
-      AddSensitivityCommand(app),
-      AddLyapunovCommand(app),
-      AddOrbitCommand(app),
-      AddFloorStepsCommand(app),
+      AddSimulateCommand(app), AddGaitCommand(app),        AddModelsCommand(app),
+      AddFiguresCommand(app),  AddPlotCommand(app),        AddOptimizeCommand(app),
+      AddContinueCommand(app), AddStudyCommand(app),       AddScanCommand(app),
+      AddCurveCommand(app),    AddSensitivityCommand(app), AddLyapunovCommand(app),
+      AddOrbitCommand(app),    AddFloorStepsCommand(app),
   };
   try {
     app.parse(argc, argv);
@@ -116,9 +108,11 @@ bool StdoutWritten(gaitcont::cli::StdoutBuffer* out, bool stdout_closed) {
   std::cout.flush();
   if (out->Flush() && std::cout.good()) return true;
   const int err = out->error();
-  const std::string why = stdout_closed ? std::string("it is closed") : err != 0 ? std::strerror(err) : "";
-  std::cerr << "gaitcont: error: cannot write the report to stdout" << (why.empty() ? "" : " (" + why + ")")
-            << "\n";
+  const std::string why = stdout_closed ? std::string("it is closed")
+                          : err != 0    ? std::strerror(err)
+                                        : "";
+  std::cerr << "gaitcont: error: cannot write the report to stdout"
+            << (why.empty() ? "" : " (" + why + ")") << "\n";
   return false;
 }
 

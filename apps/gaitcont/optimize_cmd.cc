@@ -5,9 +5,9 @@
 
 #include "common.h"
 #include "gaitcont/common/output_file.h"
-#include "gaitcont/optimize/gait_optimizer.h"
 #include "gaitcont/io/json.h"
 #include "gaitcont/io/specs.h"
+#include "gaitcont/optimize/gait_optimizer.h"
 
 namespace gaitcont::cli {
 
@@ -71,16 +71,19 @@ Command AddOptimizeCommand(CLI::App& app) {
                                                   : ParseBounds(a.bounds, "--bounds"),
                                  "--bounds");
             CheckVariables(*map, options.variables, "--bounds");
-            options.optimizer.algorithm =
-                WithFlag("--algorithm", [&] { return OptimizationAlgorithmFromString(a.algorithm); });
+            options.optimizer.algorithm = WithFlag(
+                "--algorithm", [&] { return OptimizationAlgorithmFromString(a.algorithm); });
             options.optimizer.polish = !a.no_polish;
             std::string why;
             if (!options.IsValid(&why)) {
-              throw std::invalid_argument(NameFlag(
-                  why, {{"optimizer.max_global_evaluations", "--max-evaluations"},
-                        {"optimizer.max_local_evaluations", "--max-local-evaluations"},
-                        {"optimizer.xtol", "--xtol"}, {"optimizer.max_seconds", "--max-seconds"},
-                        {"margin", "--margin"}, {"min_thetaH_dot", "--min-thetaH-dot"}, {"variables", "--vars"}}));
+              throw std::invalid_argument(
+                  NameFlag(why, {{"optimizer.max_global_evaluations", "--max-evaluations"},
+                                 {"optimizer.max_local_evaluations", "--max-local-evaluations"},
+                                 {"optimizer.xtol", "--xtol"},
+                                 {"optimizer.max_seconds", "--max-seconds"},
+                                 {"margin", "--margin"},
+                                 {"min_thetaH_dot", "--min-thetaH-dot"},
+                                 {"variables", "--vars"}}));
             }
             if (!a.quiet) {
               // Progress every 100 evaluations and at each change of phase.

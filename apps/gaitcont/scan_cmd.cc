@@ -9,12 +9,12 @@
 #include <map>
 
 #include "common.h"
-#include "scan_mpi.h"
+#include "gaitcont/common/interrupt.h"
 #include "gaitcont/common/output_file.h"
 #include "gaitcont/io/scan_figures.h"
-#include "gaitcont/scan/scan.h"
-#include "gaitcont/common/interrupt.h"
 #include "gaitcont/io/specs.h"
+#include "gaitcont/scan/scan.h"
+#include "scan_mpi.h"
 
 namespace gaitcont::cli {
 
@@ -113,153 +113,157 @@ Command AddScanCommand(CLI::App& app) {
         // An error that ends this rank alone aborts the whole job in ~MpiSession, before
         // main() could print it: it is printed here first, naming the rank.
         auto body = [&]() -> int {
-        const MpiWorld& world = session.world();
-        const bool root = world.rank == 0;
-        // Everything that can be wrong with the input is found before any work, on every
-        // rank; the ranks agree before going on (rank 0 reports).
-        std::unique_ptr<ReturnMap> map;
-        std::unique_ptr<ScanSetup> setup;
-        std::unique_ptr<ScanCheckpoint> checkpoint;
-        ScanOptions o;
-        std::exception_ptr bad;
-        try {
+          const MpiWorld& world = session.world();
+          const bool root = world.rank == 0;
+          // Everything that can be wrong with the input is found before any work, on every
+          // rank; the ranks agree before going on (rank 0 reports).
+          std::unique_ptr<ReturnMap> map;
+          std::unique_ptr<ScanSetup> setup;
+          std::unique_ptr<ScanCheckpoint> checkpoint;
+          ScanOptions o;
+          std::exception_ptr bad;
+          try {
+            if (root) {
+              CheckFiles(*sub, {{"--csv", a.csv, FileUse::kOutput},
+                                {"--params", a.model.params_file, FileUse::kInput}});
+            }
+            if (!a.figures.empty()) {
+              if (a.csv.empty()) {
+                throw std::invalid_argument("--figures: needs --csv (the figures draw the file)");
+              }
+              std::error_code ec;
+              if (root) std::filesystem::create_directories(a.figures, ec);
+              if (root && !std::filesystem::is_directory(a.figures)) {
+                throw std::invalid_argument(
+                    fmt::format("--figures: cannot create the directory '{}'{}", a.figures,
+                                ec ? " (" + ec.message() + ")" : ""));
+              }
+            }
+            if (!(a.max_step_time > 0 && std::isfinite(a.max_step_time))) {
+              throw std::invalid_argument(fmt::format(
+                  "--max-step-time: {} is out of range: allowed a finite number > 0 (s)",
+                  a.max_step_time));
+            }
+            if (a.threads < -1) {
+              throw std::invalid_argument(fmt::format(
+                  "--threads: {} is out of range: allowed 0 (all cores)..1024", a.threads));
+            }
+            map = a.model.Build();
+            IntegratorOptions io = map->integrator();
+            io.max_time = a.max_step_time;
+            map->set_integrator(io);
+            o.kind = ScanKindFromString(a.what, "--what");
+            o.grid = ParseGrid(a.grid, "--grid");
+            o.gait.fixed_point.solver = FixedPointSolverTypeFromString(a.solver);
+            if (!a.guess.empty())
+              o.gait.fixed_point.initial_guess = ParseSection(a.guess, *map, "--guess");
+            o.warm_start = !a.no_warm_start;
+            o.all_gaits = a.all_gaits;
+            o.max_steps = a.max_steps;
+            o.tolerance = a.tol;
+            o.threads = a.threads >= 0 ? a.threads : (world.active ? 1 : 0);
+            o.fresh = a.fresh;
+            o.stop_after_lines = a.stop_after_lines;
+            if (!a.csv.empty()) o.checkpoint = a.csv + ".partial";
+            setup = std::make_unique<ScanSetup>(*map, o);
+            // Rank 0 reads the checkpoint (a file of other arguments is bad input too).
+            if (root && setup->usable() && !o.checkpoint.empty()) {
+              checkpoint = std::make_unique<ScanCheckpoint>(o.checkpoint, *setup, o.fresh);
+            }
+          } catch (...) {
+            bad = std::current_exception();
+          }
+          if (!MpiAllOk(world, bad == nullptr)) {
+            session.ExitTogether();  // every rank leaves here: finalise, do not abort
+            if (!root) return kExitBadInput;
+            if (bad) std::rethrow_exception(bad);
+            throw std::invalid_argument("another MPI rank rejected the arguments");
+          }
+          if (!setup->usable()) {
+            session.ExitTogether();
+            if (root) std::cerr << "gaitcont: scan basin: " << setup->failure() << "\n";
+            return kExitNumericalFailure;
+          }
+          // Ctrl-C and SIGTERM request an interrupt (main.cc's handler): finished lines stay in
+          // the checkpoint, the CSV is not written.
+          const Grid& grid = setup->grid();
+          // Every rank learns from rank 0 which lines are left.
+          std::map<long, std::string> lines;
+          std::vector<long> todo;
           if (root) {
-            CheckFiles(*sub, {{"--csv", a.csv, FileUse::kOutput},
-                              {"--params", a.model.params_file, FileUse::kInput}});
+            if (checkpoint) {
+              lines = checkpoint->resumed();
+              if (!lines.empty()) {
+                std::cerr << fmt::format("scan: resumed {} of {} lines from {}\n", lines.size(),
+                                         grid.lines(), o.checkpoint);
+              } else if (!a.quiet) {
+                std::cerr << fmt::format(
+                    "scan: checkpoint {} (finished lines are kept there until "
+                    "the CSV is written)\n",
+                    o.checkpoint);
+              }
+            }
+            for (long k = 0; k < grid.lines(); ++k) {
+              if (!lines.count(k)) todo.push_back(k);
+            }
+          }
+          todo = MpiBroadcastLines(world, std::move(todo));
+          if (root && !a.quiet) {
+            std::cerr << fmt::format(
+                "scan {}: {} points in {} lines of {}, {} left, {} rank(s) x {} thread(s)\n",
+                ToString(o.kind), grid.size(), grid.lines(), grid.line_length(), todo.size(),
+                world.size, o.threads == 0 ? "all" : std::to_string(o.threads));
+          }
+          ProgressPrinter printer(a.quiet || !root, grid, static_cast<long>(lines.size()));
+          const auto t0 = std::chrono::steady_clock::now();
+          MpiRun run;
+          if (world.active) {
+            run = MpiComputeLines(world, *setup, todo, o.threads, o.stop_after_lines,
+                                  checkpoint.get(), &lines,
+                                  [&](long points) { printer.Line(points); });
+          } else {
+            const LinesRun lr = ComputeLines(*setup, todo, o.threads, o.stop_after_lines,
+                                             [&](long line, const std::string& text) {
+                                               if (checkpoint) checkpoint->Append(line, text);
+                                               lines.emplace(line, text);
+                                               printer.Line(grid.line_length());
+                                             });
+            run.computed = lr.computed;
+            run.interrupted = lr.interrupted || lr.stopped;
+          }
+          if (!root) return run.interrupted ? kExitInterrupted : kExitOk;
+          const double seconds =
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          const bool complete = static_cast<long>(lines.size()) == grid.lines();
+          if (run.interrupted || !complete) {
+            std::cerr << fmt::format(
+                "scan: stopped after {} new lines ({} of {} done){}; rerun the same command to "
+                "resume\n",
+                run.computed, lines.size(), grid.lines(),
+                checkpoint ? ", kept in " + checkpoint->path() : std::string(" (no --csv: lost)"));
+            return kExitInterrupted;
+          }
+          const std::string csv = setup->Csv(lines);
+          if (a.csv.empty()) {
+            std::cout << csv;
+          } else {
+            WriteFileAtomically(a.csv, csv);
+            if (checkpoint) checkpoint->Remove();
+            std::cout << fmt::format("wrote {} ({} points)\n", a.csv, grid.size());
+          }
+          if (!a.quiet) {
+            const long pts = run.computed * grid.line_length();
+            std::cerr << fmt::format(
+                "scan: {} points computed in {:.2f} s ({:.1f} points/s) on {} rank(s)\n", pts,
+                seconds, seconds > 0 ? pts / seconds : 0.0, world.size);
           }
           if (!a.figures.empty()) {
-            if (a.csv.empty()) {
-              throw std::invalid_argument("--figures: needs --csv (the figures draw the file)");
-            }
-            std::error_code ec;
-            if (root) std::filesystem::create_directories(a.figures, ec);
-            if (root && !std::filesystem::is_directory(a.figures)) {
-              throw std::invalid_argument(fmt::format("--figures: cannot create the directory '{}'{}", a.figures,
-                                                      ec ? " (" + ec.message() + ")" : ""));
-            }
+            ScanFigureOptions fo;
+            fo.out_dir = a.figures;
+            fo.model = std::string(map->model_name());
+            for (const auto& f : RenderScanFigures(a.csv, fo)) std::cout << "wrote " << f << "\n";
           }
-          if (!(a.max_step_time > 0 && std::isfinite(a.max_step_time))) {
-            throw std::invalid_argument(
-                fmt::format("--max-step-time: {} is out of range: allowed a finite number > 0 (s)",
-                            a.max_step_time));
-          }
-          if (a.threads < -1) {
-            throw std::invalid_argument(fmt::format(
-                "--threads: {} is out of range: allowed 0 (all cores)..1024", a.threads));
-          }
-          map = a.model.Build();
-          IntegratorOptions io = map->integrator();
-          io.max_time = a.max_step_time;
-          map->set_integrator(io);
-          o.kind = ScanKindFromString(a.what, "--what");
-          o.grid = ParseGrid(a.grid, "--grid");
-          o.gait.fixed_point.solver = FixedPointSolverTypeFromString(a.solver);
-          if (!a.guess.empty()) o.gait.fixed_point.initial_guess = ParseSection(a.guess, *map, "--guess");
-          o.warm_start = !a.no_warm_start;
-          o.all_gaits = a.all_gaits;
-          o.max_steps = a.max_steps;
-          o.tolerance = a.tol;
-          o.threads = a.threads >= 0 ? a.threads : (world.active ? 1 : 0);
-          o.fresh = a.fresh;
-          o.stop_after_lines = a.stop_after_lines;
-          if (!a.csv.empty()) o.checkpoint = a.csv + ".partial";
-          setup = std::make_unique<ScanSetup>(*map, o);
-          // Rank 0 reads the checkpoint (a file of other arguments is bad input too).
-          if (root && setup->usable() && !o.checkpoint.empty()) {
-            checkpoint = std::make_unique<ScanCheckpoint>(o.checkpoint, *setup, o.fresh);
-          }
-        } catch (...) {
-          bad = std::current_exception();
-        }
-        if (!MpiAllOk(world, bad == nullptr)) {
-          session.ExitTogether();  // every rank leaves here: finalise, do not abort
-          if (!root) return kExitBadInput;
-          if (bad) std::rethrow_exception(bad);
-          throw std::invalid_argument("another MPI rank rejected the arguments");
-        }
-        if (!setup->usable()) {
-          session.ExitTogether();
-          if (root) std::cerr << "gaitcont: scan basin: " << setup->failure() << "\n";
-          return kExitNumericalFailure;
-        }
-        // Ctrl-C and SIGTERM request an interrupt (main.cc's handler): finished lines stay in
-        // the checkpoint, the CSV is not written.
-        const Grid& grid = setup->grid();
-        // Every rank learns from rank 0 which lines are left.
-        std::map<long, std::string> lines;
-        std::vector<long> todo;
-        if (root) {
-          if (checkpoint) {
-            lines = checkpoint->resumed();
-            if (!lines.empty()) {
-              std::cerr << fmt::format("scan: resumed {} of {} lines from {}\n", lines.size(),
-                                       grid.lines(), o.checkpoint);
-            } else if (!a.quiet) {
-              std::cerr << fmt::format("scan: checkpoint {} (finished lines are kept there until "
-                                       "the CSV is written)\n", o.checkpoint);
-            }
-          }
-          for (long k = 0; k < grid.lines(); ++k) {
-            if (!lines.count(k)) todo.push_back(k);
-          }
-        }
-        todo = MpiBroadcastLines(world, std::move(todo));
-        if (root && !a.quiet) {
-          std::cerr << fmt::format(
-              "scan {}: {} points in {} lines of {}, {} left, {} rank(s) x {} thread(s)\n",
-              ToString(o.kind), grid.size(), grid.lines(), grid.line_length(), todo.size(),
-              world.size, o.threads == 0 ? "all" : std::to_string(o.threads));
-        }
-        ProgressPrinter printer(a.quiet || !root, grid, static_cast<long>(lines.size()));
-        const auto t0 = std::chrono::steady_clock::now();
-        MpiRun run;
-        if (world.active) {
-          run =
-              MpiComputeLines(world, *setup, todo, o.threads, o.stop_after_lines, checkpoint.get(),
-                              &lines, [&](long points) { printer.Line(points); });
-        } else {
-          const LinesRun lr = ComputeLines(*setup, todo, o.threads, o.stop_after_lines,
-                                           [&](long line, const std::string& text) {
-                                             if (checkpoint) checkpoint->Append(line, text);
-                                             lines.emplace(line, text);
-                                             printer.Line(grid.line_length());
-                                           });
-          run.computed = lr.computed;
-          run.interrupted = lr.interrupted || lr.stopped;
-        }
-        if (!root) return run.interrupted ? kExitInterrupted : kExitOk;
-        const double seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        const bool complete = static_cast<long>(lines.size()) == grid.lines();
-        if (run.interrupted || !complete) {
-          std::cerr << fmt::format(
-              "scan: stopped after {} new lines ({} of {} done){}; rerun the same command to "
-              "resume\n",
-              run.computed, lines.size(), grid.lines(),
-              checkpoint ? ", kept in " + checkpoint->path() : std::string(" (no --csv: lost)"));
-          return kExitInterrupted;
-        }
-        const std::string csv = setup->Csv(lines);
-        if (a.csv.empty()) {
-          std::cout << csv;
-        } else {
-          WriteFileAtomically(a.csv, csv);
-          if (checkpoint) checkpoint->Remove();
-          std::cout << fmt::format("wrote {} ({} points)\n", a.csv, grid.size());
-        }
-        if (!a.quiet) {
-          const long pts = run.computed * grid.line_length();
-          std::cerr << fmt::format(
-              "scan: {} points computed in {:.2f} s ({:.1f} points/s) on {} rank(s)\n", pts,
-              seconds, seconds > 0 ? pts / seconds : 0.0, world.size);
-        }
-        if (!a.figures.empty()) {
-          ScanFigureOptions fo;
-          fo.out_dir = a.figures;
-          fo.model = std::string(map->model_name());
-          for (const auto& f : RenderScanFigures(a.csv, fo)) std::cout << "wrote " << f << "\n";
-        }
-        return kExitOk;
+          return kExitOk;
         };
         try {
           return body();

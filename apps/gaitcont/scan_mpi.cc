@@ -27,9 +27,9 @@
 #include <thread>
 #include <vector>
 
+#include "gaitcont/common/interrupt.h"
 #include "gaitcont/scan/scan.h"
 #include "scan_mpi.h"
-#include "gaitcont/common/interrupt.h"
 
 #ifdef GAITCONT_HAVE_MPI
 #include <mpi.h>
@@ -237,7 +237,8 @@ MpiRun MpiComputeLines(const MpiWorld&, const ScanSetup&, const std::vector<long
 
 void MpiSession::ReportAbort(std::string_view what) const {
   if (!world_.active || together_ || world_.size <= 1) return;
-  std::cerr << fmt::format("gaitcont: failed on MPI rank {}: {}\n", world_.rank, what) << std::flush;
+  std::cerr << fmt::format("gaitcont: failed on MPI rank {}: {}\n", world_.rank, what)
+            << std::flush;
 }
 
 }  // namespace gaitcont::cli

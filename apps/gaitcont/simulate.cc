@@ -18,17 +18,19 @@ namespace {
 constexpr double kMaxTrajectoryRows = 1e7;
 
 std::invalid_argument TooManyRows(const WalkOptions& wo, double rows, const std::string& detail) {
-  return std::invalid_argument(fmt::format(
-      "--sample-dt: {} with --steps {} gives {:.3g} trajectory rows{}: allowed at most {:.0e} rows (raise "
-      "--sample-dt or lower --steps)",
-      wo.sample_dt, wo.steps, rows, detail, kMaxTrajectoryRows));
+  return std::invalid_argument(
+      fmt::format("--sample-dt: {} with --steps {} gives {:.3g} trajectory rows{}: allowed at most "
+                  "{:.0e} rows (raise "
+                  "--sample-dt or lower --steps)",
+                  wo.sample_dt, wo.steps, rows, detail, kMaxTrajectoryRows));
 }
 
 // The trajectory CSV streamed to its output file (committed whole at the end), with a bound
 // on the rows.
 class CsvStream {
  public:
-  CsvStream(const std::string& path, const ReturnMap& map, const WalkOptions& wo) : file_(path), wo_(wo) {
+  CsvStream(const std::string& path, const ReturnMap& map, const WalkOptions& wo)
+      : file_(path), wo_(wo) {
     buffer_ = "t";
     for (const auto& c : map.trajectory_columns()) buffer_ += "," + c;
     buffer_ += "\n";
@@ -69,7 +71,8 @@ Command AddSimulateCommand(CLI::App& app) {
     double sample_dt = 0.01;
   };
   auto args = std::make_shared<Args>();
-  auto* sub = app.add_subcommand("simulate", "Walk N steps from an initial section state; per-step table");
+  auto* sub =
+      app.add_subcommand("simulate", "Walk N steps from an initial section state; per-step table");
   args->model.Add(sub);
   sub->add_option("--steps", args->steps, "Number of steps (1..100000)")
       ->check(IntegerIn(1, 100000))
@@ -77,30 +80,34 @@ Command AddSimulateCommand(CLI::App& app) {
   sub->add_option("--initial", args->initial,
                   "Initial section state (torso_biped: TH1,DTH1,DTH2 just after heel strike); "
                   "default: the model's default start");
-  sub->add_option("--csv", args->csv,
-                  "Write the dense trajectory (t, theta1, theta2, theta3, dtheta1, dtheta2, "
-                  "dtheta3, u1, u2, E, Xg, Zg for torso_biped) to this CSV file (at most 1e7 rows)");
+  sub->add_option(
+      "--csv", args->csv,
+      "Write the dense trajectory (t, theta1, theta2, theta3, dtheta1, dtheta2, "
+      "dtheta3, u1, u2, E, Xg, Zg for torso_biped) to this CSV file (at most 1e7 rows)");
   sub->add_option("--sample-dt", args->sample_dt, "Trajectory sampling interval (s)")
       ->capture_default_str();
   sub->add_option("--json", args->json, "Write the per-step records as JSON");
-  sub->footer("Exit status: 0 all steps completed, 3 the walker failed (outcome printed), 2 bad input.");
+  sub->footer(
+      "Exit status: 0 all steps completed, 3 the walker failed (outcome printed), 2 bad input.");
   return {sub, [args, sub]() {
             const Args& a = *args;
             CheckFiles(*sub, {{"--csv", a.csv, FileUse::kOutput},
                               {"--json", a.json, FileUse::kOutput},
                               {"--params", a.model.params_file, FileUse::kInput}});
             if (a.initial.empty() && sub->get_option("--initial")->count() > 0) {
-              throw std::invalid_argument("--initial: the value is empty: allowed a section state A,B,...");
+              throw std::invalid_argument(
+                  "--initial: the value is empty: allowed a section state A,B,...");
             }
             auto map = a.model.Build();
-            const SectionVector z0 =
-                a.initial.empty() ? map->DefaultStart() : ParseSection(a.initial, *map, "--initial");
+            const SectionVector z0 = a.initial.empty() ? map->DefaultStart()
+                                                       : ParseSection(a.initial, *map, "--initial");
             WalkOptions wo;
             wo.steps = a.steps;
             wo.sample_dt = a.sample_dt;
             std::string why;
             if (!wo.IsValid(&why)) {
-              throw std::invalid_argument(NameFlag(why, {{"steps", "--steps"}, {"sample_dt", "--sample-dt"}}));
+              throw std::invalid_argument(
+                  NameFlag(why, {{"steps", "--steps"}, {"sample_dt", "--sample-dt"}}));
             }
             std::unique_ptr<CsvStream> csv;
             if (!a.csv.empty()) {

@@ -6,9 +6,9 @@
 #include <iostream>
 
 #include "common.h"
-#include "gaitcont/studies/fig10_study.h"
 #include "gaitcont/common/output_file.h"
 #include "gaitcont/io/parameter_settings.h"
+#include "gaitcont/studies/fig10_study.h"
 
 namespace gaitcont::cli {
 
@@ -68,7 +68,8 @@ Command AddStudyCommand(CLI::App& app) {
             }
             std::vector<std::string> paths;
             for (const auto& s : o.sweeps) {
-              paths.push_back((std::filesystem::path(a.out) / ("fig10_" + s.parameter + ".csv")).string());
+              paths.push_back(
+                  (std::filesystem::path(a.out) / ("fig10_" + s.parameter + ".csv")).string());
               CheckOutputPath(paths.back(), "--out");
             }
             const auto t0 = std::chrono::steady_clock::now();

@@ -5,6 +5,7 @@
 
 GAITCONT_PLUGIN(registry) {
   gaitcont::RegisterModel<own_model::CompassGait>(
-      registry, "compass-gait biped: two legs with point masses, a point mass at the hip, on a "
-                "slope [Goswami, Thuilot and Espiau 1996] (plugin example, examples/own_model)");
+      registry,
+      "compass-gait biped: two legs with point masses, a point mass at the hip, on a "
+      "slope [Goswami, Thuilot and Espiau 1996] (plugin example, examples/own_model)");
 }

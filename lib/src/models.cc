@@ -17,16 +17,20 @@ namespace gaitcont {
 namespace {
 
 void RegisterBuiltInModels(ModelRegistry& r) {
-  RegisterModel<TorsoBiped>(r, "planar biped with semicircular feet and a torso on a bisecting "
-                               "hip mechanism, UVPDW control [UVPDW] (the seed model)");
-  RegisterModel<RimlessWheel>(r, "rimless spoked wheel rolling down a slope, point mass at the "
-                                 "hub or hub inertia m r^2 [Tedrake, The Rimless Wheel; McGeer "
-                                 "1990]");
-  RegisterModel<SimplestWalker>(r, "simplest walking model: point-mass hip, massless legs and "
-                                   "feet, nondimensional (tau = t sqrt(g/l)) [Garcia et al. 1998]");
-  RegisterModel<KneedWalker>(r, "passive walker with knees, point feet: free-knee swing, knee "
-                                "strike, locked-knee swing, heel strike [McGeer 1990; Hsu Chen "
-                                "2007]");
+  RegisterModel<TorsoBiped>(r,
+                            "planar biped with semicircular feet and a torso on a bisecting "
+                            "hip mechanism, UVPDW control [UVPDW] (the seed model)");
+  RegisterModel<RimlessWheel>(r,
+                              "rimless spoked wheel rolling down a slope, point mass at the "
+                              "hub or hub inertia m r^2 [Tedrake, The Rimless Wheel; McGeer "
+                              "1990]");
+  RegisterModel<SimplestWalker>(r,
+                                "simplest walking model: point-mass hip, massless legs and "
+                                "feet, nondimensional (tau = t sqrt(g/l)) [Garcia et al. 1998]");
+  RegisterModel<KneedWalker>(r,
+                             "passive walker with knees, point feet: free-knee swing, knee "
+                             "strike, locked-knee swing, heel strike [McGeer 1990; Hsu Chen "
+                             "2007]");
 }
 
 }  // namespace
@@ -39,8 +43,8 @@ void ModelRegistry::Add(ModelInfo info, ReturnMapFactory make) {
   std::lock_guard lock(mutex_);
   for (const auto& e : entries_) {
     if (e.info.name == info.name) {
-      throw std::invalid_argument(fmt::format("model '{}' is already registered ({})",
-                                              info.name, e.info.origin));
+      throw std::invalid_argument(
+          fmt::format("model '{}' is already registered ({})", info.name, e.info.origin));
     }
   }
   entries_.push_back({std::move(info), std::move(make)});
@@ -97,8 +101,7 @@ void ModelRegistry::Unknown(std::string_view name) const {
   std::string known;
   for (const auto& e : entries_) known += (known.empty() ? "" : ", ") + e.info.name;
   if (known.empty()) known = "none";
-  throw std::invalid_argument(
-      fmt::format("unknown model '{}': known models are {}", name, known));
+  throw std::invalid_argument(fmt::format("unknown model '{}': known models are {}", name, known));
 }
 
 ModelInfo ModelRegistry::Find(std::string_view name) const {

@@ -43,9 +43,9 @@ std::vector<std::string> LoadPlugin(const std::string& path, ModelRegistry& regi
   const std::string file = path.find('/') == std::string::npos ? "./" + path : path;
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec)) {
-    throw std::invalid_argument(fmt::format(
-        "plugin '{}': {}", path, std::filesystem::exists(file, ec) ? "not a regular file"
-                                                                   : "no such file"));
+    throw std::invalid_argument(
+        fmt::format("plugin '{}': {}", path,
+                    std::filesystem::exists(file, ec) ? "not a regular file" : "no such file"));
   }
   std::lock_guard lock(loaded_mutex);
   ::dlerror();
@@ -64,23 +64,26 @@ std::vector<std::string> LoadPlugin(const std::string& path, ModelRegistry& regi
   ::dlerror();
   auto abi = reinterpret_cast<AbiFunction>(::dlsym(handle, "gaitcont_plugin_abi"));
   if (abi == nullptr) {
-    fail(fmt::format("is not a gaitcont plugin: it has no entry point gaitcont_plugin_abi "
-                     "(define it with GAITCONT_PLUGIN of gaitcont/register_model.h): {}",
-                     DlError()));
+    fail(
+        fmt::format("is not a gaitcont plugin: it has no entry point gaitcont_plugin_abi "
+                    "(define it with GAITCONT_PLUGIN of gaitcont/register_model.h): {}",
+                    DlError()));
   }
   const char* theirs = abi();
   if (theirs == nullptr || std::strcmp(theirs, PluginAbi()) != 0) {
-    fail(fmt::format("was built against other gaitcont headers ('{}'; this program is '{}'): "
-                     "rebuild it against gaitcont {}",
-                     theirs != nullptr ? theirs : "", PluginAbi(), GAITCONT_VERSION));
+    fail(
+        fmt::format("was built against other gaitcont headers ('{}'; this program is '{}'): "
+                    "rebuild it against gaitcont {}",
+                    theirs != nullptr ? theirs : "", PluginAbi(), GAITCONT_VERSION));
   }
   ::dlerror();
   auto register_models =
       reinterpret_cast<RegisterFunction>(::dlsym(handle, "gaitcont_register_models"));
   if (register_models == nullptr) {
-    fail(fmt::format("is not a gaitcont plugin: it has no entry point gaitcont_register_models "
-                     "(define it with GAITCONT_PLUGIN of gaitcont/register_model.h): {}",
-                     DlError()));
+    fail(
+        fmt::format("is not a gaitcont plugin: it has no entry point gaitcont_register_models "
+                    "(define it with GAITCONT_PLUGIN of gaitcont/register_model.h): {}",
+                    DlError()));
   }
   std::string error;
   std::vector<std::string> names;

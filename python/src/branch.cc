@@ -20,11 +20,20 @@ namespace gaitcont::python {
 namespace {
 
 const std::vector<std::string>& PointColumns() {
-  static const std::vector<std::string> columns = {
-      "value",       "speed",           "period",       "step_length",
-      "specific_resistance", "alpha",   "monitor_min",  "impact_energy_loss",
-      "input_work",  "max_multiplier_abs", "stable",    "residual",
-      "arclength",   "corrector_iterations"};
+  static const std::vector<std::string> columns = {"value",
+                                                   "speed",
+                                                   "period",
+                                                   "step_length",
+                                                   "specific_resistance",
+                                                   "alpha",
+                                                   "monitor_min",
+                                                   "impact_energy_loss",
+                                                   "input_work",
+                                                   "max_multiplier_abs",
+                                                   "stable",
+                                                   "residual",
+                                                   "arclength",
+                                                   "corrector_iterations"};
   return columns;
 }
 
@@ -95,7 +104,8 @@ py::object BranchObject(const OrderedJson& jb, const BranchSummary& b, const Ret
     }
   }
   const std::size_t n = b.points.size();
-  py::array_t<std::complex<double>> mu_array({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(dim)});
+  py::array_t<std::complex<double>> mu_array(
+      {static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(dim)});
   auto r = mu_array.mutable_unchecked<2>();
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < dim; ++j)
@@ -145,7 +155,8 @@ std::vector<BranchEventType> StopAt(const py::object& stop_at) {
   } else {
     for (const py::handle h : stop_at) {
       if (!py::isinstance<py::str>(h)) {
-        throw std::invalid_argument("stop_at: expected event names (fold, period_doubling, neimark_sacker)");
+        throw std::invalid_argument(
+            "stop_at: expected event names (fold, period_doubling, neimark_sacker)");
       }
       items.push_back(h.cast<std::string>());
     }
@@ -176,7 +187,8 @@ void Family(const py::object& family, std::string* name, std::vector<double>* va
     return;
   }
   if (!py::isinstance<py::dict>(family) || py::len(family) != 1) {
-    throw std::invalid_argument("for_: expected {NAME: [V1, V2, ...]} with one name, or 'NAME=V1,V2'");
+    throw std::invalid_argument(
+        "for_: expected {NAME: [V1, V2, ...]} with one name, or 'NAME=V1,V2'");
   }
   for (const auto& [k, v] : family.cast<py::dict>()) {
     if (!py::isinstance<py::str>(k)) throw std::invalid_argument("for_: the name must be a string");
@@ -185,12 +197,14 @@ void Family(const py::object& family, std::string* name, std::vector<double>* va
       double value = 0.0;
       std::string why;
       if (!AsNumber(x, &value, &why)) {
-        throw std::invalid_argument(fmt::format("for_: values of {} must be numbers, not {}", *name, why));
+        throw std::invalid_argument(
+            fmt::format("for_: values of {} must be numbers, not {}", *name, why));
       }
       values->push_back(value);
     }
   }
-  if (values->empty()) throw std::invalid_argument(fmt::format("for_: no values given for {}", *name));
+  if (values->empty())
+    throw std::invalid_argument(fmt::format("for_: no values given for {}", *name));
 }
 
 struct ContinueArgs {
@@ -331,14 +345,40 @@ end_tolerance, fd_relative_step, switch_offset.
             throw std::invalid_argument("for_: gaitcont.branch computes one branch; use continue_");
           }
           if (single && period2) {
-            throw std::invalid_argument("period2: gaitcont.branch computes one branch; use continue_");
+            throw std::invalid_argument(
+                "period2: gaitcont.branch computes one branch; use continue_");
           }
-          const ContinueArgs a{params, model, set, rtol, atol, integrator, max_time, param, from,
-                               to, start, family, step, min_step, max_step, method, guess,
-                               stop_at, period2, refine_figures, max_points, threads,
-                               parameter_scale, max_corrector_iterations, residual_tolerance,
-                               max_turn, detect_bifurcations, event_tolerance, end_tolerance,
-                               fd_relative_step, switch_offset};
+          const ContinueArgs a{params,
+                               model,
+                               set,
+                               rtol,
+                               atol,
+                               integrator,
+                               max_time,
+                               param,
+                               from,
+                               to,
+                               start,
+                               family,
+                               step,
+                               min_step,
+                               max_step,
+                               method,
+                               guess,
+                               stop_at,
+                               period2,
+                               refine_figures,
+                               max_points,
+                               threads,
+                               parameter_scale,
+                               max_corrector_iterations,
+                               residual_tolerance,
+                               max_turn,
+                               detect_bifurcations,
+                               event_tolerance,
+                               end_tolerance,
+                               fd_relative_step,
+                               switch_offset};
           return RunContinuation(a, single);
         },
         py::arg("params") = py::none(), py::kw_only(), py::arg("model") = py::none(),
@@ -347,14 +387,14 @@ end_tolerance, fd_relative_step, switch_offset.
         py::arg("param"), py::arg("from_"), py::arg("to"), py::arg("start") = py::none(),
         py::arg("for_") = py::none(), py::arg("step") = 0.0, py::arg("min_step") = 0.0,
         py::arg("max_step") = 0.0, py::arg("method") = std::string(ToString(co.method)),
-        py::arg("guess") = py::none(), py::arg("stop_at") = py::none(),
-        py::arg("period2") = false, py::arg("refine_figures") = co.refine_figures,
-        py::arg("max_points") = co.max_points, py::arg("threads") = 0,
-        py::arg("parameter_scale") = co.parameter_scale,
+        py::arg("guess") = py::none(), py::arg("stop_at") = py::none(), py::arg("period2") = false,
+        py::arg("refine_figures") = co.refine_figures, py::arg("max_points") = co.max_points,
+        py::arg("threads") = 0, py::arg("parameter_scale") = co.parameter_scale,
         py::arg("max_corrector_iterations") = co.max_corrector_iterations,
         py::arg("residual_tolerance") = co.residual_tolerance, py::arg("max_turn") = co.max_turn,
         py::arg("detect_bifurcations") = co.detect_bifurcations,
-        py::arg("event_tolerance") = co.event_tolerance, py::arg("end_tolerance") = co.end_tolerance,
+        py::arg("event_tolerance") = co.event_tolerance,
+        py::arg("end_tolerance") = co.end_tolerance,
         py::arg("fd_relative_step") = co.fd_relative_step,
         py::arg("switch_offset") = co.switch_offset, text.c_str());
   };

@@ -25,7 +25,7 @@ void ApplyIntegrator(ReturnMap* map, double rtol, double atol, const std::string
   io.atol = atol;
   io.max_time = max_time;
   io.method = IntegrationMethodFromString(integrator);  // throws naming the allowed methods
-  map->set_integrator(io);                               // validates, names the field
+  map->set_integrator(io);                              // validates, names the field
 }
 
 void RunInterruptible(const std::function<void()>& work) {
@@ -207,8 +207,8 @@ SectionVector ToSection(const py::object& seq, const ReturnMap& map, const char*
   std::string expected;
   for (const auto& n : names) expected += (expected.empty() ? "" : ", ") + n;
   if (py::isinstance<py::str>(seq) || !py::hasattr(seq, "__len__")) {
-    throw std::invalid_argument(fmt::format("{}: expected a sequence of {} numbers ({})", field,
-                                            map.dim(), expected));
+    throw std::invalid_argument(
+        fmt::format("{}: expected a sequence of {} numbers ({})", field, map.dim(), expected));
   }
   const auto n = static_cast<int>(py::len(seq));
   if (n != map.dim()) {

@@ -100,15 +100,20 @@ void BindCurve(py::module_& m) {
           if (key != "points") d[item.first] = item.second;
         }
         // The points as a table and arrays (the JSON's point list is not repeated).
-        const std::vector<std::string> columns = {param, param2, "speed", "period", "step_length",
-                                                  "critical_abs", "arclength"};
+        const std::vector<std::string> columns = {
+            param, param2, "speed", "period", "step_length", "critical_abs", "arclength"};
         std::vector<double> table, z;
         std::vector<Multiplier> critical;
         py::list labels;
         const auto nan = std::nan("");
         for (const CurvePoint& pt : c.points) {
-          const double row[] = {pt.p1, pt.p2, pt.figures.speed, pt.figures.period,
-                                pt.figures.step_length, pt.critical.abs, pt.arclength};
+          const double row[] = {pt.p1,
+                                pt.p2,
+                                pt.figures.speed,
+                                pt.figures.period,
+                                pt.figures.step_length,
+                                pt.critical.abs,
+                                pt.arclength};
           for (double v : row) table.push_back(std::isfinite(v) ? v : nan);
           for (Eigen::Index k = 0; k < pt.z.size(); ++k) z.push_back(pt.z[k]);
           critical.push_back(pt.critical);

@@ -71,8 +71,8 @@ void BindGait(py::module_& m) {
          double atol, const std::string& integrator, double max_time, const py::object& guess,
          const std::string& solver, const std::string& floquet, int warmup_steps,
          double warmup_tolerance, int max_iterations, double residual_tolerance,
-         const std::string& jacobian, double fd_relative_step, bool trajectory,
-         double sample_dt, int period, const py::object& strategies) {
+         const std::string& jacobian, double fd_relative_step, bool trajectory, double sample_dt,
+         int period, const py::object& strategies) {
         if (floquet != "fd" && floquet != "exact" && floquet != "both") {
           throw std::invalid_argument(
               fmt::format("floquet: '{}' is not allowed: one of fd, exact, both", floquet));
@@ -124,10 +124,14 @@ void BindGait(py::module_& m) {
             }
             const std::string name = py::str(item);
             ++n;
-            if (name == "guess") guess_listed = true;
-            else if (name == "homotopy") fo.homotopy = true;
-            else if (name == "warmup") fo.warmup = true;
-            else if (name == "multistart") fo.multistart = true;
+            if (name == "guess")
+              guess_listed = true;
+            else if (name == "homotopy")
+              fo.homotopy = true;
+            else if (name == "warmup")
+              fo.warmup = true;
+            else if (name == "multistart")
+              fo.multistart = true;
             else {
               throw std::invalid_argument(fmt::format(
                   "strategies: '{}' is not allowed: guess, homotopy, warmup, multistart", name));
@@ -154,15 +158,14 @@ void BindGait(py::module_& m) {
       },
       py::arg("params") = py::none(), py::kw_only(), py::arg("model") = py::none(),
       py::arg("set") = py::none(), py::arg("rtol") = io.rtol, py::arg("atol") = io.atol,
-      py::arg("integrator") = std::string(ToString(io.method)),
-      py::arg("max_time") = io.max_time, py::arg("guess") = py::none(),
-      py::arg("solver") = std::string(ToString(defaults.solver)), py::arg("floquet") = "both",
-      py::arg("warmup_steps") = defaults.warmup_steps, py::arg("warmup_tolerance") = defaults.warmup_tolerance,
+      py::arg("integrator") = std::string(ToString(io.method)), py::arg("max_time") = io.max_time,
+      py::arg("guess") = py::none(), py::arg("solver") = std::string(ToString(defaults.solver)),
+      py::arg("floquet") = "both", py::arg("warmup_steps") = defaults.warmup_steps,
+      py::arg("warmup_tolerance") = defaults.warmup_tolerance,
       py::arg("max_iterations") = defaults.max_iterations,
-      py::arg("residual_tolerance") = defaults.residual_tolerance,
-      py::arg("jacobian") = "fd", py::arg("fd_relative_step") = defaults.fd_relative_step,
-      py::arg("trajectory") = true, py::arg("sample_dt") = 0.005, py::arg("period") = 1,
-      py::arg("strategies") = py::none(),
+      py::arg("residual_tolerance") = defaults.residual_tolerance, py::arg("jacobian") = "fd",
+      py::arg("fd_relative_step") = defaults.fd_relative_step, py::arg("trajectory") = true,
+      py::arg("sample_dt") = 0.005, py::arg("period") = 1, py::arg("strategies") = py::none(),
       R"doc(
 The periodic gait: fixed point z* just after heel strike, figures, Floquet multipliers.
 

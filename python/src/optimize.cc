@@ -7,9 +7,9 @@
 #include <stdexcept>
 
 #include "bindings.h"
-#include "gaitcont/optimize/gait_optimizer.h"
 #include "gaitcont/common/interrupt.h"
 #include "gaitcont/io/specs.h"
+#include "gaitcont/optimize/gait_optimizer.h"
 
 namespace gaitcont::python {
 
@@ -34,7 +34,8 @@ std::vector<OptimizationVariable> Bounds(const py::object& bounds) {
   if (bounds.is_none()) return {};
   if (py::isinstance<py::str>(bounds)) return ParseBounds(bounds.cast<std::string>(), "bounds");
   if (!py::isinstance<py::dict>(bounds)) {
-    throw std::invalid_argument("bounds: expected {NAME: (LOWER, UPPER)} or 'NAME=LOWER:UPPER,...'");
+    throw std::invalid_argument(
+        "bounds: expected {NAME: (LOWER, UPPER)} or 'NAME=LOWER:UPPER,...'");
   }
   std::vector<OptimizationVariable> out;
   for (const auto& [k, v] : bounds.cast<py::dict>()) {
@@ -109,8 +110,8 @@ void BindOptimize(py::module_& m) {
         o.optimizer.progress = [](const OptimizerProgress&) {
           if (InterruptRequested()) throw std::runtime_error("interrupted");
         };
-        const GaitOptimizationSummary s = RunInterruptible<GaitOptimizationSummary>(
-            [&] { return OptimizeGait(map, o); });
+        const GaitOptimizationSummary s =
+            RunInterruptible<GaitOptimizationSummary>([&] { return OptimizeGait(map, o); });
 
         // The fields of `gaitcont optimize --json`, less the version (the module's
         // __version__) and the integrator (the keyword arguments).

@@ -50,8 +50,8 @@ void ApplyDict(const py::dict& d, ReturnMap* map, const std::string& where) {
   std::vector<std::pair<std::string, std::string>> names;
   for (const auto& [k, v] : d) {
     if (!py::isinstance<py::str>(k)) {
-      throw std::invalid_argument(fmt::format("{}parameter names must be strings, not {}", where,
-                                              Repr(k)));
+      throw std::invalid_argument(
+          fmt::format("{}parameter names must be strings, not {}", where, Repr(k)));
     }
     const std::string key = k.cast<std::string>();
     if (key == "model") continue;  // checked by the caller
@@ -95,9 +95,10 @@ void CheckSameModel(const py::dict& d, const ReturnMap& map) {
   if (!d.contains("model")) return;
   const py::object m = d["model"];
   if (py::isinstance<py::str>(m) && m.cast<std::string>() == map.model_name()) return;
-  throw std::invalid_argument(fmt::format(
-      "model: {} cannot change the model of Params for '{}' (make new ones: gaitcont.Params(model=...))",
-      Repr(m), map.model_name()));
+  throw std::invalid_argument(
+      fmt::format("model: {} cannot change the model of Params for '{}' (make new ones: "
+                  "gaitcont.Params(model=...))",
+                  Repr(m), map.model_name()));
 }
 
 bool IsPath(const py::object& o) {
@@ -184,16 +185,19 @@ p['psi'] / p.psi read a value; p['psi'] = 0.1 sets one (validated, p unchanged o
 p.replace(**overrides) returns a modified copy; p.to_dict() gives {name: value}.
 )doc")
       .def(py::init([](const py::object& source, const py::object& model, const py::kwargs& kw) {
-             return ResolveParams(source, model, kw.size() == 0 ? py::object(py::none()) : py::dict(kw));
+             return ResolveParams(source, model,
+                                  kw.size() == 0 ? py::object(py::none()) : py::dict(kw));
            }),
            py::arg("source") = py::none(), py::kw_only(), py::arg("model") = py::none())
       .def_static(
           "from_file",
           [](const py::object& path, const py::object& model, const py::kwargs& kw) {
             if (!IsPath(path)) {
-              throw std::invalid_argument(fmt::format("path: expected a file path, not {}", Repr(path)));
+              throw std::invalid_argument(
+                  fmt::format("path: expected a file path, not {}", Repr(path)));
             }
-            return ResolveParams(path, model, kw.size() == 0 ? py::object(py::none()) : py::dict(kw));
+            return ResolveParams(path, model,
+                                 kw.size() == 0 ? py::object(py::none()) : py::dict(kw));
           },
           py::arg("path"), py::kw_only(), py::arg("model") = py::none(),
           "Reads a YAML parameter file (every required key given); keyword overrides on top.")
@@ -216,35 +220,37 @@ p.replace(**overrides) returns a modified copy; p.to_dict() gives {name: value}.
             return out;
           },
           "Names of the numeric parameters, then of the choices.")
-      .def("to_dict", [](const Params& p) { return ParamsDict(*p.map); },
-           "The parameters as {name: value} (a plain dict; Params(d) reads it back).")
+      .def(
+          "to_dict", [](const Params& p) { return ParamsDict(*p.map); },
+          "The parameters as {name: value} (a plain dict; Params(d) reads it back).")
       .def("keys", [](const Params& p) { return ParamsDict(*p.map).attr("keys")(); })
-      .def("info",
-           [](const Params& p) {
-             py::list out;
-             for (const auto& i : p.map->parameter_info()) {
-               py::dict d;
-               d["name"] = i.name;
-               d["unit"] = i.unit;
-               d["description"] = i.description;
-               d["default"] = i.default_value;
-               d["range"] = i.RangeText();
-               d["required"] = i.required;
-               d["value"] = p.map->GetParameter(i.name);
-               out.append(d);
-             }
-             for (const auto& c : p.map->choice_info()) {
-               py::dict d;
-               d["name"] = c.name;
-               d["description"] = c.description;
-               d["values"] = c.values;
-               d["default"] = c.values.front();
-               d["value"] = p.map->GetChoice(c.name);
-               out.append(d);
-             }
-             return out;
-           },
-           "One dict per parameter: name, unit, description, default, range, value.")
+      .def(
+          "info",
+          [](const Params& p) {
+            py::list out;
+            for (const auto& i : p.map->parameter_info()) {
+              py::dict d;
+              d["name"] = i.name;
+              d["unit"] = i.unit;
+              d["description"] = i.description;
+              d["default"] = i.default_value;
+              d["range"] = i.RangeText();
+              d["required"] = i.required;
+              d["value"] = p.map->GetParameter(i.name);
+              out.append(d);
+            }
+            for (const auto& c : p.map->choice_info()) {
+              py::dict d;
+              d["name"] = c.name;
+              d["description"] = c.description;
+              d["values"] = c.values;
+              d["default"] = c.values.front();
+              d["value"] = p.map->GetChoice(c.name);
+              out.append(d);
+            }
+            return out;
+          },
+          "One dict per parameter: name, unit, description, default, range, value.")
       .def(
           "replace",
           [](const Params& p, const py::kwargs& kw) {
@@ -279,7 +285,9 @@ p.replace(**overrides) returns a modified copy; p.to_dict() gives {name: value}.
              return d[py::str(name)];
            })
       .def("__contains__",
-           [](const Params& p, const std::string& name) { return ParamsDict(*p.map).contains(name); })
+           [](const Params& p, const std::string& name) {
+             return ParamsDict(*p.map).contains(name);
+           })
       .def("__iter__", [](const Params& p) { return py::iter(ParamsDict(*p.map)); })
       .def("__len__", [](const Params& p) { return py::len(ParamsDict(*p.map)); })
       .def("__eq__",

@@ -16,10 +16,9 @@ namespace {
 // Columns of Walk.steps, as the keys of `gaitcont simulate --json`'s step records.
 const std::vector<std::string>& StepColumns() {
   static const std::vector<std::string> columns = {
-      "period",           "step_length",         "contact_step_length",
-      "speed",            "input_work",          "specific_resistance",
-      "energy_before_impact", "energy_after_impact", "alpha",
-      "impact_energy_loss",   "invariant_drift",     "thetaH_dot_min",
+      "period",         "step_length",         "contact_step_length",  "speed",
+      "input_work",     "specific_resistance", "energy_before_impact", "energy_after_impact",
+      "alpha",          "impact_energy_loss",  "invariant_drift",      "thetaH_dot_min",
       "rhs_evaluations"};
   return columns;
 }
@@ -102,10 +101,9 @@ void BindSimulate(py::module_& m) {
       },
       py::arg("params") = py::none(), py::kw_only(), py::arg("model") = py::none(),
       py::arg("set") = py::none(), py::arg("rtol") = io.rtol, py::arg("atol") = io.atol,
-      py::arg("integrator") = std::string(ToString(io.method)),
-      py::arg("max_time") = io.max_time, py::arg("steps") = wo.steps,
-      py::arg("initial") = py::none(), py::arg("sample_dt") = wo.sample_dt,
-      py::arg("trajectory") = true,
+      py::arg("integrator") = std::string(ToString(io.method)), py::arg("max_time") = io.max_time,
+      py::arg("steps") = wo.steps, py::arg("initial") = py::none(),
+      py::arg("sample_dt") = wo.sample_dt, py::arg("trajectory") = true,
       R"doc(
 Walks `steps` steps from the section state `initial` (default: the model's start), as
 `gaitcont simulate` (same numbers as its --json; with trajectory=True as when it writes --csv).

@@ -37,7 +37,8 @@ inline std::vector<std::complex<double>> Complexes(const YAML::Node& n) {
 // The distance from `target` to the nearest computed multiplier.
 inline double DistanceToNearest(const std::vector<Multiplier>& mus, std::complex<double> target) {
   double best = INFINITY;
-  for (const auto& m : mus) best = std::min(best, std::abs(std::complex<double>(m.re, m.im) - target));
+  for (const auto& m : mus)
+    best = std::min(best, std::abs(std::complex<double>(m.re, m.im) - target));
   return best;
 }
 

@@ -72,7 +72,8 @@ TEST(ClassicCli, SimplestWalkerGaitIsBhounsules) {
   EXPECT_EQ(j["section"], nlohmann::json({"theta", "thetadot", "phidot"}));
   // fixed_point holds (theta, thetadot, phidot); the published state is
   // [theta, thetadot, phi = 2 theta, phidot] (Bhounsule 2014, unverified, reproduced to 8e-14).
-  const YAML::Node v = BenchmarkValue("simplest_walker.yaml", "stable_gait_gamma_0009_bhounsule2014");
+  const YAML::Node v =
+      BenchmarkValue("simplest_walker.yaml", "stable_gait_gamma_0009_bhounsule2014");
   const std::vector<double> x = Doubles(v["fixed_point"]);
   ASSERT_EQ(j["fixed_point"].size(), 3u);
   EXPECT_NEAR(j["fixed_point"][0].get<double>(), x[0], kCliTolerance);
@@ -121,8 +122,8 @@ TEST(ClassicCli, RimlessWheelGaitIsTheClosedForm) {
     EXPECT_EQ(j["params"][info.name].get<double>(), p.Get(info.name)) << info.name;
   }
   // omega* = cot(2 alpha) sqrt(4 (g/l) sin alpha sin gamma), multiplier cos^2(2 alpha).
-  const double w = std::sqrt(4 * p.g / p.l * std::sin(p.alpha) * std::sin(p.gamma)) /
-                   std::tan(2 * p.alpha);
+  const double w =
+      std::sqrt(4 * p.g / p.l * std::sin(p.alpha) * std::sin(p.gamma)) / std::tan(2 * p.alpha);
   ASSERT_EQ(j["fixed_point"].size(), 1u);
   EXPECT_NEAR(j["fixed_point"][0].get<double>(), w, kCliTolerance);
   ASSERT_EQ(j["multipliers"].size(), 1u);
@@ -130,9 +131,10 @@ TEST(ClassicCli, RimlessWheelGaitIsTheClosedForm) {
               kCliTolerance);
   EXPECT_TRUE(j["stable"].get<bool>());
   // And the yaml's value for these (Tedrake's figure) parameters.
-  EXPECT_NEAR(j["fixed_point"][0].get<double>(),
-              BenchmarkValue("rimless_wheel.yaml", "tedrake_example_gamma_008")["omega_plus"].as<double>(),
-              kCliTolerance);
+  EXPECT_NEAR(
+      j["fixed_point"][0].get<double>(),
+      BenchmarkValue("rimless_wheel.yaml", "tedrake_example_gamma_008")["omega_plus"].as<double>(),
+      kCliTolerance);
 }
 
 TEST(ClassicCli, ModelParametersAreTheModelsOwn) {

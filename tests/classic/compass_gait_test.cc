@@ -215,7 +215,8 @@ TEST(CompassGait, SeedGaitEqualsTheIndependentCompassGait) {
   EXPECT_LE(MultiplierError(fs.multipliers, mq), kIndependentTolerance);
   std::printf("[ measured ] seed vs independent: |z| %.1e, |T| %.1e, multipliers %.1e\n",
               (b.s.z - zq_as_seed).lpNorm<Eigen::Infinity>(),
-              std::abs(b.s.record.duration - b.q.record.duration), MultiplierError(fs.multipliers, mq));
+              std::abs(b.s.record.duration - b.q.record.duration),
+              MultiplierError(fs.multipliers, mq));
 }
 
 TEST(CompassGait, PsiHasNoEffectWithAPointTorsoAtTheHip) {
@@ -271,18 +272,20 @@ TEST(CompassGait, GaitMatchesTheBenchmarkValues) {
   const double pair_two_step = f.multipliers[0].abs * f.multipliers[0].abs;
   EXPECT_NEAR(pair_two_step, Doubles(gv["abs_eigenvalues"])[0], 0.02 * pair_two_step);
   // The digitized figures of RR-2996 (unverified, +-2%): T = 0.735 s, alpha = 15.5 deg.
-  const YAML::Node dg = BenchmarkValue("compass_gait.yaml", "goswami_gait_quantities_3deg_digitized");
+  const YAML::Node dg =
+      BenchmarkValue("compass_gait.yaml", "goswami_gait_quantities_3deg_digitized");
   EXPECT_NEAR(b.s.record.duration, dg["step_period_s"].as<double>(), 0.02 * 0.735);
-  EXPECT_NEAR(b.s.record.figures.alpha * 180 / std::numbers::pi, dg["half_interleg_angle_deg"].as<double>(),
-              0.02 * 15.5);
-  std::printf("[ measured ] 3 deg, g = 9.81: |post - yaml| = %.1e, |pre - yaml| = %.1e, "
-              "|T - yaml| = %.1e, |alpha - yaml| = %.1e, multipliers %.1e; T = %.10f, "
-              "two-step pair %.4f\n",
-              (post - Eigen::Vector4d(post_ref.data())).lpNorm<Eigen::Infinity>(),
-              (pre - Eigen::Vector4d(pre_ref.data())).lpNorm<Eigen::Infinity>(),
-              std::abs(b.s.record.duration - v["step_period_s"]["g_9_81"].as<double>()),
-              std::abs(b.s.record.figures.alpha - v["half_interleg_angle_rad"].as<double>()),
-              MultiplierError(f.multipliers, ref), b.s.record.duration, pair_two_step);
+  EXPECT_NEAR(b.s.record.figures.alpha * 180 / std::numbers::pi,
+              dg["half_interleg_angle_deg"].as<double>(), 0.02 * 15.5);
+  std::printf(
+      "[ measured ] 3 deg, g = 9.81: |post - yaml| = %.1e, |pre - yaml| = %.1e, "
+      "|T - yaml| = %.1e, |alpha - yaml| = %.1e, multipliers %.1e; T = %.10f, "
+      "two-step pair %.4f\n",
+      (post - Eigen::Vector4d(post_ref.data())).lpNorm<Eigen::Infinity>(),
+      (pre - Eigen::Vector4d(pre_ref.data())).lpNorm<Eigen::Infinity>(),
+      std::abs(b.s.record.duration - v["step_period_s"]["g_9_81"].as<double>()),
+      std::abs(b.s.record.figures.alpha - v["half_interleg_angle_rad"].as<double>()),
+      MultiplierError(f.multipliers, ref), b.s.record.duration, pair_two_step);
 }
 
 TEST(CompassGait, GaitMatchesTheSpongStyleStateAtG98) {
@@ -306,9 +309,10 @@ TEST(CompassGait, GaitMatchesTheSpongStyleStateAtG98) {
   ASSERT_TRUE(c.s.IsSolutionUsable());
   EXPECT_NEAR(b.s.z[0], c.s.z[0], 1e-11);
   EXPECT_NEAR(b.s.z[1] / std::sqrt(9.8), c.s.z[1] / std::sqrt(9.81), 1e-11);
-  std::printf("[ measured ] 3 deg, g = 9.8: |post - Spong-style| = %.1e, |post - yaml| = %.1e\n",
-              (post - Eigen::Vector4d(Doubles(sp["state"]).data())).lpNorm<Eigen::Infinity>(),
-              (post - Eigen::Vector4d(Doubles(v["post_impact_g_9_8"]).data())).lpNorm<Eigen::Infinity>());
+  std::printf(
+      "[ measured ] 3 deg, g = 9.8: |post - Spong-style| = %.1e, |post - yaml| = %.1e\n",
+      (post - Eigen::Vector4d(Doubles(sp["state"]).data())).lpNorm<Eigen::Infinity>(),
+      (post - Eigen::Vector4d(Doubles(v["post_impact_g_9_8"]).data())).lpNorm<Eigen::Infinity>());
 }
 
 }  // namespace

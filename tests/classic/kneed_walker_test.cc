@@ -137,8 +137,10 @@ TEST(KneedWalker, EnergyLostAtTheImpactsEqualsThePotentialEnergyReleased) {
   const double released = p.total_mass() * p.g * d * std::sin(p.gamma);
   const double rel = std::abs(knee_loss + heel_loss - released) / released;
   EXPECT_LE(rel, kEnergyBalance);
-  std::printf("[ measured ] knee strike %.12f J, heel strike %.12f J, released %.12f J: "
-              "relative balance %.1e\n", knee_loss, heel_loss, released, rel);
+  std::printf(
+      "[ measured ] knee strike %.12f J, heel strike %.12f J, released %.12f J: "
+      "relative balance %.1e\n",
+      knee_loss, heel_loss, released, rel);
   // Each phase conserves the mechanical energy.
   StepExtras extras;
   extras.track_invariant = true;
@@ -210,8 +212,8 @@ TEST(KneedWalker, WithTheKneeLockedIsTheCompassGait) {
   const std::vector<double> pre = Doubles(v["pre_impact_g_9_81"]);
   const State x = map.Embed(fp.z);
   // [q_st, q_sw, qdot_st, qdot_sw]: the kneed walker's q1, q2 (= q3), q1', q2' (= q3').
-  EXPECT_TRUE(MatricesNear(Eigen::Vector4d(x[0], x[1], x[3], x[4]),
-                           Eigen::Vector4d(post.data()), kReproducedTenDigits, "post-impact"));
+  EXPECT_TRUE(MatricesNear(Eigen::Vector4d(x[0], x[1], x[3], x[4]), Eigen::Vector4d(post.data()),
+                           kReproducedTenDigits, "post-impact"));
   const StepRecord r = map.Evaluate(fp.z, StepExtras{});
   ASSERT_TRUE(r.ok());
   const Eigen::Vector4d x_pre(r.x_minus[0], r.x_minus[1], r.x_minus[3], r.x_minus[4]);
@@ -245,8 +247,8 @@ TEST(KneedWalker, ExactMultipliersAgreeWithFiniteDifferences) {
   std::vector<std::complex<double>> mr;
   for (const auto& m : ridders.multipliers) mr.emplace_back(m.re, m.im);
   EXPECT_LE(MultiplierError(exact.multipliers, mr), kRiddersTolerance);
-  std::printf("[ measured ] |DP exact - Ridders| %.1e, |DP exact - central| %.1e; multipliers",
-              dr, dc);
+  std::printf("[ measured ] |DP exact - Ridders| %.1e, |DP exact - central| %.1e; multipliers", dr,
+              dc);
   for (const auto& m : exact.multipliers) std::printf(" (%.10f, %.10f)", m.re, m.im);
   std::printf("\n");
 }

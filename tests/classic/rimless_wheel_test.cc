@@ -7,8 +7,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <ceres/jet.h>
+#include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -30,7 +30,8 @@ using Map = ModelReturnMap<RimlessWheel>;
 
 // Integration tolerance of these tests: local relative error 1e-13 per step. At 1e-12 the
 // exact multiplier errs by 1.0e-12 (the variational equations near the slow top of the
-// stance), at the 1e-12 asked of the validation (docs/validation.md); at 1e-13 by 1e-13 (docs/validation.md).
+// stance), at the 1e-12 asked of the validation (docs/validation.md); at 1e-13 by 1e-13
+// (docs/validation.md).
 constexpr double kRtol = 1e-13;
 constexpr double kAtol = 1e-15;
 // One step of the return map (and its exact derivative) is accurate to a few rtol: measured
@@ -88,11 +89,11 @@ struct ClosedForm {
   // T = int_{-alpha}^{alpha} dtheta / thetadot(theta), thetadot from the energy integral.
   double StepPeriod(double w) const {
     auto rate = [&](double th) {
-      return 1.0 / std::sqrt(w * w + 2 * lambda2() * (std::cos(p.gamma - p.alpha) -
-                                                      std::cos(th + p.gamma)));
+      return 1.0 / std::sqrt(w * w + 2 * lambda2() *
+                                         (std::cos(p.gamma - p.alpha) - std::cos(th + p.gamma)));
     };
     return boost::math::quadrature::gauss_kronrod<double, 61>::integrate(rate, -p.alpha, p.alpha,
-                                                                        15, 1e-15);
+                                                                         15, 1e-15);
   }
 };
 
@@ -143,8 +144,8 @@ TEST(RimlessWheel, ReturnMapMatchesClosedForm) {
     ASSERT_TRUE(r.ok()) << r.message;
     EXPECT_NEAR(r.z_next[0], cf.Map(w), kMapTolerance) << "omega = " << w;
     EXPECT_NEAR(DP(0, 0), cf.MapDerivative(w), kMapTolerance) << "omega = " << w;
-    std::printf("[ measured ] omega %.2f: |P - closed form| = %.1e, |DP - closed form| = %.1e\n",
-                w, std::abs(r.z_next[0] - cf.Map(w)), std::abs(DP(0, 0) - cf.MapDerivative(w)));
+    std::printf("[ measured ] omega %.2f: |P - closed form| = %.1e, |DP - closed form| = %.1e\n", w,
+                std::abs(r.z_next[0] - cf.Map(w)), std::abs(DP(0, 0) - cf.MapDerivative(w)));
   }
 }
 
@@ -196,11 +197,12 @@ void CheckTedrakeExample(const std::string& name) {
   std::printf("[ measured ] ridders: |mu_fd - cos^2 2a| = %.1e with %ld maps\n",
               std::abs(ridders.multipliers[0].re - cf.Multiplier()), ridders.map_evaluations);
   EXPECT_TRUE(exact.stable());
-  std::printf("[ measured ] %s: |z* - closed form| = %.1e, |mu_exact - cos^2 2a| = %.1e, "
-              "|mu_fd - cos^2 2a| = %.1e\n",
-              name.c_str(), std::abs(w - cf.FixedPoint()),
-              std::abs(exact.multipliers[0].re - cf.Multiplier()),
-              std::abs(fd.multipliers[0].re - cf.Multiplier()));
+  std::printf(
+      "[ measured ] %s: |z* - closed form| = %.1e, |mu_exact - cos^2 2a| = %.1e, "
+      "|mu_fd - cos^2 2a| = %.1e\n",
+      name.c_str(), std::abs(w - cf.FixedPoint()),
+      std::abs(exact.multipliers[0].re - cf.Multiplier()),
+      std::abs(fd.multipliers[0].re - cf.Multiplier()));
 }
 
 TEST(RimlessWheel, FixedPointAndMultiplierMatchClosedFormGamma008) {

@@ -21,8 +21,8 @@
 #include "benchmarks.h"
 #include "gaitcont/poincare/fixed_point.h"
 #include "gaitcont/poincare/floquet.h"
-#include "gaitcont/poincare/ridders_jacobian.h"
 #include "gaitcont/poincare/model_return_map.h"
+#include "gaitcont/poincare/ridders_jacobian.h"
 
 namespace gaitcont {
 namespace {
@@ -33,7 +33,8 @@ using ::gaitcont::testing::Doubles;
 using ::gaitcont::testing::MultiplierError;
 using Map = ModelReturnMap<SimplestWalker>;
 
-// Integration tolerance of these tests (the benchmark values are matched with the integrator at rtol 1e-12).
+// Integration tolerance of these tests (the benchmark values are matched with the integrator at
+// rtol 1e-12).
 constexpr double kRtol = 1e-12;
 constexpr double kAtol = 1e-14;
 // Newton stops at ||P(z) - z|| <= 1e-13, a few times the map's own error at kRtol (measured
@@ -95,7 +96,8 @@ FixedPointSummary Solve(const ReturnMap& map, const std::optional<SectionVector>
 
 double MaxAbsDiff(const StateVector& a, const std::vector<double>& b) {
   double d = 0.0;
-  for (int i = 0; i < a.size(); ++i) d = std::max(d, std::abs(a[i] - b[static_cast<std::size_t>(i)]));
+  for (int i = 0; i < a.size(); ++i)
+    d = std::max(d, std::abs(a[i] - b[static_cast<std::size_t>(i)]));
   return d;
 }
 
@@ -149,8 +151,7 @@ TEST(SimplestWalker, StanceConservesTheHipEnergy) {
   const Map map = MakeMap(0.009);
   StepExtras extras;
   extras.track_invariant = true;
-  const StepRecord r =
-      map.Evaluate(ToVector(map.model().DefaultStart()), extras);
+  const StepRecord r = map.Evaluate(ToVector(map.model().DefaultStart()), extras);
   ASSERT_TRUE(r.ok()) << r.message;
   // Local error rtol per step over ~100 steps.
   EXPECT_LT(r.invariant_drift, 100 * kRtol);
@@ -183,7 +184,8 @@ TEST(SimplestWalker, StableGaitAtGamma0009MatchesBhounsuleAndGarcia) {
 
   // Bhounsule 2014 (status unverified: the table could not be read; the values were
   // reproduced independently to 8e-14, which is what makes them a reference here).
-  const YAML::Node b14 = BenchmarkValue("simplest_walker.yaml", "stable_gait_gamma_0009_bhounsule2014");
+  const YAML::Node b14 =
+      BenchmarkValue("simplest_walker.yaml", "stable_gait_gamma_0009_bhounsule2014");
   EXPECT_EQ(b14["status"].as<std::string>(), "unverified");
   EXPECT_LE(MaxAbsDiff(x, Doubles(b14["fixed_point"])), kPublishedTolerance);
   // Bhounsule's simplestwalker.m, 2013 (verified).
@@ -192,7 +194,8 @@ TEST(SimplestWalker, StableGaitAtGamma0009MatchesBhounsuleAndGarcia) {
   EXPECT_EQ(b13["status"].as<std::string>(), "verified");
   EXPECT_LE(MaxAbsDiff(x, Doubles(b13["fixed_point"])), kPublishedTolerance);
   // Garcia's 1998 code (verified; theta and thetadot only).
-  const YAML::Node gc = BenchmarkValue("simplest_walker.yaml", "stable_gait_gamma_0009_garcia1998_code");
+  const YAML::Node gc =
+      BenchmarkValue("simplest_walker.yaml", "stable_gait_gamma_0009_garcia1998_code");
   EXPECT_EQ(gc["status"].as<std::string>(), "verified");
   EXPECT_NEAR(x[0], gc["theta"].as<double>(), kGarciaStableTolerance);
   EXPECT_NEAR(x[1], gc["thetadot"].as<double>(), kGarciaStableTolerance);
@@ -214,15 +217,17 @@ TEST(SimplestWalker, StableGaitAtGamma0009MatchesBhounsuleAndGarcia) {
   // Finite differences: how many digits they reach (docs/validation.md).
   ASSERT_TRUE(g.fd.ok) << g.fd.message;
   const double fd_error = MultiplierError({g.fd.multipliers[0], g.fd.multipliers[1]}, published);
-  std::printf("[ measured ] stable gait: |z - Bhounsule 2014| = %.1e, |z - 2013 code| = %.1e, "
-              "|theta - Garcia| = %.1e, |thetadot - Garcia| = %.1e\n",
-              MaxAbsDiff(x, Doubles(b14["fixed_point"])), MaxAbsDiff(x, Doubles(b13["fixed_point"])),
-              std::abs(x[0] - gc["theta"].as<double>()), std::abs(x[1] - gc["thetadot"].as<double>()));
-  std::printf("[ measured ] stable multipliers: exact error %.1e, fd error %.1e, |mu3| exact %.1e "
-              "fd %.1e, max |DP_exact - DP_fd| = %.1e\n",
-              MultiplierError({g.exact.multipliers[0], g.exact.multipliers[1]}, published), fd_error,
-              g.exact.multipliers[2].abs, g.fd.multipliers[2].abs,
-              (g.exact.jacobian - g.fd.jacobian).lpNorm<Eigen::Infinity>());
+  std::printf(
+      "[ measured ] stable gait: |z - Bhounsule 2014| = %.1e, |z - 2013 code| = %.1e, "
+      "|theta - Garcia| = %.1e, |thetadot - Garcia| = %.1e\n",
+      MaxAbsDiff(x, Doubles(b14["fixed_point"])), MaxAbsDiff(x, Doubles(b13["fixed_point"])),
+      std::abs(x[0] - gc["theta"].as<double>()), std::abs(x[1] - gc["thetadot"].as<double>()));
+  std::printf(
+      "[ measured ] stable multipliers: exact error %.1e, fd error %.1e, |mu3| exact %.1e "
+      "fd %.1e, max |DP_exact - DP_fd| = %.1e\n",
+      MultiplierError({g.exact.multipliers[0], g.exact.multipliers[1]}, published), fd_error,
+      g.exact.multipliers[2].abs, g.fd.multipliers[2].abs,
+      (g.exact.jacobian - g.fd.jacobian).lpNorm<Eigen::Infinity>());
   EXPECT_LE(fd_error, kFdMultiplierTolerance);
   EXPECT_LT(g.fd.multipliers[2].abs, kFdMultiplierTolerance);
   for (double h : {1e-4, 1e-5, 3e-6, 1e-6, 3e-7, 1e-7, 3e-8}) {
@@ -236,13 +241,17 @@ TEST(SimplestWalker, StableGaitAtGamma0009MatchesBhounsuleAndGarcia) {
   // truncation error that limits the plain ones on this curved map.
   for (double h0 : {1e-1, 3e-2, 1e-2, 3e-3}) {
     const FloquetResult f = ComputeFloquetRidders(map, g.fp.z, h0);
-    std::printf("[ measured ] ridders h0 = %.0e: %s multiplier error %.1e, |DP - DP_exact| = %.1e (%ld maps)\n", h0,
-                f.ok ? "" : f.message.c_str(), f.ok ? MultiplierError({f.multipliers[0], f.multipliers[1]}, published) : -1.0,
-                f.ok ? (f.jacobian - g.exact.jacobian).lpNorm<Eigen::Infinity>() : -1.0, f.map_evaluations);
+    std::printf(
+        "[ measured ] ridders h0 = %.0e: %s multiplier error %.1e, |DP - DP_exact| = %.1e (%ld "
+        "maps)\n",
+        h0, f.ok ? "" : f.message.c_str(),
+        f.ok ? MultiplierError({f.multipliers[0], f.multipliers[1]}, published) : -1.0,
+        f.ok ? (f.jacobian - g.exact.jacobian).lpNorm<Eigen::Infinity>() : -1.0, f.map_evaluations);
   }
   const FloquetResult ridders = ComputeFloquetRidders(map, g.fp.z);
   ASSERT_TRUE(ridders.ok) << ridders.message;
-  EXPECT_LE(MultiplierError({ridders.multipliers[0], ridders.multipliers[1]}, published), kRiddersMultiplierTolerance);
+  EXPECT_LE(MultiplierError({ridders.multipliers[0], ridders.multipliers[1]}, published),
+            kRiddersMultiplierTolerance);
 
   // Step period: 3.882 in Bhounsule's code (verified, 4 digits); 3.88246375285 reproduced for
   // the yaml (12 digits, RK4 at h = 5e-4 and 2.5e-4 agreeing to 3e-15 in the state).
@@ -256,8 +265,8 @@ TEST(SimplestWalker, StableGaitAtGamma0009MatchesBhounsuleAndGarcia) {
 TEST(SimplestWalker, UnstableGaitAtGamma0009MatchesBhounsuleAndGarcia) {
   const Map map = MakeMap(0.009);
   // Newton from Garcia's short-period asymptotics (no walking: the gait is unstable).
-  const GaitCheck g = SolveAndFloquet(
-      map, ToVector(SimplestWalkerAsymptotics::ShortPeriod().SectionState(0.009)));
+  const GaitCheck g =
+      SolveAndFloquet(map, ToVector(SimplestWalkerAsymptotics::ShortPeriod().SectionState(0.009)));
   ASSERT_TRUE(g.fp.IsSolutionUsable()) << g.fp.FullReport();
   const StateVector x = map.Embed(g.fp.z);
 
@@ -274,7 +283,8 @@ TEST(SimplestWalker, UnstableGaitAtGamma0009MatchesBhounsuleAndGarcia) {
 
   // Multipliers 4.003864358929642 and 0.459589589797698 (Bhounsule 2014, unverified location,
   // reproduced to 1.1e-13), real, plus the structural zero.
-  const YAML::Node b14 = BenchmarkValue("simplest_walker.yaml", "unstable_gait_gamma_0009_bhounsule2014");
+  const YAML::Node b14 =
+      BenchmarkValue("simplest_walker.yaml", "unstable_gait_gamma_0009_bhounsule2014");
   EXPECT_EQ(b14["status"].as<std::string>(), "unverified");
   const auto published = NonZero(Complexes(b14["multipliers"]));
   ASSERT_EQ(published.size(), 2u);
@@ -290,13 +300,14 @@ TEST(SimplestWalker, UnstableGaitAtGamma0009MatchesBhounsuleAndGarcia) {
   const double fd_error = MultiplierError({g.fd.multipliers[0], g.fd.multipliers[1]}, published);
   EXPECT_LE(fd_error, kFdMultiplierTolerance);
   EXPECT_FALSE(g.fd.stable());
-  std::printf("[ measured ] unstable gait: |z - 2013 code| = %.1e, |theta - Garcia| = %.1e, "
-              "|thetadot - Garcia| = %.1e, multipliers exact error %.1e, fd error %.1e, "
-              "|mu3| %.1e, period %.12f\n",
-              MaxAbsDiff(x, Doubles(b13["fixed_point"])), std::abs(x[0] - gc["theta"].as<double>()),
-              std::abs(x[1] - gc["thetadot"].as<double>()),
-              MultiplierError({g.exact.multipliers[0], g.exact.multipliers[1]}, published), fd_error,
-              g.exact.multipliers[2].abs, g.fp.record.duration);
+  std::printf(
+      "[ measured ] unstable gait: |z - 2013 code| = %.1e, |theta - Garcia| = %.1e, "
+      "|thetadot - Garcia| = %.1e, multipliers exact error %.1e, fd error %.1e, "
+      "|mu3| %.1e, period %.12f\n",
+      MaxAbsDiff(x, Doubles(b13["fixed_point"])), std::abs(x[0] - gc["theta"].as<double>()),
+      std::abs(x[1] - gc["thetadot"].as<double>()),
+      MultiplierError({g.exact.multipliers[0], g.exact.multipliers[1]}, published), fd_error,
+      g.exact.multipliers[2].abs, g.fp.record.duration);
 }
 
 TEST(SimplestWalker, ScuffingRootIsIgnored) {
@@ -330,8 +341,8 @@ TEST(SimplestWalker, ScuffingRootIsIgnored) {
   EXPECT_GT(guard[1], 0.0);
   EXPECT_EQ(down, 1);
   EXPECT_EQ(up, 0);
-  std::printf("[ measured ] scuffing root at theta = %.4f, t = %.3f of T = %.3f\n",
-              theta_at_scuff, t_at_scuff, r.duration);
+  std::printf("[ measured ] scuffing root at theta = %.4f, t = %.3f of T = %.3f\n", theta_at_scuff,
+              t_at_scuff, r.duration);
   EXPECT_LT(r.x_minus[0], 0.0);
   EXPECT_NEAR(r.x_minus[2], 2 * r.x_minus[0], 1e-12);
   const SimplestWalker& w = map.model();

@@ -1,19 +1,19 @@
 // Running the built `gaitcont` binary from tests.
 #pragma once
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <array>
-#include <cstdio>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <utility>
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <vector>
 
@@ -101,7 +101,8 @@ inline std::pair<std::uint32_t, std::uint32_t> PngSize(const std::string& path) 
   const std::string b = ReadFile(path);
   if (b.size() < 24 || b.substr(1, 3) != "PNG" || b.substr(12, 4) != "IHDR") return {0, 0};
   auto be = [&b](int i) {
-    return (std::uint32_t(std::uint8_t(b[i])) << 24) | (std::uint32_t(std::uint8_t(b[i + 1])) << 16) |
+    return (std::uint32_t(std::uint8_t(b[i])) << 24) |
+           (std::uint32_t(std::uint8_t(b[i + 1])) << 16) |
            (std::uint32_t(std::uint8_t(b[i + 2])) << 8) | std::uint32_t(std::uint8_t(b[i + 3]));
   };
   return {be(16), be(20)};

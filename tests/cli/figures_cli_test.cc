@@ -2,12 +2,12 @@
 // and the plotted data is the computed gait.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
-#include <algorithm>
 
 #include "cli/cli_test_util.h"
 
@@ -21,10 +21,10 @@ using testing::RunCli;
 using testing::TableOneFile;
 using testing::TempDir;
 
-
 TEST(FiguresCliTest, AllFiguresAreValidImagesOfTheStatedSize) {
   const std::string dir = TempDir("figures");
-  const CliResult r = RunCli("figures all --params " + TableOneFile() + " --out " + dir + " --width 640 --height 480");
+  const CliResult r = RunCli("figures all --params " + TableOneFile() + " --out " + dir +
+                             " --width 640 --height 480");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   for (const char* stem : {"fig8", "fig9"}) {
     const auto [w, h] = PngSize(dir + "/" + stem + ".png");
@@ -54,12 +54,15 @@ TEST(FiguresCliTest, AllFiguresAreValidImagesOfTheStatedSize) {
 TEST(FiguresCliTest, FigureEightDataIsTheComputedGait) {
   const std::string dir = TempDir("figures_data");
   ASSERT_EQ(RunCli("gait --params " + TableOneFile() + " --json " + dir + "/g.json").exit_code, 0);
-  ASSERT_EQ(RunCli("figures fig8 --params " + TableOneFile() + " --out " + dir + " --steps 2").exit_code, 0);
+  ASSERT_EQ(
+      RunCli("figures fig8 --params " + TableOneFile() + " --out " + dir + " --steps 2").exit_code,
+      0);
   const auto j = nlohmann::json::parse(ReadFile(dir + "/g.json"));
   std::istringstream in(ReadFile(dir + "/fig8.dat"));
   std::string line;
   std::getline(in, line);
-  EXPECT_EQ(line.rfind("# t theta1 theta2 theta3 dtheta1 dtheta2 dtheta3 u1 u2 E Xg Zg", 0), 0u) << line;
+  EXPECT_EQ(line.rfind("# t theta1 theta2 theta3 dtheta1 dtheta2 dtheta3 u1 u2 E Xg Zg", 0), 0u)
+      << line;
   std::getline(in, line);
   std::istringstream row(line);
   double t, th1, th2, th3, w1, w2;
@@ -84,9 +87,12 @@ std::vector<std::string> Fields(const std::string& line) {
   std::vector<std::string> f(1);
   bool q = false;
   for (char c : line) {
-    if (c == '"') q = !q;
-    else if (c == ',' && !q) f.emplace_back();
-    else f.back() += c;
+    if (c == '"')
+      q = !q;
+    else if (c == ',' && !q)
+      f.emplace_back();
+    else
+      f.back() += c;
   }
   return f;
 }
@@ -97,7 +103,8 @@ std::vector<std::string> Fields(const std::string& line) {
 TEST(FiguresCliTest, FigureTenDataIsTheStudy) {
   const std::string dir = TempDir("fig10");
   ASSERT_EQ(RunCli("study fig10 --quiet --out " + dir).exit_code, 0);
-  const CliResult r = RunCli("figures fig10 --study " + dir + " --out " + dir + "/img --width 500 --height 400");
+  const CliResult r =
+      RunCli("figures fig10 --study " + dir + " --out " + dir + "/img --width 500 --height 400");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   EXPECT_EQ(PngSize(dir + "/img/fig10_psi.png"), std::make_pair(500u, 400u));
   EXPECT_EQ(PngSize(dir + "/img/fig10.png"), std::make_pair(1500u, 400u));
@@ -152,8 +159,10 @@ TEST(FiguresCliTest, FigureTenDataIsTheStudy) {
     std::set<std::pair<double, double>> expected(gaits.begin(), gaits.end());
     expected.insert(events.begin(), events.end());
     expected.insert(ends.begin(), ends.end());
-    for (const auto& v : distinct) EXPECT_TRUE(expected.count(v)) << p << " plots " << v.first << ", " << v.second;
-    for (const auto& v : gaits) EXPECT_TRUE(distinct.count(v)) << p << " misses " << v.first << ", " << v.second;
+    for (const auto& v : distinct)
+      EXPECT_TRUE(expected.count(v)) << p << " plots " << v.first << ", " << v.second;
+    for (const auto& v : gaits)
+      EXPECT_TRUE(distinct.count(v)) << p << " misses " << v.first << ", " << v.second;
   }
   EXPECT_GT(unstable_all, 0);
   EXPECT_GT(bifurcations_all, 0);
@@ -172,8 +181,11 @@ TEST(FiguresCliTest, FigureTenDataIsTheStudy) {
 // `figures scan` draws a scan CSV as heat maps of the stated size.
 TEST(FiguresCliTest, ScanHeatMaps) {
   const std::string dir = TempDir("figures_scan");
-  ASSERT_EQ(RunCli("scan --quiet --grid psi=-0.1:0.05:4,R=0.2:0.4:3 --csv " + dir + "/m.csv").exit_code, 0);
-  const CliResult r = RunCli("figures scan --csv " + dir + "/m.csv --out " + dir + "/img --width 400 --height 300");
+  ASSERT_EQ(
+      RunCli("scan --quiet --grid psi=-0.1:0.05:4,R=0.2:0.4:3 --csv " + dir + "/m.csv").exit_code,
+      0);
+  const CliResult r =
+      RunCli("figures scan --csv " + dir + "/m.csv --out " + dir + "/img --width 400 --height 300");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   for (const char* stem : {"m_speed", "m_max_multiplier"}) {
     EXPECT_EQ(PngSize(dir + "/img/" + stem + ".png"), std::make_pair(400u, 300u)) << stem;
@@ -186,10 +198,12 @@ TEST(FiguresCliTest, ScanHeatMaps) {
 TEST(FiguresCliTest, PlotDrawsAnyCsvAndRefusesUnknownColumns) {
   const std::string dir = TempDir("plot");
   ASSERT_EQ(RunCli("simulate --steps 2 --csv " + dir + "/w.csv").exit_code, 0);
-  const CliResult ok = RunCli("plot " + dir + "/w.csv --x t --y theta1,theta2 --out " + dir + "/p.svg");
+  const CliResult ok =
+      RunCli("plot " + dir + "/w.csv --x t --y theta1,theta2 --out " + dir + "/p.svg");
   ASSERT_EQ(ok.exit_code, 0) << ok.out;
   EXPECT_NE(ReadFile(dir + "/p.svg").find("</svg>"), std::string::npos);
-  const CliResult png = RunCli("plot " + dir + "/w.csv --x t --y E --out " + dir + "/p.png --width 300 --height 200");
+  const CliResult png =
+      RunCli("plot " + dir + "/w.csv --x t --y E --out " + dir + "/p.png --width 300 --height 200");
   ASSERT_EQ(png.exit_code, 0) << png.out;
   EXPECT_EQ(PngSize(dir + "/p.png"), std::make_pair(300u, 200u));
   const CliResult bad = RunCli("plot " + dir + "/w.csv --x t --y nosuch --out " + dir + "/q.svg");

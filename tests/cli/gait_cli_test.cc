@@ -5,31 +5,31 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/cli_test_util.h"
-#include "gaitcont/models.h"
 #include "gaitcont/continuation/gait_finder.h"
+#include "gaitcont/models.h"
 #include "gaitcont/poincare/gait.h"
 #include "gaitcont/version.h"
 
 namespace gaitcont {
 namespace {
 
+using testing::CliResult;
 using testing::ReadFile;
 using testing::RunCli;
 using testing::TableOneFile;
 using testing::TempDir;
-using testing::CliResult;
 
 TEST(GaitCliTest, TableOneJsonHasTheDocumentedKeysAndMatchesTheLibrary) {
   const std::string dir = TempDir("gait_json");
-  const CliResult r = RunCli("gait --params " + TableOneFile() + " --json " + dir + "/g.json --trajectory " +
-                             dir + "/t.csv");
+  const CliResult r = RunCli("gait --params " + TableOneFile() + " --json " + dir +
+                             "/g.json --trajectory " + dir + "/t.csv");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   EXPECT_NE(r.out.find("STABLE"), std::string::npos) << r.out;
   const auto j = nlohmann::json::parse(ReadFile(dir + "/g.json"));
-  for (const char* key : {"model", "params", "converged", "fixed_point", "residual", "iterations", "period",
-                          "step_length", "speed", "specific_resistance", "alpha", "thetaH_dot_min",
-                          "impact_energy_loss", "multipliers", "max_multiplier_abs", "stable", "solver",
-                          "floquet"}) {
+  for (const char* key :
+       {"model", "params", "converged", "fixed_point", "residual", "iterations", "period",
+        "step_length", "speed", "specific_resistance", "alpha", "thetaH_dot_min",
+        "impact_energy_loss", "multipliers", "max_multiplier_abs", "stable", "solver", "floquet"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   EXPECT_EQ(j["model"], "torso_biped");
@@ -52,7 +52,8 @@ TEST(GaitCliTest, TableOneJsonHasTheDocumentedKeysAndMatchesTheLibrary) {
   EXPECT_EQ(j["max_multiplier_abs"].get<double>(), g.max_multiplier_abs());
   // The trajectory is one period of that gait.
   const std::string csv = ReadFile(dir + "/t.csv");
-  EXPECT_EQ(csv.substr(0, csv.find('\n')), "t,theta1,theta2,theta3,dtheta1,dtheta2,dtheta3,u1,u2,E,Xg,Zg");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "t,theta1,theta2,theta3,dtheta1,dtheta2,dtheta3,u1,u2,E,Xg,Zg");
   std::istringstream lines(csv);
   std::string line, last;
   std::getline(lines, line);
@@ -65,8 +66,8 @@ TEST(GaitCliTest, TableOneJsonHasTheDocumentedKeysAndMatchesTheLibrary) {
 
 TEST(GaitCliTest, CeresSolverAndExactOnlyFloquet) {
   const std::string dir = TempDir("gait_ceres");
-  const CliResult r = RunCli("gait --params " + TableOneFile() + " --solver ceres --floquet exact --json " + dir +
-                             "/g.json");
+  const CliResult r = RunCli("gait --params " + TableOneFile() +
+                             " --solver ceres --floquet exact --json " + dir + "/g.json");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const auto j = nlohmann::json::parse(ReadFile(dir + "/g.json"));
   EXPECT_EQ(j["solver"], "ceres");
@@ -121,7 +122,8 @@ TEST(GaitCliTest, BadInputExitsTwoNamingTheField) {
 TEST(GaitCliTest, HelpListsWorkingSubcommandsAndVersionPrints) {
   const CliResult h = RunCli("--help");
   EXPECT_EQ(h.exit_code, 0);
-  for (const char* sub : {"simulate", "gait", "models"}) EXPECT_NE(h.out.find(sub), std::string::npos) << sub;
+  for (const char* sub : {"simulate", "gait", "models"})
+    EXPECT_NE(h.out.find(sub), std::string::npos) << sub;
   const CliResult v = RunCli("--version");
   EXPECT_EQ(v.exit_code, 0);
   EXPECT_NE(v.out.find(GAITCONT_VERSION), std::string::npos) << v.out;

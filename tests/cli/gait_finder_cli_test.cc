@@ -13,8 +13,8 @@
 namespace gaitcont {
 namespace {
 
-using ::testing::HasSubstr;
 using testing::CliResult;
+using ::testing::HasSubstr;
 using testing::ReadFile;
 using testing::RunCli;
 using testing::TempDir;
@@ -70,14 +70,15 @@ TEST(GaitFinderCli, StrategiesCanBeChosenAndBadNamesAreRefused) {
 TEST(GaitFinderCli, ContinueStartsAtTheParameterSetsValueAndEveryFamilyMemberStarts) {
   const std::string dir = TempDir("finder_continue");
   // Table I has psi = 0 inside [-0.1, 0]: the branch starts there, not at --from.
-  const CliResult r = RunCli("continue --param psi --from -0.1 --to 0 --quiet --json " + dir +
-                             "/b.json");
+  const CliResult r =
+      RunCli("continue --param psi --from -0.1 --to 0 --quiet --json " + dir + "/b.json");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const auto j = nlohmann::json::parse(ReadFile(dir + "/b.json"));
   ASSERT_EQ(j["branches"].size(), 1u);
   EXPECT_EQ(j["branches"][0]["start"].get<double>(), 0.0);
   // The README's family: every R has a start (R = 0.1 had none before the finder).
-  const CliResult f = RunCli("continue --param l_T --from 0 --to 1 --for R=0.1,0.2,0.3,0.4 --quiet");
+  const CliResult f =
+      RunCli("continue --param l_T --from 0 --to 1 --for R=0.1,0.2,0.3,0.4 --quiet");
   EXPECT_EQ(f.exit_code, 0) << f.out;
 }
 
@@ -89,8 +90,8 @@ TEST(GaitFinderCli, TheOptimisersOptimumIsAGaitTheGaitCommandFinds) {
   ASSERT_EQ(opt.exit_code, 0) << opt.out;
   const auto o = nlohmann::json::parse(ReadFile(dir + "/o.json"));
   const double psi = o["optimum"]["psi"].get<double>(), R = o["optimum"]["R"].get<double>();
-  const CliResult g = RunCli(fmt::format("gait --set psi={:.17g} --set R={:.17g} --json {}/g.json",
-                                         psi, R, dir));
+  const CliResult g =
+      RunCli(fmt::format("gait --set psi={:.17g} --set R={:.17g} --json {}/g.json", psi, R, dir));
   ASSERT_EQ(g.exit_code, 0) << g.out;
   const auto j = nlohmann::json::parse(ReadFile(dir + "/g.json"));
   EXPECT_EQ(j["found_by"], "homotopy");

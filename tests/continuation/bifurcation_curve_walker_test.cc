@@ -79,7 +79,8 @@ void CheckCurve(CurveKind kind, const std::string& param, double from, double to
     const double lo = std::max(from, p->p1 - 0.1), hi = p->p1 + 0.1;
     const BranchEvent* f = Locate(param, lo, hi, p->p2, EventTypeOf(kind), &k);
     ASSERT_NE(f, nullptr) << "no " << ToString(kind) << " in " << param << " at R = " << p->p2
-                          << "\n" << c.FullReport();
+                          << "\n"
+                          << c.FullReport();
     EXPECT_NEAR(f->parameter, p->p1, kSameEvent) << "R = " << p->p2;
   }
 }

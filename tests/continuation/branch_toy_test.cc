@@ -40,8 +40,7 @@ ContinuationOptions Options(double from, double to, SectionVector guess) {
 
 const BranchEvent* Only(const BranchSummary& b, BranchEventType type) {
   const auto events = b.EventsOf(type);
-  EXPECT_EQ(events.size(), 1u) << "expected one " << ToString(type) << " event\n"
-                               << b.FullReport();
+  EXPECT_EQ(events.size(), 1u) << "expected one " << ToString(type) << " event\n" << b.FullReport();
   return events.empty() ? nullptr : events.front();
 }
 
@@ -236,7 +235,7 @@ TEST(PhysicalEndTest, FallIsLocatedByBisection) {
   const BranchEvent& end = b.events.back();
   EXPECT_EQ(end.type, BranchEventType::kFall);
   EXPECT_EQ(end.outcome, StepOutcome::kFall);
-  EXPECT_LE(end.parameter, 1.0);  // the last parameter with a gait ...
+  EXPECT_LE(end.parameter, 1.0);                        // the last parameter with a gait ...
   EXPECT_NEAR(end.parameter, 1.0, kLocationTolerance);  // ... next to the boundary
   EXPECT_LE(end.bracket, 1e-10);
   EXPECT_EQ(b.points.back().parameter, end.parameter);

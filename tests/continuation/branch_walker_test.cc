@@ -37,8 +37,8 @@ TEST(SeedWalkerBranchTest, PointsAgreeWithIndependentGaitSolves) {
   ASSERT_TRUE(b.IsSolutionUsable()) << b.FullReport();
   EXPECT_EQ(b.termination, BranchTermination::kReachedTo) << b.FullReport();
   ASSERT_GE(b.points.size(), 10u);
-  for (std::size_t i : {std::size_t{0}, b.points.size() / 3, b.points.size() / 2,
-                        b.points.size() - 1}) {
+  for (std::size_t i :
+       {std::size_t{0}, b.points.size() / 3, b.points.size() / 2, b.points.size() - 1}) {
     const BranchPoint& pt = b.points[i];
     auto other = MakeReturnMap("torso_biped");
     other->SetParameter("R", pt.parameter);
@@ -128,7 +128,7 @@ TEST(SeedWalkerBranchTest, PeriodDoublingInTorsoLengthIsLocated) {
 constexpr double kGammaStart = 0.009;
 constexpr double kFlipReproduced = 0.0150884;
 constexpr double kFlipReproducedUncertainty = 2e-7;
-constexpr double kFlipGarcia = 0.0151;  // 3 digits: +-5e-5
+constexpr double kFlipGarcia = 0.0151;           // 3 digits: +-5e-5
 constexpr double kPeriod4Reproduced = 0.017669;  // 5 digits: +-5e-7 (+ its own error)
 constexpr double kLimpGamma = 0.0155;
 constexpr double kLimpTheta[2] = {0.2352361, 0.2429234};

@@ -67,10 +67,10 @@ Csv ParseCsv(const std::string& text) {
 
 TEST(ContinueCli, SimplestWalkerPeriodDoublingAndPeriodTwoBranch) {
   const std::string dir = TempDir("continue_simplest");
-  const CliResult r = RunCli(std::string("continue --model simplest_walker --param gamma ") +
-                             "--from 0.009 --to 0.017 --step 0.0005 --guess " + kSimplestGuess +
-                             " --period2 --quiet --csv " + dir + "/b.csv --json " + dir +
-                             "/b.json");
+  const CliResult r =
+      RunCli(std::string("continue --model simplest_walker --param gamma ") +
+             "--from 0.009 --to 0.017 --step 0.0005 --guess " + kSimplestGuess +
+             " --period2 --quiet --csv " + dir + "/b.csv --json " + dir + "/b.json");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const Csv csv = ParseCsv(ReadFile(dir + "/b.csv"));
   for (const char* c : {"branch", "param", "value", "speed", "period", "step_length",
@@ -105,8 +105,10 @@ TEST(ContinueCli, SameFilesForOneAndTwoThreads) {
   const std::string dir = TempDir("continue_threads");
   const std::string common =
       "continue --param l_T --from 0.3 --to 0.5 --step 0.05 --for R=0.25,0.3,0.35 --quiet ";
-  const CliResult one = RunCli(common + "--threads 1 --csv " + dir + "/1.csv --json " + dir + "/1.json");
-  const CliResult two = RunCli(common + "--threads 2 --csv " + dir + "/2.csv --json " + dir + "/2.json");
+  const CliResult one =
+      RunCli(common + "--threads 1 --csv " + dir + "/1.csv --json " + dir + "/1.json");
+  const CliResult two =
+      RunCli(common + "--threads 2 --csv " + dir + "/2.csv --json " + dir + "/2.json");
   ASSERT_EQ(one.exit_code, 0) << one.out;
   ASSERT_EQ(two.exit_code, 0) << two.out;
   const std::string a = ReadFile(dir + "/1.csv"), b = ReadFile(dir + "/2.csv");

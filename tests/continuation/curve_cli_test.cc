@@ -20,9 +20,10 @@ using testing::TempDir;
 
 TEST(CurveCliTest, PeriodDoublingCurveToCsvAndJson) {
   const std::string dir = TempDir("curve_cli");
-  const CliResult r = RunCli("curve --from-event pd --param l_T --from 0 --to 1 --param2 R "
-                             "--from2 0.28 --to2 0.32 --quiet --csv " + dir + "/pd.csv --json " +
-                             dir + "/pd.json");
+  const CliResult r = RunCli(
+      "curve --from-event pd --param l_T --from 0 --to 1 --param2 R "
+      "--from2 0.28 --to2 0.32 --quiet --csv " +
+      dir + "/pd.csv --json " + dir + "/pd.json");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   EXPECT_NE(r.out.find("pd curve in (l_T, R)"), std::string::npos) << r.out;
   const std::string csv = ReadFile(dir + "/pd.csv");
@@ -43,8 +44,9 @@ TEST(CurveCliTest, PeriodDoublingCurveToCsvAndJson) {
 
 TEST(CurveCliTest, BadInputIsNamedAndNoEventIsReported) {
   const std::string dir = TempDir("curve_cli_bad");
-  CliResult r = RunCli("curve --from-event flip --param l_T --from 0 --to 1 --param2 R "
-                       "--from2 0 --to2 0.45");
+  CliResult r = RunCli(
+      "curve --from-event flip --param l_T --from 0 --to 1 --param2 R "
+      "--from2 0 --to2 0.45");
   EXPECT_EQ(r.exit_code, 2) << r.out;
   EXPECT_NE(r.out.find("--from-event: 'flip' is not allowed: fold, pd or ns"), std::string::npos)
       << r.out;
@@ -55,8 +57,10 @@ TEST(CurveCliTest, BadInputIsNamedAndNoEventIsReported) {
   EXPECT_EQ(r.exit_code, 2) << r.out;
   EXPECT_NE(r.out.find("--from/--to"), std::string::npos) << r.out;
   // l_T in [0.2, 0.4]: the branch is stable throughout, no period doubling.
-  r = RunCli("curve --from-event pd --param l_T --from 0.2 --to 0.4 --param2 R --from2 0 "
-             "--to2 0.45 --quiet --csv " + dir + "/none.csv");
+  r = RunCli(
+      "curve --from-event pd --param l_T --from 0.2 --to 0.4 --param2 R --from2 0 "
+      "--to2 0.45 --quiet --csv " +
+      dir + "/none.csv");
   EXPECT_EQ(r.exit_code, 3) << r.out;
   EXPECT_NE(r.out.find("no period_doubling on the branch in l_T"), std::string::npos) << r.out;
   EXPECT_FALSE(std::filesystem::exists(dir + "/none.csv"));

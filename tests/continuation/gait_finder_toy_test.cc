@@ -13,9 +13,9 @@ namespace gaitcont {
 namespace {
 
 using ::testing::ContainsRegex;
-using ::testing::HasSubstr;
 using testing::FallingMap;
 using testing::FoldMap;
+using ::testing::HasSubstr;
 using testing::LogisticMap;
 using testing::Vec;
 

@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "gaitcont/continuation/branch.h"
-#include "gaitcont/studies/fig10_study.h"
 #include "gaitcont/continuation/gait_finder.h"
 #include "gaitcont/models.h"
+#include "gaitcont/studies/fig10_study.h"
 
 namespace gaitcont {
 namespace {

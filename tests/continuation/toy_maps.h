@@ -31,8 +31,13 @@ class ToyMap final : public ReturnMap {
   ToyMap(int dim, Map map, Jacobian jacobian, ToyParams params, Viability viability = {},
          double p_lower = -std::numeric_limits<double>::infinity(),
          double p_upper = std::numeric_limits<double>::infinity())
-      : dim_(dim), map_(std::move(map)), jacobian_(std::move(jacobian)),
-        viability_(std::move(viability)), params_(params), p_lower_(p_lower), p_upper_(p_upper) {}
+      : dim_(dim),
+        map_(std::move(map)),
+        jacobian_(std::move(jacobian)),
+        viability_(std::move(viability)),
+        params_(params),
+        p_lower_(p_lower),
+        p_upper_(p_upper) {}
 
   std::string_view model_name() const override { return "toy"; }
   int dim() const override { return dim_; }

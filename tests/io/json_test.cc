@@ -83,14 +83,38 @@ TEST(JsonTest, GaitHasTheReportsKeysAndNumbers) {
   const GaitRunInfo info{"newton", "both"};
   const OrderedJson j = GaitView{*map, g, info};
   EXPECT_EQ(GaitReportJson(*map, g, info), JsonText(j));
-  EXPECT_EQ(Keys(j),
-            (std::vector<std::string>{
-                "model", "params", "converged", "fixed_point", "residual", "iterations", "period",
-                "step_length", "speed", "specific_resistance", "alpha", "thetaH_dot_min",
-                "impact_energy_loss", "multipliers", "max_multiplier_abs", "stable", "solver",
-                "floquet", "version", "section", "termination", "message", "map_evaluations",
-                "residual_history", "period_steps", "found_by", "attempts", "multipliers_exact",
-                "multipliers_fd", "input_work", "invariant_drift", "integrator"}));
+  EXPECT_EQ(Keys(j), (std::vector<std::string>{"model",
+                                               "params",
+                                               "converged",
+                                               "fixed_point",
+                                               "residual",
+                                               "iterations",
+                                               "period",
+                                               "step_length",
+                                               "speed",
+                                               "specific_resistance",
+                                               "alpha",
+                                               "thetaH_dot_min",
+                                               "impact_energy_loss",
+                                               "multipliers",
+                                               "max_multiplier_abs",
+                                               "stable",
+                                               "solver",
+                                               "floquet",
+                                               "version",
+                                               "section",
+                                               "termination",
+                                               "message",
+                                               "map_evaluations",
+                                               "residual_history",
+                                               "period_steps",
+                                               "found_by",
+                                               "attempts",
+                                               "multipliers_exact",
+                                               "multipliers_fd",
+                                               "input_work",
+                                               "invariant_drift",
+                                               "integrator"}));
   EXPECT_EQ(j["params"], JsonParams(*map));
   ASSERT_EQ(j["fixed_point"].size(), 3u);
   for (int i = 0; i < 3; ++i) EXPECT_EQ(j["fixed_point"][i].get<double>(), g.fixed_point.z[i]);
@@ -103,9 +127,9 @@ TEST(JsonTest, GaitHasTheReportsKeysAndNumbers) {
   EXPECT_EQ(Keys(j["integrator"]), (std::vector<std::string>{"method", "rtol", "atol"}));
   // The same gait without its map (a report's other_gaits).
   const OrderedJson alone = g;
-  EXPECT_EQ(Keys(alone), (std::vector<std::string>{"fixed_point", "residual", "period", "speed",
-                                                   "step_length", "multipliers",
-                                                   "max_multiplier_abs", "stable"}));
+  EXPECT_EQ(Keys(alone),
+            (std::vector<std::string>{"fixed_point", "residual", "period", "speed", "step_length",
+                                      "multipliers", "max_multiplier_abs", "stable"}));
   EXPECT_EQ(alone["fixed_point"], j["fixed_point"]);
   EXPECT_FALSE(HasNonFinite(j)) << j.dump(2);
 }
@@ -174,9 +198,9 @@ TEST(JsonTest, WalkWritesAFailedStepWithoutItsFigures) {
   EXPECT_EQ(s1["message"], "the hip touched the ground");
   EXPECT_TRUE(s1["z_after"].is_null());
   EXPECT_FALSE(s1.contains("speed"));
-  EXPECT_EQ(Keys(s1), (std::vector<std::string>{"outcome", "message", "z_before", "z_after",
-                                                "period", "invariant_drift", "thetaH_dot_min",
-                                                "rhs_evaluations"}));
+  EXPECT_EQ(Keys(s1),
+            (std::vector<std::string>{"outcome", "message", "z_before", "z_after", "period",
+                                      "invariant_drift", "thetaH_dot_min", "rhs_evaluations"}));
   EXPECT_FALSE(HasNonFinite(j)) << j.dump(2);
 }
 
@@ -206,9 +230,9 @@ TEST(JsonTest, BranchWithAFold) {
   EXPECT_TRUE(jb["start_solve"]["converged"].get<bool>());
   ASSERT_EQ(jb["points"].size(), b.points.size());
   const OrderedJson& p0 = jb["points"][0];
-  EXPECT_EQ(Keys(p0), (std::vector<std::string>{"value", "z", "figures", "multipliers",
-                                                "max_multiplier_abs", "stable", "residual",
-                                                "arclength", "corrector_iterations"}));
+  EXPECT_EQ(Keys(p0),
+            (std::vector<std::string>{"value", "z", "figures", "multipliers", "max_multiplier_abs",
+                                      "stable", "residual", "arclength", "corrector_iterations"}));
   EXPECT_EQ(p0["value"].get<double>(), b.points[0].parameter);
   EXPECT_EQ(p0["figures"], OrderedJson(b.points[0].figures));
   int folds = 0, ends = 0;

@@ -16,20 +16,19 @@
 #include <string>
 
 #include "gaitcont/model/torso_biped_params.h"
-#include "model/test_util.h"
 #include "gaitcont/models.h"
+#include "model/test_util.h"
 
 namespace gaitcont {
 namespace {
 
+using test_util::InvalidArgumentMessage;
 using ::testing::AllOf;
 using ::testing::AnyOf;
 using ::testing::HasSubstr;
-using test_util::InvalidArgumentMessage;
 
 const std::string kTable1 = std::string(GAITCONT_DATA_DIR) + "/params/table1.yaml";
 constexpr const char* kSource = "test-doc.yaml";
-
 
 // The key as the messages name it: quoted ('m'), or in "parameter m = ...".
 ::testing::Matcher<std::string> NamesKey(const std::string& key) {
@@ -68,10 +67,10 @@ std::string Parse(const std::string& text) {
 class TempFile {
  public:
   explicit TempFile(const std::string& text) {
-    path_ = (std::filesystem::temp_directory_path() /
-             ("gaitcont_params_" + std::to_string(::getpid()) + "_" + std::to_string(counter_++) +
-              ".yaml"))
-                .string();
+    path_ =
+        (std::filesystem::temp_directory_path() / ("gaitcont_params_" + std::to_string(::getpid()) +
+                                                   "_" + std::to_string(counter_++) + ".yaml"))
+            .string();
     std::ofstream(path_) << text;
   }
   ~TempFile() { std::filesystem::remove(path_); }
@@ -106,7 +105,8 @@ TEST(ParameterFile, Table1LoadsAsTheDefaults) {
 
 TEST(ParameterFile, UnknownKeyIsRefused) {
   const std::string msg = Parse(ReadText(kTable1) + "mass: 3\n");
-  EXPECT_THAT(msg, AllOf(HasSubstr(kSource), HasSubstr("unknown key 'mass'"), HasSubstr("known are m")));
+  EXPECT_THAT(msg,
+              AllOf(HasSubstr(kSource), HasSubstr("unknown key 'mass'"), HasSubstr("known are m")));
 }
 
 TEST(ParameterFile, WrongTypesAreRefused) {
@@ -137,8 +137,8 @@ TEST(ParameterFile, MissingRequiredKeysAreRefused) {
 }
 
 TEST(ParameterFile, MalformedAndEmptyDocumentsAreRefused) {
-  for (const std::string text : {"m: [1, 2\n", "{m: 5\n", "m: 5\n- 6\n", "a: b: c\n",
-                                 "m: 5\n\tn: 6\n", "m: *undefined\n"}) {
+  for (const std::string text :
+       {"m: [1, 2\n", "{m: 5\n", "m: 5\n- 6\n", "a: b: c\n", "m: 5\n\tn: 6\n", "m: *undefined\n"}) {
     EXPECT_THAT(Parse(text), AllOf(HasSubstr(kSource), HasSubstr("malformed YAML at line")))
         << text;
   }
@@ -149,7 +149,8 @@ TEST(ParameterFile, MalformedAndEmptyDocumentsAreRefused) {
   EXPECT_THAT(Parse("- 1\n- 2\n"), AllOf(HasSubstr(kSource), HasSubstr("mapping")));
   EXPECT_THAT(Parse("just a string\n"), HasSubstr(kSource));
   // Inputs on which yaml-cpp's LoadAll loops forever (found by the fuzzer): refused, at once.
-  for (const std::string text : {" , ", ",{{{[\n"}) EXPECT_THAT(Parse(text), HasSubstr(kSource)) << text;
+  for (const std::string text : {" , ", ",{{{[\n"})
+    EXPECT_THAT(Parse(text), HasSubstr(kSource)) << text;
   EXPECT_THAT(Parse(ReadText(kTable1) + "m: 6\n"), AllOf(HasSubstr(kSource), NamesKey("m")));
 }
 

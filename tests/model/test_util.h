@@ -31,9 +31,8 @@ template <class A, class B>
   const Eigen::MatrixXd da = a.template cast<double>();
   const Eigen::MatrixXd db = b.template cast<double>();
   if (da.rows() != db.rows() || da.cols() != db.cols()) {
-    return ::testing::AssertionFailure()
-           << what << ": sizes differ, " << da.rows() << "x" << da.cols() << " vs " << db.rows()
-           << "x" << db.cols();
+    return ::testing::AssertionFailure() << what << ": sizes differ, " << da.rows() << "x"
+                                         << da.cols() << " vs " << db.rows() << "x" << db.cols();
   }
   const double scale = std::max(1.0, db.lpNorm<Eigen::Infinity>());
   const double err = (da - db).lpNorm<Eigen::Infinity>();
@@ -85,7 +84,7 @@ template <class Derived>
 Eigen::Matrix<double, Derived::RowsAtCompileTime, Derived::ColsAtCompileTime> Values(
     const Eigen::MatrixBase<Derived>& m) {
   Eigen::Matrix<double, Derived::RowsAtCompileTime, Derived::ColsAtCompileTime> out(m.rows(),
-                                                                                      m.cols());
+                                                                                    m.cols());
   for (int i = 0; i < m.rows(); ++i) {
     for (int j = 0; j < m.cols(); ++j) out(i, j) = Value(m(i, j));
   }
@@ -219,7 +218,9 @@ inline std::vector<NamedParams> AllParamSets() {
 class StateGenerator {
  public:
   explicit StateGenerator(unsigned seed) : rng_(seed) {}
-  double Uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng_); }
+  double Uniform(double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng_);
+  }
   Eigen::Vector4d Next() {
     return Eigen::Vector4d(Uniform(-0.7, 0.7), Uniform(-0.7, 0.7), Uniform(-2.5, 2.5),
                            Uniform(-2.5, 2.5));

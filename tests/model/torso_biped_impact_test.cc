@@ -158,12 +158,12 @@ TEST(TorsoBipedImpact, SaddlePointSatisfiesTheSevenConstraints) {
       const double th1 = x[0], th2 = x[1];
       Eigen::Matrix<double, 7, 1> residual;
       residual << qd[0] + lR * qd[2] * std::cos(th1) - qd[6],  // Eq. (12)
-          qd[1] - lR * qd[2] * std::sin(th1) - qd[7],           // Eq. (13)
-          qd[3] + lR * qd[5] * std::cos(th2) - qd[6],           // Eq. (14)
-          qd[4] - lR * qd[5] * std::sin(th2) - qd[7],           // Eq. (15)
-          qd[3] - p.R * qd[5],                                   // Eq. (16)
-          qd[4],                                                 // Eq. (17)
-          qd[2] + qd[5] - 2 * qd[8];                             // Eq. (18)
+          qd[1] - lR * qd[2] * std::sin(th1) - qd[7],          // Eq. (13)
+          qd[3] + lR * qd[5] * std::cos(th2) - qd[6],          // Eq. (14)
+          qd[4] - lR * qd[5] * std::sin(th2) - qd[7],          // Eq. (15)
+          qd[3] - p.R * qd[5],                                 // Eq. (16)
+          qd[4],                                               // Eq. (17)
+          qd[2] + qd[5] - 2 * qd[8];                           // Eq. (18)
       EXPECT_TRUE(MatricesNear(residual, Eigen::Matrix<double, 7, 1>::Zero(), kImpactTolerance,
                                name + " J_I qdot+"));
       EXPECT_EQ(xp[0], x[0]);

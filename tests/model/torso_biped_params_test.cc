@@ -22,12 +22,11 @@
 namespace gaitcont {
 namespace {
 
-using ::testing::HasSubstr;
 using test_util::InvalidArgumentMessage;
+using ::testing::HasSubstr;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
 
 struct BadValue {
   std::string field;
@@ -39,17 +38,28 @@ struct BadValue {
 // phi >= pi/2, g <= 0, and the other fields' bounds, plus NaN and inf everywhere.
 std::vector<BadValue> BadValues() {
   std::vector<BadValue> v = {
-      {"m", 0.0, "m > 0"},           {"m", -1.0, "m > 0"},
-      {"m_T", -0.1, "m_T >= 0"},     {"I", -1e-6, "I >= 0"},
-      {"I_T", -1e-6, "I_T >= 0"},    {"a", 0.0, "a > 0"},
-      {"a", -0.5, "a > 0"},          {"b", 0.0, "b > 0"},
-      {"l_T", -0.1, "l_T >= 0"},     {"R", -0.1, "R >= 0"},
-      {"R", 1.0, "l = a + b"},       {"R", 2.0, "l = a + b"},
-      {"psi", std::numbers::pi / 2, "|psi| < pi/2"}, {"psi", -std::numbers::pi / 2, "|psi| < pi/2"},
-      {"psi", 2.0, "|psi| < pi/2"},  {"phi", -0.01, "0 <= phi < pi/2"},
-      {"phi", std::numbers::pi / 2, "0 <= phi < pi/2"}, {"phi", 2.0, "0 <= phi < pi/2"},
-      {"g", 0.0, "g > 0"},           {"g", -9.81, "g > 0"},
-      {"gamma", std::numbers::pi / 2, "|gamma| < pi/2"}, {"gamma", -std::numbers::pi / 2, "|gamma| < pi/2"},
+      {"m", 0.0, "m > 0"},
+      {"m", -1.0, "m > 0"},
+      {"m_T", -0.1, "m_T >= 0"},
+      {"I", -1e-6, "I >= 0"},
+      {"I_T", -1e-6, "I_T >= 0"},
+      {"a", 0.0, "a > 0"},
+      {"a", -0.5, "a > 0"},
+      {"b", 0.0, "b > 0"},
+      {"l_T", -0.1, "l_T >= 0"},
+      {"R", -0.1, "R >= 0"},
+      {"R", 1.0, "l = a + b"},
+      {"R", 2.0, "l = a + b"},
+      {"psi", std::numbers::pi / 2, "|psi| < pi/2"},
+      {"psi", -std::numbers::pi / 2, "|psi| < pi/2"},
+      {"psi", 2.0, "|psi| < pi/2"},
+      {"phi", -0.01, "0 <= phi < pi/2"},
+      {"phi", std::numbers::pi / 2, "0 <= phi < pi/2"},
+      {"phi", 2.0, "0 <= phi < pi/2"},
+      {"g", 0.0, "g > 0"},
+      {"g", -9.81, "g > 0"},
+      {"gamma", std::numbers::pi / 2, "|gamma| < pi/2"},
+      {"gamma", -std::numbers::pi / 2, "|gamma| < pi/2"},
   };
   for (const auto& info : TorsoBipedParams::Info()) {
     for (const double x : {kNaN, kInf, -kInf}) v.push_back({info.name, x, info.RangeText()});
@@ -102,8 +112,7 @@ TEST(TorsoBipedParams, BadValuesAreRefusedNamingFieldAndRange) {
     p.Set(bad.field, bad.value);
     const std::string what = bad.field + " = " + FormatDouble(bad.value);
     const std::string msg = InvalidArgumentMessage([&] { p.Validate(); });
-    EXPECT_THAT(msg, HasSubstr("parameter " + bad.field + " = " + FormatDouble(bad.value)))
-        << what;
+    EXPECT_THAT(msg, HasSubstr("parameter " + bad.field + " = " + FormatDouble(bad.value))) << what;
     EXPECT_THAT(msg, HasSubstr(bad.range)) << what;
     EXPECT_THAT(InvalidArgumentMessage([&] { TorsoBiped model(p); }), HasSubstr(bad.field)) << what;
   }
@@ -111,10 +120,17 @@ TEST(TorsoBipedParams, BadValuesAreRefusedNamingFieldAndRange) {
 
 // The bound just inside each open range is admitted (the checks are not off by one).
 TEST(TorsoBipedParams, ValuesJustInsideTheBoundsAreAccepted) {
-  for (const auto& [field, value] : std::vector<std::pair<std::string, double>>{
-           {"m", 1e-9}, {"a", 1e-9}, {"b", 1e-9}, {"g", 1e-9}, {"R", 0.999999},
-           {"psi", std::numbers::pi / 2 - 1e-9}, {"psi", -std::numbers::pi / 2 + 1e-9}, {"phi", 0.0},
-           {"phi", std::numbers::pi / 2 - 1e-9}, {"gamma", -std::numbers::pi / 2 + 1e-9}}) {
+  for (const auto& [field, value] :
+       std::vector<std::pair<std::string, double>>{{"m", 1e-9},
+                                                   {"a", 1e-9},
+                                                   {"b", 1e-9},
+                                                   {"g", 1e-9},
+                                                   {"R", 0.999999},
+                                                   {"psi", std::numbers::pi / 2 - 1e-9},
+                                                   {"psi", -std::numbers::pi / 2 + 1e-9},
+                                                   {"phi", 0.0},
+                                                   {"phi", std::numbers::pi / 2 - 1e-9},
+                                                   {"gamma", -std::numbers::pi / 2 + 1e-9}}) {
     TorsoBipedParams p;
     p.Set(field, value);
     EXPECT_NO_THROW(p.Validate()) << field << " = " << value;

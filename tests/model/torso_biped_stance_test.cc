@@ -58,7 +58,7 @@ struct Trajectory {
 };
 
 Trajectory Simulate(const TorsoBipedParams& p, const TorsoBiped::Section& z,
-             const IntegratorOptions& options = {}) {
+                    const IntegratorOptions& options = {}) {
   const TorsoBiped model(p);
   StepExtras extras;
   extras.track_invariant = true;
@@ -128,7 +128,8 @@ TEST(TorsoBipedStance, UvpdwStanceConservesEquation41) {
     RecordProperty(name + "_eq41_drift", fmt::format("{:.3e}", drift));
     // The model's invariant is this one.
     const State x1(run.record.x_minus);
-    EXPECT_NEAR(TorsoBiped(p).Invariant(x1), Eq41Invariant(p, x1), 1e-12 * std::abs(Eq41Invariant(p, x1)));
+    EXPECT_NEAR(TorsoBiped(p).Invariant(x1), Eq41Invariant(p, x1),
+                1e-12 * std::abs(Eq41Invariant(p, x1)));
     // Not vacuous: the energy itself grows (by M g tan(phi) Delta X_g) far beyond the tolerance.
     const State x0(run.record.x_start);
     const double E0 = torso_biped::Energy<double>(p, x0);
@@ -182,8 +183,9 @@ void ExpectSpecificResistanceIsTanPhi(const TorsoBipedParams& p, const TorsoBipe
   ASSERT_GT(min_xg_dot, 0.0) << what << ": the CoM moved backwards, the identity does not apply";
   EXPECT_NEAR(run.record.specific_resistance(), std::tan(p.phi), kSpecificResistanceTolerance)
       << what;
-  ::testing::Test::RecordProperty(test_util::PropertyKey(what) + "_specific_resistance_error",
-                 fmt::format("{:.3e}", run.record.specific_resistance() - std::tan(p.phi)));
+  ::testing::Test::RecordProperty(
+      test_util::PropertyKey(what) + "_specific_resistance_error",
+      fmt::format("{:.3e}", run.record.specific_resistance() - std::tan(p.phi)));
 }
 
 TEST_F(TableIGait, FixedPointConverges) {
@@ -195,8 +197,8 @@ TEST_F(TableIGait, SpecificResistanceIsTanPhi) {
   ASSERT_TRUE(summary_->IsSolutionUsable()) << summary_->message;
   const TorsoBiped::Section z = summary_->z;
   ExpectSpecificResistanceIsTanPhi(TorsoBipedParams{}, z, "fixed point");
-  ExpectSpecificResistanceIsTanPhi(TorsoBipedParams{}, TorsoBiped(TorsoBipedParams{}).DefaultStart(),
-                                   "transient step");
+  ExpectSpecificResistanceIsTanPhi(TorsoBipedParams{},
+                                   TorsoBiped(TorsoBipedParams{}).DefaultStart(), "transient step");
   ExpectSpecificResistanceIsTanPhi(test_util::OtherParams(), TorsoBiped::Section(-0.15, 0.8, -0.8),
                                    "other parameters, transient step");
 }
@@ -212,7 +214,8 @@ TEST_F(TableIGait, StepLengthIsTheContactPointDistance) {
   EXPECT_NEAR(run.record.figures.alpha, alpha, 0.0);
   const double contact = 2 * p.R * alpha + 2 * (p.l() - p.R) * std::sin(alpha);
   EXPECT_NEAR(run.record.figures.step_length, contact, kStepLengthTolerance);
-  RecordProperty("step_length_error", fmt::format("{:.3e}", run.record.figures.step_length - contact));
+  RecordProperty("step_length_error",
+                 fmt::format("{:.3e}", run.record.figures.step_length - contact));
   EXPECT_NEAR(run.record.figures.contact_step_length, contact, kStepLengthTolerance);
   // The start is the mirror image of the heel strike: theta1(0+) = -alpha.
   EXPECT_NEAR(run.record.x_start[0], -alpha, kStepLengthTolerance);

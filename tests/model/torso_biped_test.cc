@@ -46,7 +46,7 @@ using V2 = Eigen::Matrix<S, 2, 1>;
 
 template <class S>
 struct Bodies {
-  V2<S> leg1, hip, leg2, torso;               // CoMs and the hip, stance frame
+  V2<S> leg1, hip, leg2, torso;                    // CoMs and the hip, stance frame
   Eigen::Matrix<S, 2, 3> J_leg1, J_leg2, J_torso;  // v = J thetadot, thetadot = [thd1 thd2 thd3]
 };
 
@@ -273,7 +273,8 @@ TYPED_TEST(TorsoBipedEquations, ReducedMassMatrixAndBias) {
       const Eigen::Matrix<double, 3, 3> Mb = BodyMassMatrix<double>(p, th);
       EXPECT_TRUE(MatricesNear(Mr, Tm.transpose() * Mb * Tm, kRoundOff, name + " bodies"));
       EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(Mr).eigenvalues().minCoeff(), 0.0)
-          << name << "\n" << Mr;
+          << name << "\n"
+          << Mr;
       const Eigen::Vector3d h = Bias<double>(p, th, thd);
       const Eigen::Vector2d hr = Values(ReducedBias<T>(Bias<T>(p, Lift<T>(th), Lift<T>(thd))));
       EXPECT_TRUE(MatricesNear(hr, Tm.transpose() * h, kRoundOff, name + " h#"));
@@ -315,8 +316,8 @@ TYPED_TEST(TorsoBipedEquations, CenterOfMassJacobianIsItsDerivative) {
           [&](const auto& q) { return CenterOfMass(p, q[0], q[1]); }, thb);
       EXPECT_TRUE(MatricesNear(Jg, Dg, Flavour<T>::kDerivativeTolerance, name + " J_g"));
       const Eigen::Matrix<double, 2, 3> J3 = Values(CenterOfMassJacobian3<T>(p, Lift<T>(th)));
-      const Eigen::Matrix<double, 2, 3> D3 = Flavour<T>::template Jacobian<3>(
-          [&](const auto& q) { return CenterOfMass3(p, q); }, th);
+      const Eigen::Matrix<double, 2, 3> D3 =
+          Flavour<T>::template Jacobian<3>([&](const auto& q) { return CenterOfMass3(p, q); }, th);
       EXPECT_TRUE(MatricesNear(J3, D3, Flavour<T>::kDerivativeTolerance, name + " J3"));
     }
   }
@@ -328,8 +329,8 @@ TEST(TorsoBipedEquationsPaper, PrintedEquation38HasTheSignSlip) {
   const TorsoBipedParams p;
   const double Mt = p.total_mass(), l = p.l();
   const double th1 = 0.3, th2 = -0.2, th3 = (th1 + th2) / 2 + p.psi;
-  const double common = -(p.m_T * l + p.m * p.a + p.m * l) * std::sin(th1) -
-                        p.m_T * p.l_T / 2 * std::sin(th3);
+  const double common =
+      -(p.m_T * l + p.m * p.a + p.m * l) * std::sin(th1) - p.m_T * p.l_T / 2 * std::sin(th3);
   const double printed = (-Mt * p.R * std::sin(th1) + common) / Mt;
   const double corrected = (Mt * p.R * std::sin(th1) + common) / Mt;
   const double J21 = CenterOfMassJacobian<double>(p, th1, th2)(1, 0);
@@ -423,15 +424,15 @@ TYPED_TEST(TorsoBipedEquations, ConstrainedFormGivesTheReducedAccelerations) {
     for (int k = 0; k < kSamples; ++k) {
       const Eigen::Vector4d x = gen.Next();
       for (const bool control : {false, true}) {
-        const Eigen::Vector2d u = control ? Eigen::Vector2d(gen.Uniform(-20, 20), gen.Uniform(-20, 20))
-                                          : Eigen::Vector2d::Zero();
+        const Eigen::Vector2d u = control
+                                      ? Eigen::Vector2d(gen.Uniform(-20, 20), gen.Uniform(-20, 20))
+                                      : Eigen::Vector2d::Zero();
         // Both sides as functions of the state, evaluated in T with the state seeded.
         auto constrained = [&](const auto& xs) {
           using S = typename std::decay_t<decltype(xs)>::Scalar;
           const Eigen::Matrix<S, 3, 1> th = BhmAngles<S>(p, xs.template head<2>());
           const Eigen::Matrix<S, 3, 1> thd(xs[2], xs[3], (xs[2] + xs[3]) / 2.0);
-          return ConstrainedAcceleration<S>(MassMatrix<S>(p, th), Bias<S>(p, th, thd),
-                                            Lift<S>(u));
+          return ConstrainedAcceleration<S>(MassMatrix<S>(p, th), Bias<S>(p, th, thd), Lift<S>(u));
         };
         auto reduced = [&](const auto& xs) {
           using S = typename std::decay_t<decltype(xs)>::Scalar;
@@ -441,7 +442,8 @@ TYPED_TEST(TorsoBipedEquations, ConstrainedFormGivesTheReducedAccelerations) {
         const Eigen::Vector2d a2 = Values(reduced(Lift<T>(x)));
         const std::string what = name + (control ? " u random" : " u = 0");
         EXPECT_TRUE(MatricesNear(a2, a3.head<2>(), kAccelerationTolerance, what));
-        EXPECT_NEAR(a3[2], (a3[0] + a3[1]) / 2, kAccelerationTolerance * std::max(1.0, a3.cwiseAbs().maxCoeff()))
+        EXPECT_NEAR(a3[2], (a3[0] + a3[1]) / 2,
+                    kAccelerationTolerance * std::max(1.0, a3.cwiseAbs().maxCoeff()))
             << what;
         if constexpr (!std::is_same_v<T, double>) {
           // d(acceleration)/dx by both routes; the derivative entries reach O(1e3).
@@ -473,8 +475,8 @@ TYPED_TEST(TorsoBipedEquations, ModelFlowIsTheConstrainedFormUnderEachLaw) {
           using S = typename std::decay_t<decltype(xs)>::Scalar;
           const Eigen::Matrix<S, 3, 1> th = BhmAngles<S>(p, xs.template head<2>());
           const Eigen::Matrix<S, 3, 1> thd(xs[2], xs[3], (xs[2] + xs[3]) / 2.0);
-          const Eigen::Matrix<S, 3, 1> a =
-              ConstrainedAcceleration<S>(MassMatrix<S>(p, th), Bias<S>(p, th, thd), LawTorques<S>(p, xs));
+          const Eigen::Matrix<S, 3, 1> a = ConstrainedAcceleration<S>(
+              MassMatrix<S>(p, th), Bias<S>(p, th, thd), LawTorques<S>(p, xs));
           return Eigen::Matrix<S, 4, 1>(xs[2], xs[3], a[0], a[1]);
         };
         auto flow = [&](const auto& xs) {
@@ -524,13 +526,14 @@ TYPED_TEST(TorsoBipedEquations, EnergyIsTheBodiesEnergy) {
       const Eigen::Vector3d th = BhmAngles<double>(p, x.head<2>());
       const Eigen::Vector3d thd(x[2], x[3], (x[2] + x[3]) / 2);
       const Bodies<double> b = StanceBodies<double>(p, th);
-      const double K = 0.5 * p.m * (b.J_leg1 * thd).squaredNorm() +
-                       0.5 * p.m * (b.J_leg2 * thd).squaredNorm() +
-                       0.5 * p.m_T * (b.J_torso * thd).squaredNorm() +
-                       0.5 * p.I * (thd[0] * thd[0] + thd[1] * thd[1]) + 0.5 * p.I_T * thd[2] * thd[2];
+      const double K =
+          0.5 * p.m * (b.J_leg1 * thd).squaredNorm() + 0.5 * p.m * (b.J_leg2 * thd).squaredNorm() +
+          0.5 * p.m_T * (b.J_torso * thd).squaredNorm() +
+          0.5 * p.I * (thd[0] * thd[0] + thd[1] * thd[1]) + 0.5 * p.I_T * thd[2] * thd[2];
       const double E = K + BodyPotential<double>(p, th);
       EXPECT_NEAR(Value(KineticEnergy<T>(p, Lift<T>(x))), K, kRoundOff * std::max(1.0, K)) << name;
-      EXPECT_NEAR(Value(Energy<T>(p, Lift<T>(x))), E, kRoundOff * std::max(1.0, std::abs(E))) << name;
+      EXPECT_NEAR(Value(Energy<T>(p, Lift<T>(x))), E, kRoundOff * std::max(1.0, std::abs(E)))
+          << name;
       EXPECT_TRUE(MatricesNear(Values(HipPosition<T>(p, T(x[0]))), b.hip, kRoundOff, name));
     }
   }

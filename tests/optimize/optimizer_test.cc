@@ -12,10 +12,10 @@
 #include <thread>
 #include <vector>
 
+#include "gaitcont/io/specs.h"
 #include "gaitcont/models.h"
 #include "gaitcont/optimize/fixed_point_cache.h"
 #include "gaitcont/optimize/gait_optimizer.h"
-#include "gaitcont/io/specs.h"
 
 namespace gaitcont {
 namespace {

@@ -38,18 +38,23 @@ TEST(ModelRegistry, RefusesANameTwice) {
   EXPECT_THAT(MessageOf([&] { RegisterModel<own_model::CompassGait>(r, "second"); }),
               HasSubstr("model 'compass_gait' is already registered (built-in)"));
   EXPECT_EQ(r.Names(), std::vector<std::string>{"compass_gait"});
-  EXPECT_THAT(MessageOf([] { RegisterModel<own_model::CompassGait>("a"); RegisterModel<own_model::CompassGait>("b"); }),
+  EXPECT_THAT(MessageOf([] {
+                RegisterModel<own_model::CompassGait>("a");
+                RegisterModel<own_model::CompassGait>("b");
+              }),
               HasSubstr("already registered"));
 }
 
 TEST(ModelRegistry, BuiltInsAreRegisteredAndNamedInTheUnknownModelMessage) {
-  EXPECT_THAT(Models().Names(), ::testing::IsSupersetOf({"torso_biped", "rimless_wheel",
-                                                        "simplest_walker"}));
+  EXPECT_THAT(Models().Names(),
+              ::testing::IsSupersetOf({"torso_biped", "rimless_wheel", "simplest_walker"}));
   EXPECT_THAT(MessageOf([] { MakeReturnMap("no_such_walker"); }),
               HasSubstr("unknown model 'no_such_walker': known models are torso_biped, "
                         "rimless_wheel, simplest_walker"));
-  EXPECT_THAT(MessageOf([] { RegisterModel<own_model::CompassGait>(Models(), "x");
-                             RegisterModel<own_model::CompassGait>(Models(), "x"); }),
+  EXPECT_THAT(MessageOf([] {
+                RegisterModel<own_model::CompassGait>(Models(), "x");
+                RegisterModel<own_model::CompassGait>(Models(), "x");
+              }),
               HasSubstr("already registered"));
 }
 

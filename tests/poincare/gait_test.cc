@@ -29,7 +29,8 @@ constexpr double kSpecificResistanceTolerance = 1e-9;
 
 std::unique_ptr<ReturnMap> TableOne() { return MakeReturnMap("torso_biped"); }
 
-GaitResult Solve(const ReturnMap& map, FixedPointSolverType solver = FixedPointSolverType::kNewton) {
+GaitResult Solve(const ReturnMap& map,
+                 FixedPointSolverType solver = FixedPointSolverType::kNewton) {
   GaitOptions o;
   o.fixed_point.solver = solver;
   o.floquet_fd = true;
@@ -91,8 +92,10 @@ TEST(GaitTest, FiniteDifferenceAndExactMultipliersAgree) {
   ASSERT_TRUE(g.floquet_exact && g.floquet_exact->ok);
   ASSERT_EQ(g.floquet_fd->multipliers.size(), 3u);
   for (std::size_t i = 0; i < 3; ++i) {
-    EXPECT_NEAR(g.floquet_fd->multipliers[i].re, g.floquet_exact->multipliers[i].re, kFdExactAgreement);
-    EXPECT_NEAR(g.floquet_fd->multipliers[i].im, g.floquet_exact->multipliers[i].im, kFdExactAgreement);
+    EXPECT_NEAR(g.floquet_fd->multipliers[i].re, g.floquet_exact->multipliers[i].re,
+                kFdExactAgreement);
+    EXPECT_NEAR(g.floquet_fd->multipliers[i].im, g.floquet_exact->multipliers[i].im,
+                kFdExactAgreement);
   }
   EXPECT_LE((g.floquet_fd->jacobian - g.floquet_exact->jacobian).lpNorm<Eigen::Infinity>(), 1e-6);
   EXPECT_TRUE(g.stable());
@@ -139,8 +142,8 @@ TEST(GaitTest, SpecificResistanceIsTanPhiAtTableOne) {
   // distance 2 R alpha + 2 (l - R) sin(alpha) on a period-1 gait.
   EXPECT_DOUBLE_EQ(g.figures.speed, g.figures.step_length / g.figures.period);
   const double R = map->GetParameter("R"), l = map->GetParameter("a") + map->GetParameter("b");
-  EXPECT_NEAR(g.figures.step_length, 2 * R * g.figures.alpha + 2 * (l - R) * std::sin(g.figures.alpha),
-              1e-10);
+  EXPECT_NEAR(g.figures.step_length,
+              2 * R * g.figures.alpha + 2 * (l - R) * std::sin(g.figures.alpha), 1e-10);
   EXPECT_NEAR(g.figures.alpha, -g.fixed_point.z[0], 1e-10);  // symmetric gait
   EXPECT_GT(g.figures.impact_energy_loss, 0.0);
   // Energy balance over the period: the hip's work replaces what the impact takes.
@@ -223,7 +226,8 @@ TEST(GaitTest, UnstableOrMissingGaitsEndWithAReasonInBoundedTime) {
   map->SetParameter("phi", 0.0);
   const auto t0 = std::chrono::steady_clock::now();
   const GaitResult g = Solve(*map);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_FALSE(g.converged);
   EXPECT_FALSE(g.fixed_point.message.empty());
   EXPECT_LT(seconds, 10.0);

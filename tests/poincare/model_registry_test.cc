@@ -35,7 +35,9 @@ TEST(ModelRegistryTest, EveryModelDescribesItsSectionTrajectoryAndPanels) {
       }
     }
     std::vector<std::vector<double>> rows;
-    const TrajectorySink sink = [&rows](double, const std::vector<double>& row) { rows.push_back(row); };
+    const TrajectorySink sink = [&rows](double, const std::vector<double>& row) {
+      rows.push_back(row);
+    };
     (void)map->SampleStep(map->Embed(map->DefaultStart()), 0.0, 0.0, 0.05, sink);
     ASSERT_FALSE(rows.empty());
     EXPECT_EQ(rows.front().size(), cols.size());

@@ -10,8 +10,8 @@
 
 #include "cli/cli_test_util.h"
 #include "gaitcont/io/parameter_settings.h"
-#include "gaitcont/scan/grid.h"
 #include "gaitcont/io/specs.h"
+#include "gaitcont/scan/grid.h"
 
 namespace gaitcont {
 namespace {
@@ -22,16 +22,15 @@ using testing::TableOneFile;
 using testing::TempDir;
 
 struct BadInput {
-  std::string args;                 // after `gaitcont`; FILE: stands for the case's file
-  std::vector<std::string> names;   // what the message must name (field, value, range)
-  std::string file_content = "";    // written to FILE when non-empty ("<empty>": empty file)
+  std::string args;                // after `gaitcont`; FILE: stands for the case's file
+  std::vector<std::string> names;  // what the message must name (field, value, range)
+  std::string file_content = "";   // written to FILE when non-empty ("<empty>": empty file)
 };
 
 // One directory per test: CTest runs the tests of this file as parallel processes.
 std::string Dir() {
-  static const std::string dir =
-      TempDir(std::string("bad_input_") +
-              ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  static const std::string dir = TempDir(
+      std::string("bad_input_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
   return dir;
 }
 
@@ -42,18 +41,23 @@ void Check(const BadInput& c, int index) {
     std::ofstream(path) << (c.file_content == "<empty>" ? "" : c.file_content);
     for (std::size_t at; (at = args.find("FILE")) != std::string::npos;) args.replace(at, 4, path);
   }
-  for (std::size_t at; (at = args.find("TABLE1")) != std::string::npos;) args.replace(at, 6, TableOneFile());
+  for (std::size_t at; (at = args.find("TABLE1")) != std::string::npos;)
+    args.replace(at, 6, TableOneFile());
   for (std::size_t at; (at = args.find("TMP")) != std::string::npos;) args.replace(at, 3, Dir());
   const CliResult r = RunCli(args);
   EXPECT_EQ(r.exit_code, 2) << "gaitcont " << args << "\n" << r.out;
   // One line, from gaitcont, no stack trace or uncaught exception.
   std::string out = r.out;
   while (!out.empty() && out.back() == '\n') out.pop_back();
-  EXPECT_EQ(out.find('\n'), std::string::npos) << "gaitcont " << args << " printed more than one line:\n" << r.out;
+  EXPECT_EQ(out.find('\n'), std::string::npos)
+      << "gaitcont " << args << " printed more than one line:\n"
+      << r.out;
   EXPECT_EQ(out.rfind("gaitcont: ", 0), 0u) << "gaitcont " << args << "\n" << r.out;
   EXPECT_EQ(out.find("terminate called"), std::string::npos) << r.out;
   for (const auto& n : c.names) {
-    EXPECT_NE(out.find(n), std::string::npos) << "gaitcont " << args << "\nshould name '" << n << "':\n" << r.out;
+    EXPECT_NE(out.find(n), std::string::npos)
+        << "gaitcont " << args << "\nshould name '" << n << "':\n"
+        << r.out;
   }
 }
 
@@ -64,7 +68,9 @@ void CheckAll(const std::vector<BadInput>& cases) {
 // Parameter files: unknown keys, wrong types, NaN and infinities, out-of-range values,
 // constraints between parameters, malformed YAML, empty files, a missing file.
 TEST(BadInput, ParameterFiles) {
-  const std::string t1 = "m: 5\nm_T: 5\nI: 0.1\nI_T: 0.2\na: 0.5\nb: 0.5\nl_T: 0.3\nR: 0.3\npsi: 0\nphi: 0.01\ng: 9.81\n";
+  const std::string t1 =
+      "m: 5\nm_T: 5\nI: 0.1\nI_T: 0.2\na: 0.5\nb: 0.5\nl_T: 0.3\nR: 0.3\npsi: 0\nphi: 0.01\ng: "
+      "9.81\n";
   CheckAll({
       {"gait --params FILE", {"nosuch", "unknown key", "known are"}, "nosuch: 1\n"},
       {"gait --params FILE", {"'m'", "must be a number"}, "m: [1, 2]\n"},
@@ -131,7 +137,8 @@ TEST(BadInput, Messages) {
       {"simulate --steps 1.5", {"--steps", "'1.5'", "an integer 1..100000"}},
       {"figures fig8 --width 5.5", {"--width", "'5.5'", "100..8000"}},
       {"scan --grid psi=-0.1:0.1:3 --threads -1", {"--threads", "'-1'", "0..1024"}},
-      {"continue --param l_T --from 0 --to 1 --min-step 0.5 --step 0.1", {"--min-step", "--step", "0.5"}},
+      {"continue --param l_T --from 0 --to 1 --min-step 0.5 --step 0.1",
+       {"--min-step", "--step", "0.5"}},
   });
   // A NUL byte in a value is shown as \0, not written raw.
   try {

@@ -15,9 +15,9 @@
 
 #include "cli/cli_test_util.h"
 #include "gaitcont/common/input_file.h"
+#include "gaitcont/io/specs.h"
 #include "gaitcont/models.h"
 #include "gaitcont/scan/scan.h"
-#include "gaitcont/io/specs.h"
 
 namespace gaitcont {
 namespace {
@@ -42,7 +42,8 @@ ScanOptions SmallScan() {
 }
 
 std::string Record(long line, const std::string& text) {
-  return fmt::format("line {} {} {:016x}\n{}end {}\n", line, text.size(), Fnv1a64(text), text, line);
+  return fmt::format("line {} {} {:016x}\n{}end {}\n", line, text.size(), Fnv1a64(text), text,
+                     line);
 }
 
 TEST(Checkpoint, SecondRunOnTheSameCheckpointIsRefused) {
@@ -57,7 +58,8 @@ TEST(Checkpoint, SecondRunOnTheSameCheckpointIsRefused) {
       ADD_FAILURE() << "a second run opened the checkpoint";
     } catch (const std::invalid_argument& e) {
       EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find("in use by another scan"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("in use by another scan"), std::string::npos)
+          << e.what();
     }
     EXPECT_TRUE(fs::exists(path));  // the first run's work is untouched
   }
@@ -75,7 +77,8 @@ TEST(Checkpoint, CommandLineRefusesALockedCheckpoint) {
   const int fd = ::open((csv + ".partial.lock").c_str(), O_RDWR | O_CREAT, 0644);
   ASSERT_GE(fd, 0);
   ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
-  const auto r = testing::RunCliArgs({"scan", "--grid", "psi=-0.04:0.04:3,R=0.25:0.4:4", "--csv", csv, "--quiet"});
+  const auto r = testing::RunCliArgs(
+      {"scan", "--grid", "psi=-0.04:0.04:3,R=0.25:0.4:4", "--csv", csv, "--quiet"});
   ::close(fd);
   EXPECT_EQ(r.exit_code, 2) << r.out;
   EXPECT_NE(r.out.find("map.csv.partial"), std::string::npos) << r.out;
@@ -105,12 +108,14 @@ TEST(Checkpoint, RecordsThatAreNotTheirLineAreRefused) {
   extra_column.insert(extra_column.find('\n'), ",7");
   std::string shifted;  // line 1's indices (the last row's newline cut below)
   const int n = setup.grid().line_length();
-  for (int i = 0; i < n; ++i) shifted += fmt::format("{}{}", n + i, one_row.substr(one_row.find(',')));
+  for (int i = 0; i < n; ++i)
+    shifted += fmt::format("{}{}", n + i, one_row.substr(one_row.find(',')));
   std::string with_nul = line0;
   with_nul[line0.find(',') + 1] = '\0';
-  for (const std::string& forged : {Record(1, line0), Record(1, one_row), Record(0, extra_column),
-                                    Record(1, shifted.substr(0, shifted.size() - 1)), Record(0, with_nul),
-                                    Record(1, line0 + line0), Record(0, line0)}) {
+  for (const std::string& forged :
+       {Record(1, line0), Record(1, one_row), Record(0, extra_column),
+        Record(1, shifted.substr(0, shifted.size() - 1)), Record(0, with_nul),
+        Record(1, line0 + line0), Record(0, line0)}) {
     std::ofstream(o.checkpoint, std::ios::binary) << good << forged;
     const ScanCheckpoint c(o.checkpoint, setup, false);
     EXPECT_EQ(c.resumed().size(), 1u) << forged;
@@ -118,7 +123,8 @@ TEST(Checkpoint, RecordsThatAreNotTheirLineAreRefused) {
   }
   // A genuine second line is still taken.
   std::string line1;
-  for (int i = 0; i < n; ++i) line1 += fmt::format("{}{}", n + i, one_row.substr(one_row.find(',')));
+  for (int i = 0; i < n; ++i)
+    line1 += fmt::format("{}{}", n + i, one_row.substr(one_row.find(',')));
   std::ofstream(o.checkpoint, std::ios::binary) << good << Record(1, line1);
   const ScanCheckpoint c(o.checkpoint, setup, false);
   EXPECT_EQ(c.resumed().size(), 2u);

@@ -32,15 +32,18 @@ void ExpectRefused(const std::vector<std::string>& args, const std::vector<std::
   std::string cmd;
   for (const auto& a : args) cmd += " " + a;
   EXPECT_EQ(r.exit_code, 2) << cmd << "\n" << r.out;
-  for (const auto& n : names) EXPECT_NE(r.out.find(n), std::string::npos) << cmd << "\nshould name " << n << ":\n" << r.out;
+  for (const auto& n : names)
+    EXPECT_NE(r.out.find(n), std::string::npos) << cmd << "\nshould name " << n << ":\n" << r.out;
 }
 
 TEST(CommandFiles, TwoOutputsOnOneFileOrAnOutputOnAnInput) {
   const std::string dir = TempDir("command_files_same");
   const std::string x = dir + "/x";
-  ExpectRefused({"simulate", "--steps", "1", "--csv", x, "--json", x}, {"--json", "--csv", "same file"});
+  ExpectRefused({"simulate", "--steps", "1", "--csv", x, "--json", x},
+                {"--json", "--csv", "same file"});
   ExpectRefused({"gait", "--json", x, "--trajectory", x}, {"--trajectory", "--json", "same file"});
-  ExpectRefused({"continue", "--param", "l_T", "--from", "0", "--to", "1", "--csv", x, "--json", dir + "/./x"},
+  ExpectRefused({"continue", "--param", "l_T", "--from", "0", "--to", "1", "--csv", x, "--json",
+                 dir + "/./x"},
                 {"--json", "--csv"});
   EXPECT_FALSE(fs::exists(x));
   // An output on the parameter file, by name, through a link and through a hard link.
@@ -55,7 +58,8 @@ TEST(CommandFiles, TwoOutputsOnOneFileOrAnOutputOnAnInput) {
   }
   EXPECT_EQ(ReadFile(params), ReadFile(TableOneFile()));
   // A device twice is fine.
-  const CliResult r = RunCliArgs({"simulate", "--steps", "1", "--csv", "/dev/null", "--json", "/dev/null"});
+  const CliResult r =
+      RunCliArgs({"simulate", "--steps", "1", "--csv", "/dev/null", "--json", "/dev/null"});
   EXPECT_EQ(r.exit_code, 0) << r.out;
 }
 
@@ -95,7 +99,8 @@ CliResult RunWithStdout(const std::vector<std::string>& args, bool closed) {
   if (err == 0) {
     char buf[4096];
     ssize_t n;
-    while ((n = ::read(fds[0], buf, sizeof buf)) > 0) r.out.append(buf, static_cast<std::size_t>(n));
+    while ((n = ::read(fds[0], buf, sizeof buf)) > 0)
+      r.out.append(buf, static_cast<std::size_t>(n));
     int status = 0;
     ::waitpid(pid, &status, 0);
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -107,7 +112,9 @@ CliResult RunWithStdout(const std::vector<std::string>& args, bool closed) {
 TEST(CommandFiles, FailedWriteToStdoutIsAnError) {
   CliResult r = RunWithStdout({"models"}, false);
   EXPECT_EQ(r.exit_code, 74) << r.out;
-  EXPECT_NE(r.out.find("cannot write the report to stdout (No space left on device)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("cannot write the report to stdout (No space left on device)"),
+            std::string::npos)
+      << r.out;
   r = RunWithStdout({"models"}, true);
   EXPECT_EQ(r.exit_code, 74) << r.out;
   EXPECT_NE(r.out.find("stdout (it is closed)"), std::string::npos) << r.out;
@@ -133,7 +140,8 @@ TEST(CommandFiles, TrajectoryTooLongIsRefusedBeforeTheWalk) {
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
   EXPECT_TRUE(fs::is_empty(dir));
   // Within the bound: written whole.
-  const CliResult r = RunCliArgs({"simulate", "--steps", "2", "--sample-dt", "0.001", "--csv", dir + "/w.csv"});
+  const CliResult r =
+      RunCliArgs({"simulate", "--steps", "2", "--sample-dt", "0.001", "--csv", dir + "/w.csv"});
   EXPECT_EQ(r.exit_code, 0) << r.out;
   EXPECT_GT(ReadFile(dir + "/w.csv").size(), 1000u);
 }

@@ -38,7 +38,8 @@ int main(int argc, char** argv) {
   const std::string key = "set output '";
   while (std::getline(script, line)) {
     const std::size_t at = line.find(key);
-    if (at != std::string::npos) std::ofstream(SingleQuoted(line, at + key.size() - 1)) << "partial";
+    if (at != std::string::npos)
+      std::ofstream(SingleQuoted(line, at + key.size() - 1)) << "partial";
   }
   const char* mode = std::getenv("GAITCONT_FAKE_GNUPLOT");
   const std::string m = mode ? mode : "";

@@ -41,7 +41,8 @@ TEST(GnuplotQuoting, HostileTitle) {
   int k = 0;
   for (const auto& title : Hostile(planted)) {
     const std::string out = dir + "/t" + std::to_string(k++) + ".svg";
-    const CliResult r = RunCliArgs({"plot", csv, "--x", "t", "--y", "E", "--out", out, "--title", title});
+    const CliResult r =
+        RunCliArgs({"plot", csv, "--x", "t", "--y", "E", "--out", out, "--title", title});
     EXPECT_EQ(r.exit_code, 0) << title << "\n" << r.out;
     EXPECT_TRUE(fs::is_regular_file(out)) << title;
     EXPECT_FALSE(fs::exists(planted)) << "a command ran for --title " << title;
@@ -59,8 +60,9 @@ TEST(GnuplotQuoting, HostileColumnNames) {
     const std::string out = dir + "/c" + std::to_string(k++) + ".png";
     // As a y column (legend, y label) beside a plain one, and as the x column (x label).
     const bool as_x = k % 2 == 0;
-    const CliResult r = as_x ? RunCliArgs({"plot", csv, "--x", column, "--y", "t", "--out", out})
-                             : RunCliArgs({"plot", csv, "--x", "t", "--y", column + ",t", "--out", out});
+    const CliResult r =
+        as_x ? RunCliArgs({"plot", csv, "--x", column, "--y", "t", "--out", out})
+             : RunCliArgs({"plot", csv, "--x", "t", "--y", column + ",t", "--out", out});
     EXPECT_EQ(r.exit_code, 0) << column << "\n" << r.out;
     EXPECT_TRUE(fs::is_regular_file(out)) << column;
     EXPECT_FALSE(fs::exists(planted)) << "a command ran for the column " << column;
@@ -78,7 +80,8 @@ TEST(GnuplotQuoting, HostileFileNames) {
     fs::create_directories(sub);
     const std::string csv = sub + "/" + name + ".csv";
     std::ofstream(csv) << "t,E\n0,1\n1,2\n";
-    const CliResult r = RunCliArgs({"plot", csv, "--x", "t", "--y", "E", "--out", sub + "/" + name + ".svg"}, sub);
+    const CliResult r =
+        RunCliArgs({"plot", csv, "--x", "t", "--y", "E", "--out", sub + "/" + name + ".svg"}, sub);
     if (name.find_first_of("\n\r") != std::string::npos) {
       // A control character would change the name inside the script: refused.
       EXPECT_EQ(r.exit_code, 2) << r.out;
@@ -116,11 +119,10 @@ TEST(GnuplotQuoting, HostileScanAndStudyFiles) {
   // The label as a CSV field: quoted, its double quotes doubled.
   const std::string label = "\"R=0.1\\\"\"; system('touch " + planted + "') #\"";
   for (const std::string param : {"l_T", "m_T", "psi"}) {
-    std::ofstream(study + "/fig10_" + param + ".csv")
-        << "label,param,value,event,speed,stable\n"
-        << label << "," << param << ",0.1,,0.5,1\n"
-        << label << "," << param << ",0.2,fold,0.6,\n"
-        << label << "," << param << ",0.3,,0.55,0\n";
+    std::ofstream(study + "/fig10_" + param + ".csv") << "label,param,value,event,speed,stable\n"
+                                                      << label << "," << param << ",0.1,,0.5,1\n"
+                                                      << label << "," << param << ",0.2,fold,0.6,\n"
+                                                      << label << "," << param << ",0.3,,0.55,0\n";
   }
   r = RunCliArgs({"figures", "fig10", "--study", study, "--out", dir + "/fig10"});
   EXPECT_EQ(r.exit_code, 0) << r.out;

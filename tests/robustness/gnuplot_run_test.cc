@@ -17,10 +17,10 @@
 #include <vector>
 
 #include "cli/cli_test_util.h"
-#include "gaitcont/io/figures.h"
-#include "gaitcont/common/output_file.h"
-#include "gaitcont/models.h"
 #include "gaitcont/common/interrupt.h"
+#include "gaitcont/common/output_file.h"
+#include "gaitcont/io/figures.h"
+#include "gaitcont/models.h"
 
 namespace gaitcont {
 namespace {
@@ -34,7 +34,8 @@ using testing::TempDir;
 std::vector<std::string> TemporaryFiles(const std::string& dir) {
   std::vector<std::string> out;
   for (const auto& e : fs::directory_iterator(dir)) {
-    if (e.path().filename().string().find(".tmp") != std::string::npos) out.push_back(e.path().string());
+    if (e.path().filename().string().find(".tmp") != std::string::npos)
+      out.push_back(e.path().string());
   }
   return out;
 }
@@ -56,7 +57,8 @@ TEST(GnuplotRun, QuotesInTheOutputPathRunNoCommand) {
   const std::string csv = SmallCsv(dir);
   const std::string planted = dir + "/P";
   // Run in dir, so that a relative "touch P" would land there.
-  for (const char* const text : {"x';touch P;'.svg", "x\";touch P;\".svg", "$(touch P).svg", "a b `touch P`.png"}) {
+  for (const char* const text :
+       {"x';touch P;'.svg", "x\";touch P;\".svg", "$(touch P).svg", "a b `touch P`.png"}) {
     const std::string name = text;
     const std::string out = dir + "/" + name;
     const CliResult r = RunCliArgs({"plot", csv, "--x", "t", "--y", "E", "--out", out}, dir);
@@ -85,7 +87,9 @@ TEST(GnuplotRun, MissingGnuplotIsNamed) {
     RenderCsvPlot(SmallCsv(dir), "t", {"E"}, dir + "/e.svg", "t", o);
     ADD_FAILURE() << "no error";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("gaitcont-no-such-gnuplot' was not found"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("gaitcont-no-such-gnuplot' was not found"),
+              std::string::npos)
+        << e.what();
   }
   EXPECT_TRUE(TemporaryFiles(dir).empty());
 }
@@ -142,11 +146,14 @@ TEST(GnuplotRun, InterruptedFiguresCommandExits130) {
   const std::string bin = dir + "/bin", out = dir + "/out";
   fs::create_directories(bin);
   fs::create_symlink(GAITCONT_FAKE_GNUPLOT, bin + "/gnuplot");
-  const std::string path = bin + ":" + (std::getenv("PATH") ? std::getenv("PATH") : "/usr/bin:/bin");
+  const std::string path =
+      bin + ":" + (std::getenv("PATH") ? std::getenv("PATH") : "/usr/bin:/bin");
   const std::string mode = "GAITCONT_FAKE_GNUPLOT=hang";
   const std::string path_var = "PATH=" + path;
-  std::vector<char*> env = {const_cast<char*>(mode.c_str()), const_cast<char*>(path_var.c_str()), nullptr};
-  std::vector<std::string> args = {GAITCONT_CLI, "figures", "animation", "--steps", "1", "--out", out};
+  std::vector<char*> env = {const_cast<char*>(mode.c_str()), const_cast<char*>(path_var.c_str()),
+                            nullptr};
+  std::vector<std::string> args = {GAITCONT_CLI, "figures", "animation", "--steps",
+                                   "1",          "--out",   out};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

@@ -33,8 +33,10 @@ std::string MessageOf(const std::string& path) {
 
 TEST(InputFile, DevicesFifosDirectoriesAndLargeFilesAreRefused) {
   const std::string dir = TempDir("input_file");
-  EXPECT_NE(MessageOf("/dev/zero").find("character device"), std::string::npos) << MessageOf("/dev/zero");
-  EXPECT_NE(MessageOf("/dev/urandom").find("1 MiB"), std::string::npos) << MessageOf("/dev/urandom");
+  EXPECT_NE(MessageOf("/dev/zero").find("character device"), std::string::npos)
+      << MessageOf("/dev/zero");
+  EXPECT_NE(MessageOf("/dev/urandom").find("1 MiB"), std::string::npos)
+      << MessageOf("/dev/urandom");
   const std::string fifo = dir + "/fifo";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   const auto t0 = std::chrono::steady_clock::now();
@@ -43,7 +45,8 @@ TEST(InputFile, DevicesFifosDirectoriesAndLargeFilesAreRefused) {
   EXPECT_NE(MessageOf(dir).find("is a directory"), std::string::npos) << MessageOf(dir);
   const std::string big = dir + "/big.yaml";
   std::ofstream(big) << std::string(kMaxParameterFileBytes + 1, '#');
-  EXPECT_NE(MessageOf(big).find("larger than the limit of 1 MiB"), std::string::npos) << MessageOf(big);
+  EXPECT_NE(MessageOf(big).find("larger than the limit of 1 MiB"), std::string::npos)
+      << MessageOf(big);
   const std::string ok = dir + "/ok.yaml";
   std::ofstream(ok) << std::string(kMaxParameterFileBytes, '#');
   EXPECT_EQ(ReadInputFile(ok, "--params", "the parameter file", kMaxParameterFileBytes).size(),
@@ -60,8 +63,9 @@ TEST(InputFile, CommandLineParams) {
   struct Case {
     std::string path, says;
   };
-  for (const Case& c : {Case{"/dev/zero", "character device"}, Case{"/dev/urandom", "character device"},
-                        Case{fifo, "a FIFO"}, Case{dir, "is a directory"}, Case{big, "1 MiB"}}) {
+  for (const Case& c :
+       {Case{"/dev/zero", "character device"}, Case{"/dev/urandom", "character device"},
+        Case{fifo, "a FIFO"}, Case{dir, "is a directory"}, Case{big, "1 MiB"}}) {
     const CliResult r = RunCliArgs({"gait", "--params", c.path});
     EXPECT_EQ(r.exit_code, 2) << c.path << "\n" << r.out;
     EXPECT_NE(r.out.find("--params"), std::string::npos) << r.out;

@@ -43,9 +43,10 @@ void ExpectNothingWritten(const std::string& dir) {
 TEST(Interrupt, ContinuationStopsAndWritesNothing) {
   const std::string dir = TempDir("interrupt_continue");
   double s = 0;
-  const CliResult r = Interrupted("continue --param l_T --from 0 --to 1 --step 1e-6 --max-step 1e-6 --quiet --csv " +
-                                      dir + "/b.csv --json " + dir + "/b.json",
-                                  &s);
+  const CliResult r = Interrupted(
+      "continue --param l_T --from 0 --to 1 --step 1e-6 --max-step 1e-6 --quiet --csv " + dir +
+          "/b.csv --json " + dir + "/b.json",
+      &s);
   EXPECT_EQ(r.exit_code, 130) << r.out;
   EXPECT_NE(r.out.find("interrupted"), std::string::npos) << r.out;
   // 0.5 s to the signal, then a few map evaluations to wind down.

@@ -58,8 +58,8 @@ TEST(OutputFile, SymlinkStaysALinkAndItsTargetIsWritten) {
   const std::string dir = TempDir("output_symlink");
   fs::create_directories(dir + "/real");
   std::ofstream(dir + "/real/result.json") << "old";
-  fs::create_symlink("real/result.json", dir + "/link.json");     // relative
-  fs::create_symlink(dir + "/link.json", dir + "/link2.json");    // a link to the link
+  fs::create_symlink("real/result.json", dir + "/link.json");   // relative
+  fs::create_symlink(dir + "/link.json", dir + "/link2.json");  // a link to the link
   WriteFileAtomically(dir + "/link2.json", "new");
   EXPECT_TRUE(fs::is_symlink(dir + "/link.json"));
   EXPECT_TRUE(fs::is_symlink(dir + "/link2.json"));
@@ -81,7 +81,8 @@ TEST(OutputFile, PlantedLinkAtATemporaryNameIsNotFollowed) {
   std::ofstream(victim) << "precious";
   const std::string out = dir + "/out.json";
   // The names a writer could predict: <out>.tmp.<pid> and a few variants.
-  for (const std::string& name : {out + ".tmp." + std::to_string(::getpid()), out + ".tmp", dir + "/.out.json.tmp"}) {
+  for (const std::string& name :
+       {out + ".tmp." + std::to_string(::getpid()), out + ".tmp", dir + "/.out.json.tmp"}) {
     fs::create_symlink(victim, name);
   }
   CheckOutputPath(out, "--json");

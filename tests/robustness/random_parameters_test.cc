@@ -97,7 +97,9 @@ Tally Sample(const std::string& model, int count, std::uint64_t seed) {
     for (const auto& p : infos) values.emplace_back(p.name, near ? DrawNear(p, rng) : Draw(p, rng));
     std::vector<std::pair<std::string, std::string>> picks;
     for (const auto& c : choices) {
-      picks.emplace_back(c.name, c.values[std::uniform_int_distribution<std::size_t>(0, c.values.size() - 1)(rng)]);
+      picks.emplace_back(
+          c.name,
+          c.values[std::uniform_int_distribution<std::size_t>(0, c.values.size() - 1)(rng)]);
     }
     try {
       map->SetParameters(values, picks);
@@ -111,7 +113,8 @@ Tally Sample(const std::string& model, int count, std::uint64_t seed) {
     GaitOptions o;
     o.floquet_exact = true;
     const GaitResult g = SolveGait(*map, o);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     t.worst_seconds = std::max(t.worst_seconds, seconds);
     EXPECT_LT(seconds, kMaxSecondsPerCall) << model << " draw " << k << ": " << ParameterLine(*map);
     const std::string json = GaitReportJson(*map, g, {"newton", "exact"});
@@ -125,7 +128,8 @@ Tally Sample(const std::string& model, int count, std::uint64_t seed) {
       EXPECT_NE(f, nullptr);
       if (f == nullptr) continue;
       EXPECT_TRUE(f->ok) << f->message;
-      EXPECT_TRUE(std::isfinite(g.figures.speed) && std::isfinite(g.figures.period) && g.figures.period > 0);
+      EXPECT_TRUE(std::isfinite(g.figures.speed) && std::isfinite(g.figures.period) &&
+                  g.figures.period > 0);
       EXPECT_TRUE(std::isfinite(f->max_abs));
     } else {
       ++t.failed;

@@ -7,13 +7,13 @@
 #include <thread>
 #include <vector>
 
+#include "gaitcont/common/interrupt.h"
 #include "gaitcont/continuation/gait_finder.h"
 #include "gaitcont/internal/worker_pool.h"
+#include "gaitcont/io/specs.h"
 #include "gaitcont/models.h"
 #include "gaitcont/scan/grid.h"
 #include "gaitcont/scan/scan.h"
-#include "gaitcont/common/interrupt.h"
-#include "gaitcont/io/specs.h"
 
 namespace gaitcont {
 namespace {

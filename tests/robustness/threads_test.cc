@@ -47,7 +47,8 @@ CliResult Spawn(std::vector<std::string> all) {
     if (err == 0) {
       char buf[4096];
       ssize_t n;
-      while ((n = ::read(fds[0], buf, sizeof buf)) > 0) r.out.append(buf, static_cast<std::size_t>(n));
+      while ((n = ::read(fds[0], buf, sizeof buf)) > 0)
+        r.out.append(buf, static_cast<std::size_t>(n));
       int status = 0;
       ::waitpid(pid, &status, 0);
       r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
@@ -59,11 +60,12 @@ CliResult Spawn(std::vector<std::string> all) {
 
 // Runs gaitcont ARGS with the soft limit of `resource` set to `value` for the child only.
 CliResult RunWithLimit(int resource, rlim_t value, const std::vector<std::string>& args) {
-  rlimit old {};
+  rlimit old{};
   ::getrlimit(resource, &old);
   rlimit limit = old;
   limit.rlim_cur = value;
-  if (limit.rlim_max != RLIM_INFINITY && limit.rlim_max < limit.rlim_cur) limit.rlim_cur = limit.rlim_max;
+  if (limit.rlim_max != RLIM_INFINITY && limit.rlim_max < limit.rlim_cur)
+    limit.rlim_cur = limit.rlim_max;
   ::setrlimit(resource, &limit);
   std::vector<std::string> all = {GAITCONT_CLI};
   all.insert(all.end(), args.begin(), args.end());
@@ -80,8 +82,9 @@ CliResult RunWithHugeThreadStacks(const std::vector<std::string>& args) {
 TEST(Threads, ContinuationWhenNoThreadCanBeCreated) {
   const std::string dir = testing::TempDir("threads_continue");
   auto args = [&](const std::string& csv) {
-    return std::vector<std::string>{"continue", "--param", "l_T", "--from", "0.3",       "--to", "0.32",
-                                    "--for",    "R=0.2,0.3", "--threads", "2", "--quiet", "--csv", csv};
+    return std::vector<std::string>{"continue", "--param", "l_T",   "--from",    "0.3",
+                                    "--to",     "0.32",    "--for", "R=0.2,0.3", "--threads",
+                                    "2",        "--quiet", "--csv", csv};
   };
   const CliResult plain = testing::RunCliArgs(args(dir + "/plain.csv"));
   ASSERT_EQ(plain.exit_code, 0) << plain.out;
@@ -99,15 +102,16 @@ TEST(Threads, ScanWhoseCheckpointWriteFailsWhileWorkersRunEndsCleanly) {
   // SIGXFSZ is ignored (an ignored signal stays ignored in the child), so the write fails with
   // EFBIG instead of killing the process.
   const std::string dir = testing::TempDir("threads_fsize");
-  struct sigaction ignore {}, old {};
+  struct sigaction ignore {
+  }, old{};
   ignore.sa_handler = SIG_IGN;
   ::sigaction(SIGXFSZ, &ignore, &old);
-  const CliResult r = RunWithLimit(
-      RLIMIT_FSIZE, 2000,
-      {"scan", "--grid", "psi=-0.1:0.1:40,R=0.1:0.4:4", "--threads", "2", "--csv", dir + "/map.csv"});
+  const CliResult r = RunWithLimit(RLIMIT_FSIZE, 2000,
+                                   {"scan", "--grid", "psi=-0.1:0.1:40,R=0.1:0.4:4", "--threads",
+                                    "2", "--csv", dir + "/map.csv"});
   ::sigaction(SIGXFSZ, &old, nullptr);
-  EXPECT_GT(r.exit_code, 0) << r.out;     // a reported error ...
-  EXPECT_LT(r.exit_code, 128) << r.out;   // ... not a signal (abort would be -6)
+  EXPECT_GT(r.exit_code, 0) << r.out;    // a reported error ...
+  EXPECT_LT(r.exit_code, 128) << r.out;  // ... not a signal (abort would be -6)
   EXPECT_NE(r.out.find("File too large"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("terminate called"), std::string::npos) << r.out;
   EXPECT_FALSE(std::filesystem::exists(dir + "/map.csv"));  // no partial result as the result
@@ -120,10 +124,22 @@ TEST(Threads, MpiScanWhoseCheckpointWriteFailsEndsTheJobNamingTheError) {
   // shared-memory transport is left out (it needs files larger than the limit).
   if (std::system("command -v mpirun > /dev/null 2>&1") != 0) GTEST_SKIP() << "no mpirun";
   const std::string dir = testing::TempDir("threads_mpi_fsize");
-  std::vector<std::string> args = {"mpirun", "--allow-run-as-root", "--oversubscribe", "--mca",
-                                   "btl", "self,tcp", "-n", "2", GAITCONT_WITH_FILE_LIMIT, "2000",
-                                   GAITCONT_CLI, "scan", "--grid", "psi=-0.1:0.1:40,R=0.1:0.4:4",
-                                   "--csv", dir + "/map.csv"};
+  std::vector<std::string> args = {"mpirun",
+                                   "--allow-run-as-root",
+                                   "--oversubscribe",
+                                   "--mca",
+                                   "btl",
+                                   "self,tcp",
+                                   "-n",
+                                   "2",
+                                   GAITCONT_WITH_FILE_LIMIT,
+                                   "2000",
+                                   GAITCONT_CLI,
+                                   "scan",
+                                   "--grid",
+                                   "psi=-0.1:0.1:40,R=0.1:0.4:4",
+                                   "--csv",
+                                   dir + "/map.csv"};
   const CliResult r = Spawn(args);
   EXPECT_GT(r.exit_code, 0) << r.out;
   EXPECT_LT(r.exit_code, 128) << r.out;

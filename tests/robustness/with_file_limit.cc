@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
   struct sigaction ignore {};
   ignore.sa_handler = SIG_IGN;
   ::sigaction(SIGXFSZ, &ignore, nullptr);
-  rlimit limit {};
+  rlimit limit{};
   limit.rlim_cur = limit.rlim_max = static_cast<rlim_t>(std::strtoull(argv[1], nullptr, 10));
   if (::setrlimit(RLIMIT_FSIZE, &limit) != 0) {
     std::perror("with_file_limit: setrlimit");

@@ -71,9 +71,8 @@ TEST(ScanCliTest, StoppedRunResumesToTheSameBytesWithoutRecomputing) {
   EXPECT_EQ(other.exit_code, 2) << other.out;
   EXPECT_NE(other.out.find("gaitcont: error: --csv: the checkpoint"), std::string::npos)
       << other.out;
-  const CliResult fresh =
-      RunCli("scan --params " + TableOneFile() +
-             " --grid psi=-0.06:0.06:5,R=0.2:0.35:3 --fresh --csv " + csv);
+  const CliResult fresh = RunCli("scan --params " + TableOneFile() +
+                                 " --grid psi=-0.06:0.06:5,R=0.2:0.35:3 --fresh --csv " + csv);
   EXPECT_EQ(fresh.exit_code, 0) << fresh.out;
   EXPECT_EQ(fresh.out.find("resumed"), std::string::npos) << fresh.out;  // none kept
   EXPECT_NE(fresh.out.find("scan: 15/15 points"), std::string::npos) << fresh.out;

@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "gaitcont/studies/fig10_study.h"
+#include "gaitcont/io/specs.h"
 #include "gaitcont/models.h"
 #include "gaitcont/scan/scan.h"
-#include "gaitcont/io/specs.h"
+#include "gaitcont/studies/fig10_study.h"
 
 namespace gaitcont {
 namespace {

@@ -35,8 +35,9 @@ TEST(ScanCliTest, MpirunWithTwoRanksWritesTheSameBytesAsOneThread) {
   // LeakSanitizer (make asan) cannot name their unloaded modules to suppress them, so the two
   // ranks run without leak checking. Everything else of the scan is leak-checked in the
   // threaded tests.
-  const std::string cmd = std::string("ASAN_OPTIONS=detect_leaks=0 mpirun --allow-run-as-root --oversubscribe -n 2 ") +
-                          GAITCONT_CLI + " " + Scan(dir + "/mpi.csv") + " 2>&1";
+  const std::string cmd =
+      std::string("ASAN_OPTIONS=detect_leaks=0 mpirun --allow-run-as-root --oversubscribe -n 2 ") +
+      GAITCONT_CLI + " " + Scan(dir + "/mpi.csv") + " 2>&1";
   CliResult mpi;
   {
     FILE* p = ::popen(cmd.c_str(), "r");

@@ -17,8 +17,8 @@
 #include "cli/cli_test_util.h"
 #include "gaitcont/common/output_file.h"
 #include "gaitcont/io/scan_figures.h"
-#include "gaitcont/models.h"
 #include "gaitcont/io/specs.h"
+#include "gaitcont/models.h"
 
 namespace gaitcont {
 namespace {
@@ -299,7 +299,6 @@ TEST(ScanTest, BasinCountsStepsToTheGaitAndIsThreadIndependent) {
     }
   }
 }
-
 
 // Well-formed enough: every element closed in order (a minimal XML tag-balance parser).
 bool SvgIsWellFormed(const std::string& s, std::string* why) {

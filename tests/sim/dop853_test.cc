@@ -46,9 +46,7 @@ std::atomic<long> g_allocations{0};
   throw std::bad_alloc();
 }
 [[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
+[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace gaitcont::sim {
 namespace {
@@ -62,8 +60,7 @@ constexpr double kPi = std::numbers::pi;
 
 // x'' = -x as a first order system; exact: (cos t, -sin t) from (1, 0).
 struct Harmonic {
-  void operator()(const std::array<double, 2>& x, std::array<double, 2>& dx,
-                  double /*t*/) const {
+  void operator()(const std::array<double, 2>& x, std::array<double, 2>& dx, double /*t*/) const {
     dx[0] = x[1];
     dx[1] = -x[0];
   }
@@ -71,8 +68,7 @@ struct Harmonic {
 
 // Nonlinear pendulum theta'' = -sin(theta).
 struct Pendulum {
-  void operator()(const std::array<double, 2>& x, std::array<double, 2>& dx,
-                  double /*t*/) const {
+  void operator()(const std::array<double, 2>& x, std::array<double, 2>& dx, double /*t*/) const {
     dx[0] = x[1];
     dx[1] = -std::sin(x[0]);
   }
@@ -80,8 +76,7 @@ struct Pendulum {
 
 // Van der Pol oscillator, mu = 1 (non-stiff).
 struct VanDerPol {
-  void operator()(const std::array<double, 2>& x, std::array<double, 2>& dx,
-                  double /*t*/) const {
+  void operator()(const std::array<double, 2>& x, std::array<double, 2>& dx, double /*t*/) const {
     dx[0] = x[1];
     dx[1] = (1.0 - x[0] * x[0]) * x[1] - x[0];
   }
@@ -89,8 +84,7 @@ struct VanDerPol {
 
 // Kepler problem (GM = 1), state (q1, q2, p1, p2).
 struct Kepler {
-  void operator()(const std::array<double, 4>& x, std::array<double, 4>& dx,
-                  double /*t*/) const {
+  void operator()(const std::array<double, 4>& x, std::array<double, 4>& dx, double /*t*/) const {
     const double r2 = x[0] * x[0] + x[1] * x[1];
     const double r3 = r2 * std::sqrt(r2);
     dx[0] = x[2];
@@ -106,12 +100,9 @@ std::array<double, 4> KeplerPericentre(double e) {
   return {1.0 - e, 0.0, 0.0, std::sqrt((1.0 + e) / (1.0 - e))};
 }
 double KeplerEnergy(const std::array<double, 4>& x) {
-  return 0.5 * (x[2] * x[2] + x[3] * x[3]) -
-         1.0 / std::sqrt(x[0] * x[0] + x[1] * x[1]);
+  return 0.5 * (x[2] * x[2] + x[3] * x[3]) - 1.0 / std::sqrt(x[0] * x[0] + x[1] * x[1]);
 }
-double KeplerAngularMomentum(const std::array<double, 4>& x) {
-  return x[0] * x[3] - x[1] * x[2];
-}
+double KeplerAngularMomentum(const std::array<double, 4>& x) { return x[0] * x[3] - x[1] * x[2]; }
 
 // Wraps a problem and counts its evaluations (for odeint, which copies the
 // system, the counter lives outside).
@@ -127,8 +118,7 @@ struct Counted {
 };
 
 template <std::size_t N>
-double MaxAbsDiff(const std::array<double, N>& a,
-                  const std::array<double, N>& b) {
+double MaxAbsDiff(const std::array<double, N>& a, const std::array<double, N>& b) {
   double d = 0.0;
   for (std::size_t i = 0; i < N; ++i) d = std::max(d, std::abs(a[i] - b[i]));
   return d;
@@ -137,13 +127,11 @@ double MaxAbsDiff(const std::array<double, N>& a,
 // Integrates with Step() until t() >= t_end, then lands exactly on t_end with
 // a SingleStep from the last step's start. Returns false on failure.
 template <int N, class F>
-bool IntegrateTo(Dop853<N>& solver, F& f, double t_end,
-                 typename Dop853<N>::State& out) {
+bool IntegrateTo(Dop853<N>& solver, F& f, double t_end, typename Dop853<N>::State& out) {
   while (solver.t() < t_end) {
     if (!solver.Step(f)) return false;
   }
-  solver.SingleStep(f, solver.t_prev(), solver.x_prev(),
-                    t_end - solver.t_prev(), out);
+  solver.SingleStep(f, solver.t_prev(), solver.x_prev(), t_end - solver.t_prev(), out);
   return true;
 }
 
@@ -151,9 +139,8 @@ bool IntegrateTo(Dop853<N>& solver, F& f, double t_end,
 template <class S, class F>
 S OdeintRkf78(F f, S x, double t0, double t1) {
   odeint::integrate_adaptive(
-      odeint::make_controlled(1e-13, 1e-13,
-                              odeint::runge_kutta_fehlberg78<S>()),
-      f, x, t0, t1, 1e-3);
+      odeint::make_controlled(1e-13, 1e-13, odeint::runge_kutta_fehlberg78<S>()), f, x, t0, t1,
+      1e-3);
   return x;
 }
 
@@ -319,18 +306,14 @@ TEST(Dop853TableauTest, DenseOutputOrderConditions) {
   for (int j = 0; j < kStages; ++j) {
     r[2][j] = r[0][j] - (j == 12 ? 1.0 : 0.0) - r[1][j];
   }
-  r[3] = {T::kD41,   0,         0,         0,         0,         T::kD46,
-          T::kD47,   T::kD48,   T::kD49,   T::kD4_10, T::kD4_11, T::kD4_12,
-          T::kD4_13, T::kD4_14, T::kD4_15, T::kD4_16};
-  r[4] = {T::kD51,   0,         0,         0,         0,         T::kD56,
-          T::kD57,   T::kD58,   T::kD59,   T::kD5_10, T::kD5_11, T::kD5_12,
-          T::kD5_13, T::kD5_14, T::kD5_15, T::kD5_16};
-  r[5] = {T::kD61,   0,         0,         0,         0,         T::kD66,
-          T::kD67,   T::kD68,   T::kD69,   T::kD6_10, T::kD6_11, T::kD6_12,
-          T::kD6_13, T::kD6_14, T::kD6_15, T::kD6_16};
-  r[6] = {T::kD71,   0,         0,         0,         0,         T::kD76,
-          T::kD77,   T::kD78,   T::kD79,   T::kD7_10, T::kD7_11, T::kD7_12,
-          T::kD7_13, T::kD7_14, T::kD7_15, T::kD7_16};
+  r[3] = {T::kD41, 0,         0,         0,         0,         T::kD46,   T::kD47,   T::kD48,
+          T::kD49, T::kD4_10, T::kD4_11, T::kD4_12, T::kD4_13, T::kD4_14, T::kD4_15, T::kD4_16};
+  r[4] = {T::kD51, 0,         0,         0,         0,         T::kD56,   T::kD57,   T::kD58,
+          T::kD59, T::kD5_10, T::kD5_11, T::kD5_12, T::kD5_13, T::kD5_14, T::kD5_15, T::kD5_16};
+  r[5] = {T::kD61, 0,         0,         0,         0,         T::kD66,   T::kD67,   T::kD68,
+          T::kD69, T::kD6_10, T::kD6_11, T::kD6_12, T::kD6_13, T::kD6_14, T::kD6_15, T::kD6_16};
+  r[6] = {T::kD71, 0,         0,         0,         0,         T::kD76,   T::kD77,   T::kD78,
+          T::kD79, T::kD7_10, T::kD7_11, T::kD7_12, T::kD7_13, T::kD7_14, T::kD7_15, T::kD7_16};
   for (double s : {0.1, 0.25, 0.4, 0.5, 0.63, 0.8, 0.9, 1.0}) {
     // y = r1 + s(r2 + s1(r3 + s(r4 + s1(r5 + s(r6 + s1(r7 + s r8))))))
     Vec weights{};
@@ -340,8 +323,7 @@ TEST(Dop853TableauTest, DenseOutputOrderConditions) {
       for (int j = 0; j < kStages; ++j) weights[j] += prefactor * r[m][j];
     }
     for (std::size_t k = 0; k < trees.size(); ++k) {
-      EXPECT_NEAR(Dot(weights, trees[k].phi),
-                  std::pow(s, trees[k].order) / trees[k].gamma,
+      EXPECT_NEAR(Dot(weights, trees[k].phi), std::pow(s, trees[k].order) / trees[k].gamma,
                   kOrderConditionTol)
           << "s=" << s << " tree " << k;
     }
@@ -357,8 +339,7 @@ constexpr double kRoundOffTol = 1e-14;
 // x_k' = k t^(k-1), k = 0..9: x_k = t^k. Quadrature order 8 of the weights
 // makes degrees <= 8 exact; degree 9 must not be (sum b c^8 - 1/9 = 2.7e-5).
 struct Monomials {
-  void operator()(const std::array<double, 10>& /*x*/,
-                  std::array<double, 10>& dx, double t) const {
+  void operator()(const std::array<double, 10>& /*x*/, std::array<double, 10>& dx, double t) const {
     for (int k = 0; k < 10; ++k) dx[k] = k * std::pow(t, k - 1);
     dx[0] = 0.0;
   }
@@ -374,8 +355,7 @@ TEST(Dop853Test, IntegratesPolynomialsOfDegreeEightExactly) {
   std::array<double, 10> x1;
   solver.SingleStep(f, t0, x0, h, x1);
   for (int k = 0; k <= 8; ++k) {
-    EXPECT_NEAR(x1[k], std::pow(t0 + h, k), kRoundOffTol * std::pow(1.5, k))
-        << "degree " << k;
+    EXPECT_NEAR(x1[k], std::pow(t0 + h, k), kRoundOffTol * std::pow(1.5, k)) << "degree " << k;
   }
   EXPECT_GT(std::abs(x1[9] - std::pow(t0 + h, 9)), 1e-5);  // 9 * 2.7e-5
   EXPECT_EQ(solver.rhs_evaluations(), 12);
@@ -384,8 +364,7 @@ TEST(Dop853Test, IntegratesPolynomialsOfDegreeEightExactly) {
 // Autonomous chain x_1' = x_2, ..., x_8' = x_9, x_9' = 0: the solution is a
 // polynomial of degree 8 in t; exactness exercises the A matrix, not only b.
 struct Chain {
-  void operator()(const std::array<double, 9>& x, std::array<double, 9>& dx,
-                  double /*t*/) const {
+  void operator()(const std::array<double, 9>& x, std::array<double, 9>& dx, double /*t*/) const {
     for (int k = 0; k < 8; ++k) dx[k] = x[k + 1];
     dx[8] = 0.0;
   }
@@ -416,8 +395,7 @@ TEST(Dop853Test, IntegratesPolynomialChainExactly) {
 
 // Global error of n fixed SingleSteps over [0, t_end].
 template <int N, class F>
-std::array<double, N> FixedSteps(F& f, std::array<double, N> x, double t_end,
-                                 int n) {
+std::array<double, N> FixedSteps(F& f, std::array<double, N> x, double t_end, int n) {
   Dop853<N> solver;
   const double h = t_end / n;
   for (int i = 0; i < n; ++i) solver.SingleStep(f, i * h, x, h, x);
@@ -439,8 +417,7 @@ TEST(Dop853Test, HarmonicOscillatorErrorScalesAsH8) {
   }
   for (std::size_t i = 0; i + 1 < errors.size(); ++i) {
     const double order = std::log2(errors[i] / errors[i + 1]);
-    std::printf("harmonic: e=%.3e -> %.3e, order %.3f\n", errors[i],
-                errors[i + 1], order);
+    std::printf("harmonic: e=%.3e -> %.3e, order %.3f\n", errors[i], errors[i + 1], order);
     EXPECT_GT(order, kMinOrder);
     EXPECT_LT(order, kMaxOrder);
   }
@@ -452,8 +429,7 @@ TEST(Dop853Test, HarmonicOscillatorErrorScalesAsH8) {
 // of different order compete, so the order is the least-squares slope of
 // log(error) over n = 8..48 steps, where errors fall from 2e-7 to 1e-13.
 struct ForcedPendulum {
-  void operator()(const std::array<double, 2>& x, std::array<double, 2>& dx,
-                  double t) const {
+  void operator()(const std::array<double, 2>& x, std::array<double, 2>& dx, double t) const {
     dx[0] = x[1];
     dx[1] = -std::sin(x[0]) + 0.5 * std::cos(1.3 * t) * x[0] * x[1];
   }
@@ -510,8 +486,7 @@ TEST(Dop853Test, HarmonicOscillatorMatchesClosedForm) {
   ASSERT_TRUE(IntegrateTo(solver, f, t_end, x));
   EXPECT_NEAR(x[0], 1.0, kAgreementTol);
   EXPECT_NEAR(x[1], 0.0, kAgreementTol);
-  const std::array<double, 2> ref =
-      OdeintRkf78(f, std::array<double, 2>{1.0, 0.0}, 0.0, t_end);
+  const std::array<double, 2> ref = OdeintRkf78(f, std::array<double, 2>{1.0, 0.0}, 0.0, t_end);
   EXPECT_LT(MaxAbsDiff(x, ref), kAgreementTol);
 }
 
@@ -527,13 +502,11 @@ TEST(Dop853Test, KeplerOrbitMatchesOdeintAndClosedForm) {
   std::printf(
       "kepler: |dop853 - x0| = %.3e, |dop853 - rkf78| = %.3e, "
       "steps %ld (+%ld rejected)\n",
-      MaxAbsDiff(x, x0), MaxAbsDiff(x, ref), solver.accepted_steps(),
-      solver.rejected_steps());
+      MaxAbsDiff(x, x0), MaxAbsDiff(x, ref), solver.accepted_steps(), solver.rejected_steps());
   EXPECT_LT(MaxAbsDiff(x, x0), kAgreementTol);
   EXPECT_LT(MaxAbsDiff(x, ref), kAgreementTol);
   EXPECT_NEAR(KeplerEnergy(x), KeplerEnergy(x0), kAgreementTol);
-  EXPECT_NEAR(KeplerAngularMomentum(x), KeplerAngularMomentum(x0),
-              kAgreementTol);
+  EXPECT_NEAR(KeplerAngularMomentum(x), KeplerAngularMomentum(x0), kAgreementTol);
 }
 
 TEST(Dop853Test, PendulumAndVanDerPolMatchOdeint) {
@@ -570,8 +543,7 @@ TEST(Dop853Test, IntegratesBackwardWithNegativeInitialStep) {
   while (solver.t() > -5.0) ASSERT_TRUE(solver.Step(f));
   EXPECT_LT(solver.t_prev(), 0.0);
   std::array<double, 2> x;
-  solver.SingleStep(f, solver.t_prev(), solver.x_prev(), -5.0 - solver.t_prev(),
-                    x);
+  solver.SingleStep(f, solver.t_prev(), solver.x_prev(), -5.0 - solver.t_prev(), x);
   EXPECT_NEAR(x[0], std::cos(-5.0), kAgreementTol);
   EXPECT_NEAR(x[1], -std::sin(-5.0), kAgreementTol);
 }
@@ -587,16 +559,15 @@ TEST(Dop853Test, HonoursMaxStepAndCountsEvaluations) {
     ASSERT_TRUE(solver.Step(f));
     // t() - t_prev() carries the rounding error of t() (a few ulp of |t|).
     EXPECT_LE(solver.t() - solver.t_prev(),
-              0.05 + 4.0 * std::numeric_limits<double>::epsilon() *
-                         std::abs(solver.t()));
+              0.05 + 4.0 * std::numeric_limits<double>::epsilon() * std::abs(solver.t()));
     EXPECT_LE(solver.step_size(), 0.05);
   }
   EXPECT_EQ(solver.accepted_steps(), 300);
   // Hairer's count: 11 new stages per trial plus the FSAL stage per accepted.
   EXPECT_EQ(solver.rhs_evaluations(),
             2 + 12 * solver.accepted_steps() + 11 * solver.rejected_steps());
-  std::printf("e=0.9 kepler: %ld accepted, %ld rejected\n",
-              solver.accepted_steps(), solver.rejected_steps());
+  std::printf("e=0.9 kepler: %ld accepted, %ld rejected\n", solver.accepted_steps(),
+              solver.rejected_steps());
   EXPECT_GT(solver.rejected_steps(), 0);
   std::array<double, 4> x;
   solver.Interpolate(f, 0.5 * (solver.t_prev() + solver.t()), x);
@@ -620,19 +591,17 @@ TEST(Dop853Test, DenseOutputMatchesExactSolution) {
     ASSERT_TRUE(solver.Step(f));
     const double t = solver.t();
     max_node_error = std::max(
-        max_node_error, MaxAbsDiff(solver.x(), std::array<double, 2>{
-                                                   std::cos(t), -std::sin(t)}));
+        max_node_error, MaxAbsDiff(solver.x(), std::array<double, 2>{std::cos(t), -std::sin(t)}));
     for (double s : {0.13, 0.37, 0.5, 0.71, 0.94}) {
       const double ts = solver.t_prev() + s * (solver.t() - solver.t_prev());
       std::array<double, 2> x;
       solver.Interpolate(f, ts, x);
-      max_dense_error = std::max(
-          max_dense_error,
-          MaxAbsDiff(x, std::array<double, 2>{std::cos(ts), -std::sin(ts)}));
+      max_dense_error = std::max(max_dense_error,
+                                 MaxAbsDiff(x, std::array<double, 2>{std::cos(ts), -std::sin(ts)}));
     }
   }
-  std::printf("dense output: max error %.3e (at nodes %.3e), %ld steps\n",
-              max_dense_error, max_node_error, solver.accepted_steps());
+  std::printf("dense output: max error %.3e (at nodes %.3e), %ld steps\n", max_dense_error,
+              max_node_error, solver.accepted_steps());
   // The 7th order extension's local error is of the size of the tolerance;
   // on top of it comes the global error at the nodes.
   constexpr double kDenseTol = 1e-9;  // 10 * tol over ~3 periods
@@ -665,8 +634,8 @@ TEST(Dop853Test, DenseOutputErrorScalesAsSeventhOrderExtension) {
     for (double h : {2.0, 1.0, 0.5}) errors.push_back(DenseErrorOneStep(h, s));
     for (std::size_t i = 0; i + 1 < errors.size(); ++i) {
       const double order = std::log2(errors[i] / errors[i + 1]);
-      std::printf("dense s=%.1f: e=%.3e -> %.3e, local order %.3f\n", s,
-                  errors[i], errors[i + 1], order);
+      std::printf("dense s=%.1f: e=%.3e -> %.3e, local order %.3f\n", s, errors[i], errors[i + 1],
+                  order);
       EXPECT_GT(order, kMinOrder);
       EXPECT_LT(order, kMaxOrder);
     }
@@ -686,8 +655,7 @@ TEST(Dop853Test, DenseOutputReproducesStepEndpoints) {
     EXPECT_EQ(x, solver.x_prev());  // s = 0 exactly
     solver.Interpolate(f, solver.t(), x);
     for (int k = 0; k < 2; ++k) {
-      EXPECT_NEAR(x[k], solver.x()[k],
-                  kRoundOffTol * std::max(1.0, std::abs(solver.x()[k])));
+      EXPECT_NEAR(x[k], solver.x()[k], kRoundOffTol * std::max(1.0, std::abs(solver.x()[k])));
     }
   }
 }
@@ -729,9 +697,8 @@ TEST(Dop853Test, FewerRhsEvaluationsThanOdeintDopri5) {
 
   long dopri5_count = 0;
   S y = x0;
-  odeint::integrate_adaptive(
-      odeint::make_controlled(kTol, kTol, odeint::runge_kutta_dopri5<S>()),
-      Counted<Kepler>{Kepler{}, &dopri5_count}, y, 0.0, t_end, 1e-3);
+  odeint::integrate_adaptive(odeint::make_controlled(kTol, kTol, odeint::runge_kutta_dopri5<S>()),
+                             Counted<Kepler>{Kepler{}, &dopri5_count}, y, 0.0, t_end, 1e-3);
   std::printf(
       "RHS evaluations at tol %.0e: dop853 %ld, odeint dopri5 %ld "
       "(|dop853 - x0| = %.2e, |dopri5 - x0| = %.2e)\n",
@@ -744,8 +711,7 @@ TEST(Dop853Test, FewerRhsEvaluationsThanOdeintDopri5) {
 
 TEST(Dop853Test, BlowUpMakesStepReturnFalse) {
   struct BlowUp {  // x' = x^2, x(0) = 1: x = 1/(1-t), singular at t = 1
-    void operator()(const std::array<double, 1>& x, std::array<double, 1>& dx,
-                    double /*t*/) const {
+    void operator()(const std::array<double, 1>& x, std::array<double, 1>& dx, double /*t*/) const {
       dx[0] = x[0] * x[0];
     }
   } f;
@@ -757,8 +723,8 @@ TEST(Dop853Test, BlowUpMakesStepReturnFalse) {
     ASSERT_LT(++steps, 100000) << "did not stop";
     last_good = solver;
   }
-  std::printf("blow-up: stopped at t = %.15f, x = %.3e after %d steps\n",
-              solver.t(), solver.x()[0], steps);
+  std::printf("blow-up: stopped at t = %.15f, x = %.3e after %d steps\n", solver.t(), solver.x()[0],
+              steps);
   // The numerical solution blows up within ~tolerance of t = 1 (here it
   // reaches 1 + 8e-12 with x ~ 1e13), where the step size underflows.
   EXPECT_NEAR(solver.t(), 1.0, 1e-9);
@@ -783,8 +749,7 @@ TEST(Dop853Test, BlowUpMakesStepReturnFalse) {
 
 TEST(Dop853Test, NanFromRhsIsRejectedThenReported) {
   struct Nan {  // x' = sqrt(1 - t): NaN for t > 1
-    void operator()(const std::array<double, 1>& /*x*/,
-                    std::array<double, 1>& dx, double t) const {
+    void operator()(const std::array<double, 1>& /*x*/, std::array<double, 1>& dx, double t) const {
       dx[0] = std::sqrt(1.0 - t);
     }
   } f;
@@ -795,8 +760,7 @@ TEST(Dop853Test, NanFromRhsIsRejectedThenReported) {
   EXPECT_LE(solver.t(), 1.0);
   EXPECT_TRUE(std::isfinite(solver.x()[0]));
   // Exact x = (2/3)(1 - (1-t)^1.5); the tolerance controls the error.
-  EXPECT_NEAR(solver.x()[0],
-              2.0 / 3.0 * (1.0 - std::pow(1.0 - solver.t(), 1.5)), 1e-8);
+  EXPECT_NEAR(solver.x()[0], 2.0 / 3.0 * (1.0 - std::pow(1.0 - solver.t(), 1.5)), 1e-8);
 }
 
 TEST(Dop853Test, DoesNotAllocate) {

@@ -164,12 +164,14 @@ TEST(HybridStep, SingularityIsLocated) {
 // A start on the singularity (thetadot_H = 0, where the flow is 0/0) fails at t = 0.
 TEST(HybridStep, StartOnTheSingularityFailsAtOnce) {
   const TorsoBiped model(WithControl(Control::kUvpdw));
-  const StepRecord r = SimulateStep(model, model.Embed(Section(-0.2, 1.0, 1.0)), IntegratorOptions{});
+  const StepRecord r =
+      SimulateStep(model, model.Embed(Section(-0.2, 1.0, 1.0)), IntegratorOptions{});
   EXPECT_EQ(r.outcome, StepOutcome::kControllerSingularity) << r.message;
   EXPECT_EQ(r.duration, 0.0);
   EXPECT_TRUE(AllFinite(r.x_minus));
   // Past it (thetadot_H < 0) likewise.
-  const StepRecord r2 = SimulateStep(model, model.Embed(Section(-0.2, 1.0, 1.5)), IntegratorOptions{});
+  const StepRecord r2 =
+      SimulateStep(model, model.Embed(Section(-0.2, 1.0, 1.5)), IntegratorOptions{});
   EXPECT_EQ(r2.outcome, StepOutcome::kControllerSingularity) << r2.message;
   EXPECT_EQ(r2.duration, 0.0);
 }
@@ -179,12 +181,14 @@ TEST(HybridStep, StartOnTheSingularityFailsAtOnce) {
 TEST(HybridStep, PassiveWalkerFallsBackward) {
   const TorsoBiped model(WithControl(Control::kPassive));
   for (const IntegrationMethod m : {IntegrationMethod::kDop853, IntegrationMethod::kDopri5}) {
-    const StepRecord r = SimulateStep(model, model.Embed(Section(-0.2, 0.1, -0.1)), Options(1e-11, m));
+    const StepRecord r =
+        SimulateStep(model, model.Embed(Section(-0.2, 0.1, -0.1)), Options(1e-11, m));
     EXPECT_EQ(r.outcome, StepOutcome::kFall) << r.message;
     EXPECT_GT(r.duration, 0.0);
     EXPECT_LT(r.duration, IntegratorOptions{}.max_time);
     ASSERT_TRUE(AllFinite(r.x_minus));
-    EXPECT_NEAR(r.x_minus[0], -std::numbers::pi / 2, 1e-10);  // backward, located to the event tolerance
+    EXPECT_NEAR(r.x_minus[0], -std::numbers::pi / 2,
+                1e-10);  // backward, located to the event tolerance
     EXPECT_NE(r.message.find("pi/2"), std::string::npos) << r.message;
   }
 }
@@ -274,9 +278,10 @@ TEST(HybridStep, StepJacobianMatchesCentralDifferences) {
     TorsoBipedParams p;
     Section z;
   };
-  for (const Case& c : {Case{"TableI", TorsoBipedParams{}, Section(-0.2, 1.0, -0.9)},
-                        Case{"Other", test_util::OtherParams(), Section(-0.15, 0.8, -0.8)},
-                        Case{"TableI passive", WithControl(Control::kPassive), Section(-0.2, 1.0, -0.9)}}) {
+  for (const Case& c :
+       {Case{"TableI", TorsoBipedParams{}, Section(-0.2, 1.0, -0.9)},
+        Case{"Other", test_util::OtherParams(), Section(-0.15, 0.8, -0.8)},
+        Case{"TableI passive", WithControl(Control::kPassive), Section(-0.2, 1.0, -0.9)}}) {
     const TorsoBiped model(c.p);
     const IntegratorOptions o = Options(kTightRtol);
     const State x0 = model.Embed(c.z);

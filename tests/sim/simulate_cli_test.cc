@@ -18,8 +18,8 @@
 namespace gaitcont {
 namespace {
 
-using ::testing::HasSubstr;
 using testing::CliResult;
+using ::testing::HasSubstr;
 using testing::RunCli;
 using testing::TableOneFile;
 using testing::TempDir;
@@ -44,16 +44,15 @@ std::vector<std::vector<std::string>> ReadCsv(const std::string& path) {
 TEST(SimulateCli, ThreeStepsWriteCsvAndJson) {
   const std::string dir = TempDir("simulate_three_steps");
   const std::string csv = dir + "/walk.csv", json = dir + "/walk.json";
-  const CliResult r = RunCli("simulate --params " + TableOneFile() + " --steps 3 --csv " + csv +
-                             " --json " + json);
+  const CliResult r =
+      RunCli("simulate --params " + TableOneFile() + " --steps 3 --csv " + csv + " --json " + json);
   ASSERT_EQ(r.exit_code, 0) << r.out;
   EXPECT_THAT(r.out, HasSubstr("All 3 steps completed"));
 
   const auto rows = ReadCsv(csv);
   ASSERT_GT(rows.size(), 50u);
   EXPECT_EQ(rows[0], (std::vector<std::string>{"t", "theta1", "theta2", "theta3", "dtheta1",
-                                                "dtheta2", "dtheta3", "u1", "u2", "E", "Xg",
-                                                "Zg"}));
+                                               "dtheta2", "dtheta3", "u1", "u2", "E", "Xg", "Zg"}));
   const double psi = TorsoBipedParams{}.psi;
   double t_prev = -1;
   for (std::size_t k = 1; k < rows.size(); ++k) {
@@ -98,12 +97,12 @@ TEST(SimulateCli, TooSlowStartExitsThreeWithTheOutcome) {
 }
 
 TEST(SimulateCli, BadSetExitsTwoNamingTheField) {
-  for (const auto& [set, field] : std::vector<std::pair<std::string, std::string>>{
-           {"m=-1", "parameter m = -1"},
-           {"m=abc", "--set m"},
-           {"foo=1", "'foo'"},
-           {"control=foo", "control"},
-           {"R=2", "parameter R = 2"}}) {
+  for (const auto& [set, field] :
+       std::vector<std::pair<std::string, std::string>>{{"m=-1", "parameter m = -1"},
+                                                        {"m=abc", "--set m"},
+                                                        {"foo=1", "'foo'"},
+                                                        {"control=foo", "control"},
+                                                        {"R=2", "parameter R = 2"}}) {
     const CliResult r = RunCli("simulate --params " + TableOneFile() + " --set " + set);
     EXPECT_EQ(r.exit_code, 2) << set << "\n" << r.out;
     EXPECT_THAT(r.out, HasSubstr(field)) << set;

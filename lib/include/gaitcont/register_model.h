@@ -30,7 +30,7 @@
 #define GAITCONT_PLUGIN_INTERFACE 2
 #define GAITCONT_PLUGIN_STRINGIFY_(x) #x
 #define GAITCONT_PLUGIN_STRINGIFY(x) GAITCONT_PLUGIN_STRINGIFY_(x)
-#define GAITCONT_PLUGIN_ABI                                                                 \
+#define GAITCONT_PLUGIN_ABI \
   "gaitcont " GAITCONT_PLUGIN_STRINGIFY(GAITCONT_VERSION_MAJOR) "." GAITCONT_PLUGIN_STRINGIFY( \
       GAITCONT_VERSION_MINOR) " plugin-interface " GAITCONT_PLUGIN_STRINGIFY(                  \
       GAITCONT_PLUGIN_INTERFACE) " gxx-abi " GAITCONT_PLUGIN_STRINGIFY(__GXX_ABI_VERSION)   \
@@ -39,11 +39,11 @@
 #define GAITCONT_PLUGIN_EXPORT __attribute__((visibility("default")))
 
 // The entry point of a plugin; the body that follows registers its models into `registry`.
-#define GAITCONT_PLUGIN(registry)                                                          \
-  extern "C" GAITCONT_PLUGIN_EXPORT const char* gaitcont_plugin_abi() {                    \
-    return GAITCONT_PLUGIN_ABI;                                                            \
-  }                                                                                        \
-  extern "C" GAITCONT_PLUGIN_EXPORT void gaitcont_register_models(                         \
+#define GAITCONT_PLUGIN(registry)                                       \
+  extern "C" GAITCONT_PLUGIN_EXPORT const char* gaitcont_plugin_abi() { \
+    return GAITCONT_PLUGIN_ABI;                                         \
+  }                                                                     \
+  extern "C" GAITCONT_PLUGIN_EXPORT void gaitcont_register_models(      \
       ::gaitcont::ModelRegistry& registry)
 
 namespace gaitcont {
@@ -52,8 +52,8 @@ namespace gaitcont {
 // Choices().
 template <HybridModel M>
 ModelInfo InfoOf(std::string description) {
-  return {M::kName,           std::move(description), M::SectionDescription(),
-          M::SectionNames(),  M::Params::Info(),      M::Params::Choices(),
+  return {M::kName,          std::move(description), M::SectionDescription(),
+          M::SectionNames(), M::Params::Info(),      M::Params::Choices(),
           "built-in"};
 }
 

@@ -53,11 +53,13 @@ std::string ReadInputFile(const std::string& path, std::string_view label, std::
     throw fail(fmt::format("cannot open {} ({})", what, std::strerror(errno)));
   }
   struct stat st {};
-  if (::fstat(d.fd, &st) != 0) throw fail(fmt::format("cannot read {} ({})", what, std::strerror(errno)));
-  if (S_ISDIR(st.st_mode)) throw fail(fmt::format("{} is a directory: allowed a regular file", what));
+  if (::fstat(d.fd, &st) != 0)
+    throw fail(fmt::format("cannot read {} ({})", what, std::strerror(errno)));
+  if (S_ISDIR(st.st_mode))
+    throw fail(fmt::format("{} is a directory: allowed a regular file", what));
   if (!S_ISREG(st.st_mode)) {
-    throw fail(fmt::format("{} is {}: allowed a regular file of at most {}", what, KindOf(st.st_mode),
-                           ByteLimitText(max_bytes)));
+    throw fail(fmt::format("{} is {}: allowed a regular file of at most {}", what,
+                           KindOf(st.st_mode), ByteLimitText(max_bytes)));
   }
   auto too_large = [&] {
     return fail(fmt::format("{} is larger than the limit of {}", what, ByteLimitText(max_bytes)));

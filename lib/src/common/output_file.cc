@@ -140,13 +140,14 @@ AtomicFile::AtomicFile(const std::string& path) : path_(path) {
     // A device, FIFO or socket (or an open file named by /dev/stdout): written in place,
     // never replaced by a regular file.
     fd_ = ::open(target_.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY);
-    if (fd_ < 0) throw std::runtime_error(fmt::format("cannot write '{}' ({})", path, Reason(errno)));
+    if (fd_ < 0)
+      throw std::runtime_error(fmt::format("cannot write '{}' ({})", path, Reason(errno)));
     return;
   }
   fd_ = MakeTemp(target_, &tmp_);
   if (fd_ < 0) {
-    throw std::runtime_error(fmt::format("cannot create a temporary file beside '{}' ({})", path,
-                                         Reason(errno)));
+    throw std::runtime_error(
+        fmt::format("cannot create a temporary file beside '{}' ({})", path, Reason(errno)));
   }
   const mode_t mode = exists ? (st.st_mode & 07777) : (0644 & ~Umask());
   if (::fchmod(fd_, mode) != 0) {
@@ -174,7 +175,8 @@ void AtomicFile::Commit() {
   if (tmp_.empty()) {
     const int fd = fd_;
     fd_ = -1;
-    if (::close(fd) != 0) throw std::runtime_error(fmt::format("write to '{}' failed ({})", path_, Reason(errno)));
+    if (::close(fd) != 0)
+      throw std::runtime_error(fmt::format("write to '{}' failed ({})", path_, Reason(errno)));
     return;
   }
   if (::fsync(fd_) != 0) {
@@ -182,7 +184,8 @@ void AtomicFile::Commit() {
   }
   const int fd = fd_;
   fd_ = -1;
-  if (::close(fd) != 0) throw std::runtime_error(fmt::format("write to '{}' failed ({})", tmp_, Reason(errno)));
+  if (::close(fd) != 0)
+    throw std::runtime_error(fmt::format("write to '{}' failed ({})", tmp_, Reason(errno)));
   if (::rename(tmp_.c_str(), target_.c_str()) != 0) {
     throw std::runtime_error(
         fmt::format("cannot rename '{}' to '{}' ({})", tmp_, target_, Reason(errno)));

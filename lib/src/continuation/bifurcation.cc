@@ -13,13 +13,20 @@ namespace gaitcont {
 
 std::string_view ToString(BranchEventType type) {
   switch (type) {
-    case BranchEventType::kFold: return "fold";
-    case BranchEventType::kPeriodDoubling: return "period_doubling";
-    case BranchEventType::kNeimarkSacker: return "neimark_sacker";
-    case BranchEventType::kSingularity: return "singularity";
-    case BranchEventType::kFall: return "fall";
-    case BranchEventType::kNoHeelStrike: return "no_heel_strike";
-    case BranchEventType::kEnd: return "end";
+    case BranchEventType::kFold:
+      return "fold";
+    case BranchEventType::kPeriodDoubling:
+      return "period_doubling";
+    case BranchEventType::kNeimarkSacker:
+      return "neimark_sacker";
+    case BranchEventType::kSingularity:
+      return "singularity";
+    case BranchEventType::kFall:
+      return "fall";
+    case BranchEventType::kNoHeelStrike:
+      return "no_heel_strike";
+    case BranchEventType::kEnd:
+      return "end";
   }
   return "unknown";
 }
@@ -44,10 +51,14 @@ bool IsBifurcation(BranchEventType type) {
 
 BranchEventType EventTypeOfFailure(StepOutcome outcome) {
   switch (outcome) {
-    case StepOutcome::kControllerSingularity: return BranchEventType::kSingularity;
-    case StepOutcome::kFall: return BranchEventType::kFall;
-    case StepOutcome::kNoHeelStrike: return BranchEventType::kNoHeelStrike;
-    default: return BranchEventType::kEnd;
+    case StepOutcome::kControllerSingularity:
+      return BranchEventType::kSingularity;
+    case StepOutcome::kFall:
+      return BranchEventType::kFall;
+    case StepOutcome::kNoHeelStrike:
+      return BranchEventType::kNoHeelStrike;
+    default:
+      return BranchEventType::kEnd;
   }
 }
 
@@ -87,12 +98,18 @@ Multiplier CriticalMultiplier(BranchEventType type, const std::vector<Multiplier
   for (const Multiplier& m : multipliers) {
     double d = std::numeric_limits<double>::infinity();
     switch (type) {
-      case BranchEventType::kFold: d = std::hypot(m.re - 1.0, m.im); break;
-      case BranchEventType::kPeriodDoubling: d = std::hypot(m.re + 1.0, m.im); break;
+      case BranchEventType::kFold:
+        d = std::hypot(m.re - 1.0, m.im);
+        break;
+      case BranchEventType::kPeriodDoubling:
+        d = std::hypot(m.re + 1.0, m.im);
+        break;
       case BranchEventType::kNeimarkSacker:
         if (m.im > 0.0) d = std::abs(m.abs - 1.0);
         break;
-      default: d = std::abs(m.abs - 1.0); break;
+      default:
+        d = std::abs(m.abs - 1.0);
+        break;
     }
     if (d < best_distance) {
       best_distance = d;

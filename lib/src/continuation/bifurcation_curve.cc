@@ -30,8 +30,10 @@ Matrix DefiningMatrix(CurveKind kind, const SectionMatrix& DP) {
   const Eigen::Index n = DP.rows();
   const Matrix I = Matrix::Identity(n, n);
   switch (kind) {
-    case CurveKind::kFold: return Matrix(DP) - I;
-    case CurveKind::kPeriodDoubling: return Matrix(DP) + I;
+    case CurveKind::kFold:
+      return Matrix(DP) - I;
+    case CurveKind::kPeriodDoubling:
+      return Matrix(DP) + I;
     case CurveKind::kNeimarkSacker: {
       const Matrix B = BialternateSquare(DP);
       return B - Matrix::Identity(B.rows(), B.cols());
@@ -52,8 +54,7 @@ bool IsComplex(const Multiplier& m) { return std::abs(m.im) > 1e-9 * std::max(1.
 
 class Curve {
  public:
-  Curve(const ReturnMap& map, const CurveOptions& o)
-      : work_(map.Clone()), o_(o), n_(map.dim()) {}
+  Curve(const ReturnMap& map, const CurveOptions& o) : work_(map.Clone()), o_(o), n_(map.dim()) {}
 
   long evaluations() const { return evaluations_; }
 
@@ -327,15 +328,15 @@ class Curve {
             end.termination = CurveTermination::kPhysicalEnd;
             end.outcome = failure_outcome_;
             end.message = fmt::format("the curve ends at {} = {}, {} = {}: {}", o_.parameter,
-                                      FormatDouble(u[n_]), o_.parameter2,
-                                      FormatDouble(u[n_ + 1]), failure_message_);
+                                      FormatDouble(u[n_]), o_.parameter2, FormatDouble(u[n_ + 1]),
+                                      failure_message_);
           } else {
             end.termination = CurveTermination::kCorrectorFailed;
-            end.message = fmt::format(
-                "the corrector fails beyond {} = {}, {} = {} (step below {}){}", o_.parameter,
-                FormatDouble(u[n_]), o_.parameter2, FormatDouble(u[n_ + 1]),
-                FormatDouble(o_.min_step),
-                failure_message_.empty() ? "" : ": last failure: " + failure_message_);
+            end.message =
+                fmt::format("the corrector fails beyond {} = {}, {} = {} (step below {}){}",
+                            o_.parameter, FormatDouble(u[n_]), o_.parameter2,
+                            FormatDouble(u[n_ + 1]), FormatDouble(o_.min_step),
+                            failure_message_.empty() ? "" : ": last failure: " + failure_message_);
           }
           return end;
         }
@@ -382,9 +383,9 @@ class Curve {
       }
       if (bound) {
         end.termination = CurveTermination::kReachedBounds;
-        end.message = fmt::format("reached {} = {}",
-                                  bound->first == n_ + 1 ? o_.parameter2 : o_.parameter,
-                                  FormatDouble(bound->second));
+        end.message =
+            fmt::format("reached {} = {}", bound->first == n_ + 1 ? o_.parameter2 : o_.parameter,
+                        FormatDouble(bound->second));
         return end;
       }
       u = *next;
@@ -434,13 +435,20 @@ class Curve {
 
 int Severity(CurveTermination t) {
   switch (t) {
-    case CurveTermination::kReachedBounds: return 0;
-    case CurveTermination::kResonance: return 1;
-    case CurveTermination::kPhysicalEnd: return 2;
-    case CurveTermination::kMaxPoints: return 3;
-    case CurveTermination::kCorrectorFailed: return 4;
-    case CurveTermination::kInterrupted: return 5;
-    case CurveTermination::kStartFailed: return 6;
+    case CurveTermination::kReachedBounds:
+      return 0;
+    case CurveTermination::kResonance:
+      return 1;
+    case CurveTermination::kPhysicalEnd:
+      return 2;
+    case CurveTermination::kMaxPoints:
+      return 3;
+    case CurveTermination::kCorrectorFailed:
+      return 4;
+    case CurveTermination::kInterrupted:
+      return 5;
+    case CurveTermination::kStartFailed:
+      return 6;
   }
   return 6;
 }
@@ -455,13 +463,14 @@ CurveSummary ContinueBifurcationCurve(const ReturnMap& map, const CurveStart& st
     (void)map.GetParameter(name);  // throws std::invalid_argument naming the known ones
   }
   if (start.z.size() != map.dim() || !start.z.allFinite() || !std::isfinite(start.p1)) {
-    throw std::invalid_argument(fmt::format(
-        "curve start: a finite {} and {} finite section coordinates", options.parameter,
-        map.dim()));
+    throw std::invalid_argument(
+        fmt::format("curve start: a finite {} and {} finite section coordinates", options.parameter,
+                    map.dim()));
   }
   if (options.kind == CurveKind::kNeimarkSacker && map.dim() < 2) {
-    throw std::invalid_argument("--from-event ns: a Neimark-Sacker curve needs a section of "
-                                "at least two dimensions");
+    throw std::invalid_argument(
+        "--from-event ns: a Neimark-Sacker curve needs a section of "
+        "at least two dimensions");
   }
   const auto t0 = Clock::now();
   CurveSummary s;
@@ -476,14 +485,14 @@ CurveSummary ContinueBifurcationCurve(const ReturnMap& map, const CurveStart& st
     return std::move(s);
   };
   if (!(p2 >= options.from2 && p2 <= options.to2)) {
-    throw std::invalid_argument(fmt::format(
-        "--from2/--to2: the start's {} = {} lies outside [{}, {}]", options.parameter2,
-        FormatDouble(p2), FormatDouble(options.from2), FormatDouble(options.to2)));
+    throw std::invalid_argument(
+        fmt::format("--from2/--to2: the start's {} = {} lies outside [{}, {}]", options.parameter2,
+                    FormatDouble(p2), FormatDouble(options.from2), FormatDouble(options.to2)));
   }
   const std::optional<Eigen::VectorXd> u0 = curve.CorrectStart(start, p2, &why);
   if (!u0) {
-    s.termination = InterruptRequested() ? CurveTermination::kInterrupted
-                                         : CurveTermination::kStartFailed;
+    s.termination =
+        InterruptRequested() ? CurveTermination::kInterrupted : CurveTermination::kStartFailed;
     s.message = why;
     return finish();
   }

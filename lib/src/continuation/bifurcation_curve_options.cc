@@ -15,9 +15,12 @@ namespace gaitcont {
 
 std::string_view ToString(CurveKind kind) {
   switch (kind) {
-    case CurveKind::kFold: return "fold";
-    case CurveKind::kPeriodDoubling: return "pd";
-    case CurveKind::kNeimarkSacker: return "ns";
+    case CurveKind::kFold:
+      return "fold";
+    case CurveKind::kPeriodDoubling:
+      return "pd";
+    case CurveKind::kNeimarkSacker:
+      return "ns";
   }
   return "unknown";
 }
@@ -32,22 +35,32 @@ CurveKind CurveKindFromString(std::string_view text, std::string_view field) {
 
 BranchEventType EventTypeOf(CurveKind kind) {
   switch (kind) {
-    case CurveKind::kFold: return BranchEventType::kFold;
-    case CurveKind::kPeriodDoubling: return BranchEventType::kPeriodDoubling;
-    case CurveKind::kNeimarkSacker: return BranchEventType::kNeimarkSacker;
+    case CurveKind::kFold:
+      return BranchEventType::kFold;
+    case CurveKind::kPeriodDoubling:
+      return BranchEventType::kPeriodDoubling;
+    case CurveKind::kNeimarkSacker:
+      return BranchEventType::kNeimarkSacker;
   }
   return BranchEventType::kEnd;
 }
 
 std::string_view ToString(CurveTermination termination) {
   switch (termination) {
-    case CurveTermination::kReachedBounds: return "reached_bounds";
-    case CurveTermination::kPhysicalEnd: return "physical_end";
-    case CurveTermination::kResonance: return "resonance";
-    case CurveTermination::kCorrectorFailed: return "corrector_failed";
-    case CurveTermination::kMaxPoints: return "max_points";
-    case CurveTermination::kStartFailed: return "start_failed";
-    case CurveTermination::kInterrupted: return "interrupted";
+    case CurveTermination::kReachedBounds:
+      return "reached_bounds";
+    case CurveTermination::kPhysicalEnd:
+      return "physical_end";
+    case CurveTermination::kResonance:
+      return "resonance";
+    case CurveTermination::kCorrectorFailed:
+      return "corrector_failed";
+    case CurveTermination::kMaxPoints:
+      return "max_points";
+    case CurveTermination::kStartFailed:
+      return "start_failed";
+    case CurveTermination::kInterrupted:
+      return "interrupted";
   }
   return "unknown";
 }

@@ -22,10 +22,11 @@ std::string CurveSummary::BriefReport() const {
     lo2 = std::min(lo2, p.p2);
     hi2 = std::max(hi2, p.p2);
   }
-  return fmt::format("{} curve in ({}, {}): {} points, {} in [{:.6g}, {:.6g}], {} in [{:.6g}, "
-                     "{:.6g}] ({})",
-                     ToString(kind), parameter, parameter2, points.size(), parameter, lo1, hi1,
-                     parameter2, lo2, hi2, ToString(termination));
+  return fmt::format(
+      "{} curve in ({}, {}): {} points, {} in [{:.6g}, {:.6g}], {} in [{:.6g}, "
+      "{:.6g}] ({})",
+      ToString(kind), parameter, parameter2, points.size(), parameter, lo1, hi1, parameter2, lo2,
+      hi2, ToString(termination));
 }
 
 std::string CurveSummary::FullReport() const {

@@ -15,17 +15,28 @@ namespace gaitcont {
 
 std::string_view ToString(BranchTermination t) {
   switch (t) {
-    case BranchTermination::kReachedTo: return "reached_to";
-    case BranchTermination::kReachedFrom: return "reached_from";
-    case BranchTermination::kStopEvent: return "stop_event";
-    case BranchTermination::kPhysicalEnd: return "physical_end";
-    case BranchTermination::kStepFailed: return "step_failed";
-    case BranchTermination::kStepTooSmall: return "step_too_small";
-    case BranchTermination::kTurningPoint: return "turning_point";
-    case BranchTermination::kMaxPoints: return "max_points";
-    case BranchTermination::kStartFailed: return "start_failed";
-    case BranchTermination::kSwitchFailed: return "switch_failed";
-    case BranchTermination::kNotRun: return "not_run";
+    case BranchTermination::kReachedTo:
+      return "reached_to";
+    case BranchTermination::kReachedFrom:
+      return "reached_from";
+    case BranchTermination::kStopEvent:
+      return "stop_event";
+    case BranchTermination::kPhysicalEnd:
+      return "physical_end";
+    case BranchTermination::kStepFailed:
+      return "step_failed";
+    case BranchTermination::kStepTooSmall:
+      return "step_too_small";
+    case BranchTermination::kTurningPoint:
+      return "turning_point";
+    case BranchTermination::kMaxPoints:
+      return "max_points";
+    case BranchTermination::kStartFailed:
+      return "start_failed";
+    case BranchTermination::kSwitchFailed:
+      return "switch_failed";
+    case BranchTermination::kNotRun:
+      return "not_run";
   }
   return "unknown";
 }
@@ -56,9 +67,9 @@ std::string BranchSummary::BriefReport() const {
 }
 
 std::string BranchSummary::FullReport() const {
-  std::string out = fmt::format(
-      "Branch {} (period {}) in {} from {} to {}, method {}\n", label, period, parameter,
-      FormatDouble(from), FormatDouble(to), ToString(method));
+  std::string out =
+      fmt::format("Branch {} (period {}) in {} from {} to {}, method {}\n", label, period,
+                  parameter, FormatDouble(from), FormatDouble(to), ToString(method));
   if (!origin.empty()) out += "  origin        " + origin + "\n";
   for (const auto& [name, value] : settings) {
     out += fmt::format("  setting       {} = {}\n", name, FormatDouble(value));
@@ -67,17 +78,15 @@ std::string BranchSummary::FullReport() const {
                      start_solve.BriefReport());
   out += fmt::format("  points        {} ({} rejected steps)\n", points.size(), rejected_steps);
   for (const auto& e : events) {
-    out += fmt::format("  {:<15} {} = {:.12g} (bracket {:.1e}){}{}\n", ToString(e.type),
-                       parameter, e.parameter, e.bracket,
-                       IsBifurcation(e.type)
-                           ? fmt::format(", critical multiplier {:+.6f} {:+.6f}i", e.critical.re,
-                                         e.critical.im)
-                           : "",
+    out += fmt::format("  {:<15} {} = {:.12g} (bracket {:.1e}){}{}\n", ToString(e.type), parameter,
+                       e.parameter, e.bracket,
+                       IsBifurcation(e.type) ? fmt::format(", critical multiplier {:+.6f} {:+.6f}i",
+                                                           e.critical.re, e.critical.im)
+                                             : "",
                        e.message.empty() ? "" : ": " + e.message);
   }
   out += fmt::format("  toward to     {}: {}\n", ToString(termination), message);
-  out += fmt::format("  toward from   {}: {}\n", ToString(backward_termination),
-                     backward_message);
+  out += fmt::format("  toward from   {}: {}\n", ToString(backward_termination), backward_message);
   out += fmt::format("  evaluations   {} of P, {} of P with DP; {:.3f} s\n", map_evaluations,
                      jacobian_evaluations, seconds);
   return out;
@@ -135,8 +144,7 @@ void ReportStart(const ContinuationOptions& o, const Point& start) {
   o.progress(pr);
 }
 
-void Assemble(Continuer& c, const Point& start, const Leg& back, const Leg& fwd,
-              BranchSummary* s) {
+void Assemble(Continuer& c, const Point& start, const Leg& back, const Leg& fwd, BranchSummary* s) {
   const int nb = static_cast<int>(back.points.size());
   // Backward events: leg position k lies between leg points k-1 and k (k = 0: the start);
   // merged, leg point j (start = 0) has index nb - j.

@@ -50,8 +50,8 @@ BranchSummary ContinuePeriodDoubled(const ReturnMap& map, const BranchEvent& eve
   BranchSummary s = internal::NewSummary(options);
   s.start = event.parameter;
   s.period = 2 * MapIterations(map);
-  s.origin = fmt::format("period doubling at {} = {}", options.parameter,
-                         FormatDouble(event.parameter));
+  s.origin =
+      fmt::format("period doubling at {} = {}", options.parameter, FormatDouble(event.parameter));
   auto fail = [&](std::string why) {
     internal::EndAtStart(&s, BranchTermination::kSwitchFailed, event.parameter,
                          "branch switching failed: " + why);
@@ -90,9 +90,9 @@ BranchSummary ContinuePeriodDoubled(const ReturnMap& map, const BranchEvent& eve
   if (!c1.Plain(start.y.head(n), start.p, &once, &f)) return fail(f.message);
   const double separation = (once - start.y.head(n)).lpNorm<Eigen::Infinity>();
   if (separation < kPeriodTwoSeparation * options.switch_offset) {
-    return fail(fmt::format(
-        "the corrector returned to the period-1 gait (||P(z) - z|| = {:.2e} < {:.2e})",
-        separation, kPeriodTwoSeparation * options.switch_offset));
+    return fail(
+        fmt::format("the corrector returned to the period-1 gait (||P(z) - z|| = {:.2e} < {:.2e})",
+                    separation, kPeriodTwoSeparation * options.switch_offset));
   }
   s.start = start.p;
   s.start_solve.termination = FixedPointTermination::kConverged;

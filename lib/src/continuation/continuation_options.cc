@@ -57,9 +57,9 @@ bool ContinuationOptions::IsValid(std::string* why) const {
   const double h0 = initial_step > 0 ? initial_step : std::min(range / 50, hmax);
   const double hmin = min_step > 0 ? min_step : 1e-9 * range;
   if (!(hmin <= h0 && h0 <= hmax)) {
-    return fail(fmt::format(
-        "steps must satisfy min_step <= initial_step <= max_step: got {} <= {} <= {}",
-        FormatDouble(hmin), FormatDouble(h0), FormatDouble(hmax)));
+    return fail(
+        fmt::format("steps must satisfy min_step <= initial_step <= max_step: got {} <= {} <= {}",
+                    FormatDouble(hmin), FormatDouble(h0), FormatDouble(hmax)));
   }
   if (!finite_nonneg(parameter_scale))
     return fail(fmt::format("parameter_scale = {} is out of range: allowed >= 0 (0: automatic)",
@@ -70,11 +70,11 @@ bool ContinuationOptions::IsValid(std::string* why) const {
     return fail(fmt::format("max_corrector_iterations = {} is out of range: allowed 1..100",
                             max_corrector_iterations));
   if (!(residual_tolerance > 0 && std::isfinite(residual_tolerance)))
-    return fail(fmt::format("residual_tolerance = {} is out of range: allowed > 0",
-                            residual_tolerance));
+    return fail(
+        fmt::format("residual_tolerance = {} is out of range: allowed > 0", residual_tolerance));
   if (!(max_turn > 0 && max_turn <= M_PI / 2))
-    return fail(fmt::format("max_turn = {} is out of range: allowed 0 < max_turn <= pi/2",
-                            max_turn));
+    return fail(
+        fmt::format("max_turn = {} is out of range: allowed 0 < max_turn <= pi/2", max_turn));
   if (!(event_tolerance > 0 && std::isfinite(event_tolerance)))
     return fail(fmt::format("event_tolerance = {} is out of range: allowed > 0", event_tolerance));
   if (!(end_tolerance >= 0 && std::isfinite(end_tolerance)))
@@ -84,8 +84,8 @@ bool ContinuationOptions::IsValid(std::string* why) const {
     return fail(fmt::format("fd_relative_step = {} is out of range: allowed 0 <= h < 0.1",
                             fd_relative_step));
   if (!(switch_offset > 0 && switch_offset < 1))
-    return fail(fmt::format("switch_offset = {} is out of range: allowed 0 < offset < 1",
-                            switch_offset));
+    return fail(
+        fmt::format("switch_offset = {} is out of range: allowed 0 < offset < 1", switch_offset));
   std::string inner;
   if (!start_solver.IsValid(&inner)) return fail("start_solver: " + inner);
   return true;
@@ -104,21 +104,20 @@ void CheckAgainstMap(const ReturnMap& map, const ContinuationOptions& o) {
     if (i.name == o.parameter) info = &i;
   }
   if (info == nullptr) {
-    throw std::invalid_argument(fmt::format(
-        "continuation parameter '{}' is not a parameter of model {}: one of {}", o.parameter,
-        map.model_name(), known));
+    throw std::invalid_argument(
+        fmt::format("continuation parameter '{}' is not a parameter of model {}: one of {}",
+                    o.parameter, map.model_name(), known));
   }
   for (auto [field, v] : {std::pair<const char*, double>{"from", o.from}, {"to", o.to}}) {
     if (!info->Admits(v)) {
-      throw std::invalid_argument(fmt::format("continuation {}: {} = {} is out of range: {}",
-                                              field, o.parameter, FormatDouble(v),
-                                              info->RangeText()));
+      throw std::invalid_argument(fmt::format("continuation {}: {} = {} is out of range: {}", field,
+                                              o.parameter, FormatDouble(v), info->RangeText()));
     }
   }
   if (o.start_solver.initial_guess && o.start_solver.initial_guess->size() != map.dim()) {
-    throw std::invalid_argument(fmt::format(
-        "continuation start_solver.initial_guess has {} entries; model {} needs {}",
-        o.start_solver.initial_guess->size(), map.model_name(), map.dim()));
+    throw std::invalid_argument(
+        fmt::format("continuation start_solver.initial_guess has {} entries; model {} needs {}",
+                    o.start_solver.initial_guess->size(), map.model_name(), map.dim()));
   }
 }
 

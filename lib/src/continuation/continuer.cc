@@ -130,8 +130,7 @@ bool Continuer::Plain(const SectionVector& z, double p, SectionVector* out, Fail
   if (!r.ok()) {
     f->kind = Failure::kStep;
     f->outcome = r.outcome;
-    f->message = fmt::format("a finite-difference step in {} failed: {}", o_.parameter,
-                             r.message);
+    f->message = fmt::format("a finite-difference step in {} failed: {}", o_.parameter, r.message);
     return false;
   }
   *out = r.z_next;

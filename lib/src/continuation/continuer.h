@@ -35,9 +35,8 @@ using BMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxBorder
 
 // Test functions, in this order, at every point.
 constexpr int kTestFold = 0, kTestPeriodDoubling = 1, kTestNeimarkSacker = 2, kTests = 3;
-constexpr BranchEventType kTestTypes[kTests] = {BranchEventType::kFold,
-                                               BranchEventType::kPeriodDoubling,
-                                               BranchEventType::kNeimarkSacker};
+constexpr BranchEventType kTestTypes[kTests] = {
+    BranchEventType::kFold, BranchEventType::kPeriodDoubling, BranchEventType::kNeimarkSacker};
 
 // A point y = (z, q), q = p / sigma, with what the corrector and the tests need there.
 struct Point {
@@ -47,8 +46,8 @@ struct Point {
   bool has_dp = false;
   SectionMatrix DP;
   double input_work = 0.0;  // from the central differences in p (see Figures)
-  SectionVector F;   // P(z) - z
-  SectionVector Fq;  // dF/dq = sigma dP/dp
+  SectionVector F;          // P(z) - z
+  SectionVector Fq;         // dF/dq = sigma dP/dp
   double residual = 0.0;
   BVec tangent;
   std::vector<Multiplier> multipliers;
@@ -158,9 +157,8 @@ class Continuer {
   void Analyse(Point* pt) const;
 
   // The corrector (corrector.cc).
-  bool CorrectFrom(const BVec& y_start, const BVec& y_pred, const BVec& c,
-                   const SectionVector& Fq0, const BVec& orient, Point* out, Failure* f,
-                   bool full = false);
+  bool CorrectFrom(const BVec& y_start, const BVec& y_pred, const BVec& c, const SectionVector& Fq0,
+                   const BVec& orient, Point* out, Failure* f, bool full = false);
   void Directions(const Point& base, BVec* d, BVec* c) const;
   bool PointAt(const Point& base, double s, Point* out, Failure* f, const Point* prev = nullptr);
   bool PointAtBound(const Point& base, const BVec& beyond, double qb, Point* out, Failure* f);
@@ -209,8 +207,7 @@ void EndAtStart(BranchSummary* s, BranchTermination t, double p, std::string mes
 void ReportStart(const ContinuationOptions& o, const Point& start);
 // Fills the summary's points (their figures computed by c, in branch order), events and
 // terminations from the legs: the backward leg reversed, the start, the forward leg.
-void Assemble(Continuer& c, const Point& start, const Leg& back, const Leg& fwd,
-              BranchSummary* s);
+void Assemble(Continuer& c, const Point& start, const Leg& back, const Leg& fwd, BranchSummary* s);
 double SecondsSince(Clock::time_point t0);
 
 }  // namespace gaitcont::internal

@@ -54,8 +54,8 @@ bool Continuer::CorrectFrom(const BVec& y_start, const BVec& y_pred, const BVec&
     if (k >= o_.max_corrector_iterations) {
       f->kind = Failure::kCorrector;
       f->message = fmt::format(
-          "the corrector did not converge in {} iterations (||P(z) - z|| = {:.2e} > {:.1e})",
-          k, pt.residual, o_.residual_tolerance);
+          "the corrector did not converge in {} iterations (||P(z) - z|| = {:.2e} > {:.1e})", k,
+          pt.residual, o_.residual_tolerance);
       return false;
     }
     if (full) {
@@ -81,8 +81,8 @@ bool Continuer::CorrectFrom(const BVec& y_start, const BVec& y_pred, const BVec&
     const double norm = dy.lpNorm<Eigen::Infinity>();
     if (!std::isfinite(norm) || norm > 2.0 * last_norm) {
       f->kind = Failure::kCorrector;
-      f->message = fmt::format("the corrector diverges (update {:.2e} after {:.2e})", norm,
-                               last_norm);
+      f->message =
+          fmt::format("the corrector diverges (update {:.2e} after {:.2e})", norm, last_norm);
       return false;
     }
     last_norm = norm;

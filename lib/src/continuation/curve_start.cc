@@ -33,7 +33,8 @@ std::optional<CurveStart> LocateCurveStart(const ReturnMap& map, CurveKind kind,
   o.parameter = parameter;
   o.from = from;
   o.to = to;
-  if (std::isfinite(from) && std::isfinite(to)) o.start = DefaultBranchStart(map, parameter, from, to);
+  if (std::isfinite(from) && std::isfinite(to))
+    o.start = DefaultBranchStart(map, parameter, from, to);
   o.stop_at = {EventTypeOf(kind)};
   std::string bad;
   if (!o.IsValid(&bad)) throw std::invalid_argument(bad);

@@ -41,8 +41,7 @@ bool Continuer::HandleEvents(const Point& base, const Point& next, double s_next
   });
   const int position = static_cast<int>(leg->points.size()) + 1;
   for (auto& e : found) {
-    const bool stop =
-        std::find(o_.stop_at.begin(), o_.stop_at.end(), e.type) != o_.stop_at.end();
+    const bool stop = std::find(o_.stop_at.begin(), o_.stop_at.end(), e.type) != o_.stop_at.end();
     leg->events.push_back({e, position});
     if (stop) {
       BranchEvent end = std::move(e);
@@ -75,15 +74,13 @@ BranchEvent Continuer::EventAt(BranchEventType type, const Point& pt) {
 
 // Locates the zero of test k between base (s = 0) and next (s = s1) by the Illinois
 // method on s; false when the sign change is not an event of that kind.
-bool Continuer::Locate(const Point& base, const Point& next, double s1, int k,
-                       BranchEvent* out) {
+bool Continuer::Locate(const Point& base, const Point& next, double s1, int k, BranchEvent* out) {
   double a = 0.0, b = s1, ga = base.tests[k], gb = next.tests[k];
   Point best = std::abs(ga) < std::abs(gb) ? base : next;
   int side = 0;
   const double tol = o_.event_tolerance;
   int iterations = 0;
-  for (; iterations < 60 && std::abs(b - a) * sigma_ > tol && ga != 0 && gb != 0;
-       ++iterations) {
+  for (; iterations < 60 && std::abs(b - a) * sigma_ > tol && ga != 0 && gb != 0; ++iterations) {
     double s = (a * gb - b * ga) / (gb - ga);
     if (!(s > a && s < b)) s = 0.5 * (a + b);
     Point pt;
@@ -114,13 +111,12 @@ bool Continuer::Locate(const Point& base, const Point& next, double s1, int k,
   e.bracket = (ga == 0 || gb == 0) ? 0.0 : std::abs(b - a) * sigma_;
   e.located = e.bracket <= tol;
   if (!e.located) {
-    e.message = fmt::format("not located: bracket {:.2e} after {} iterations", e.bracket,
-                            iterations);
+    e.message =
+        fmt::format("not located: bracket {:.2e} after {} iterations", e.bracket, iterations);
   }
   if (type == BranchEventType::kNeimarkSacker) {
     // A neutral saddle (two real multipliers with product 1) also changes this sign.
-    if (!(e.critical.im > 0.0 &&
-          std::abs(e.critical.abs - 1.0) < kNeimarkSackerModulusTolerance)) {
+    if (!(e.critical.im > 0.0 && std::abs(e.critical.abs - 1.0) < kNeimarkSackerModulusTolerance)) {
       return false;
     }
   }
@@ -133,8 +129,7 @@ bool Continuer::Locate(const Point& base, const Point& next, double s1, int k,
 // the branch), then a verification step well beyond the located boundary. When that step
 // succeeds the first failure came from the predictor, not from the branch: not ended, and
 // `last` is the verification point.
-Continuer::Boundary Continuer::LocateBoundary(const Point& base, double h,
-                                              const Failure& failure) {
+Continuer::Boundary Continuer::LocateBoundary(const Point& base, double h, const Failure& failure) {
   Boundary b;
   b.last = base;
   b.failure = failure;
@@ -169,8 +164,7 @@ Continuer::Boundary Continuer::LocateBoundary(const Point& base, double h,
 
 // The end of a leg at `last`, beyond which the step fails (within `bracket`): named by the
 // failure when it is physical, else an `end` with kStepFailed.
-void Continuer::EndPhysical(Leg* leg, const Point& last, double bracket,
-                            const Failure& failure) {
+void Continuer::EndPhysical(Leg* leg, const Point& last, double bracket, const Failure& failure) {
   const BranchEventType type =
       failure.physical() ? EventTypeOfFailure(failure.outcome) : BranchEventType::kEnd;
   BranchEvent e = EventAt(type, last);
@@ -182,8 +176,8 @@ void Continuer::EndPhysical(Leg* leg, const Point& last, double bracket,
   e.message = fmt::format("{}; the last gait has period {:.6g} and monitor minimum {:.3g}",
                           failure.message, e.figures.period, e.figures.thetaH_dot_min);
   leg->termination = e.termination;
-  leg->message = fmt::format("the step fails beyond {} = {} (bracket {:.1e}): {}",
-                             o_.parameter, FormatDouble(e.parameter), e.bracket, e.message);
+  leg->message = fmt::format("the step fails beyond {} = {} (bracket {:.1e}): {}", o_.parameter,
+                             FormatDouble(e.parameter), e.bracket, e.message);
   leg->events.push_back({std::move(e), static_cast<int>(leg->points.size()) + 1});
 }
 

@@ -12,17 +12,17 @@
 #include <stdexcept>
 #include <tuple>
 
-#include "gaitcont/continuation/branch.h"
-#include "gaitcont/continuation/homotopy_map.h"
 #include "gait_homotopy.h"
 #include "gaitcont/common/interrupt.h"
+#include "gaitcont/continuation/branch.h"
+#include "gaitcont/continuation/homotopy_map.h"
 
 namespace gaitcont {
 
 namespace {
 
-using internal::ChoiceValues;
 using internal::Choices;
+using internal::ChoiceValues;
 using internal::Followed;
 using internal::FollowPath;
 using internal::HomotopyOptions;
@@ -59,8 +59,8 @@ class Finder {
         const HomotopySource& src = *o_.source;
         Attempt(GaitStrategy::kHomotopy, "from " + src.name,
                 [&](std::string* why, std::string* end) {
-                  return Homotopy(Restrict(NumericValues(map_), src.values), src.values, src.z,
-                                  why, end);
+                  return Homotopy(Restrict(NumericValues(map_), src.values), src.values, src.z, why,
+                                  end);
                 });
         if (Done()) return Finish();
       }
@@ -85,17 +85,15 @@ class Finder {
                     *why = rs.message;
                     return false;
                   }
-                  return Homotopy(Restrict(NumericValues(map_), ref.values), ref.values, rs.z,
-                                  why, end);
+                  return Homotopy(Restrict(NumericValues(map_), ref.values), ref.values, rs.z, why,
+                                  end);
                 });
         if (Done()) return Finish();
       }
     }
     if (o_.warmup) {
       Attempt(GaitStrategy::kWarmup, "walking from the default start",
-              [&](std::string* why, std::string*) {
-        return Walk(std::nullopt, why);
-      });
+              [&](std::string* why, std::string*) { return Walk(std::nullopt, why); });
       if (Done()) return Finish();
     }
     if (o_.multistart) {
@@ -105,11 +103,10 @@ class Finder {
       int k = 0;
       for (double f : kFactors) {
         ++k;
-        Attempt(GaitStrategy::kMultiStart,
-                fmt::format("start {} of {} (default start x {})", k, std::size(kFactors), f),
-                [&](std::string* why, std::string*) {
-                  return Walk(SectionVector(f * start), why);
-                });
+        Attempt(
+            GaitStrategy::kMultiStart,
+            fmt::format("start {} of {} (default start x {})", k, std::size(kFactors), f),
+            [&](std::string* why, std::string*) { return Walk(SectionVector(f * start), why); });
         if (Done()) return Finish();
       }
     }
@@ -188,9 +185,10 @@ class Finder {
     // input vanishes (phi -> 0), not a walking gait. Gaits at a branch's singular end keep
     // minima of 1e-4 and more (docs/continuation.md); 1e-9 is far below them.
     if (s.record.ok() && s.record.min_monitor < 1e-9) {
-      *why = fmt::format("{}{}converged to a standstill, not a walking gait (the monitor's minimum "
-                         "over the step is {:.3g}, the edge of viability)",
-                         what, *what ? ": " : "", s.record.min_monitor);
+      *why = fmt::format(
+          "{}{}converged to a standstill, not a walking gait (the monitor's minimum "
+          "over the step is {:.3g}, the edge of viability)",
+          what, *what ? ": " : "", s.record.min_monitor);
       last_ = std::move(s);
       return false;
     }
@@ -236,8 +234,8 @@ class Finder {
                                const std::vector<Values>& path) {
     Followed out;
     if (o_.period != 2 || path.size() != 1) {
-      out.message = o_.period != 2 ? "homotopy to period-k gaits needs k = 2"
-                                   : "not tried for period 2";
+      out.message =
+          o_.period != 2 ? "homotopy to period-k gaits needs k = 2" : "not tried for period 2";
       return out;
     }
     HomotopyReturnMap h(map_.Clone(), from, path.back());
@@ -264,9 +262,9 @@ class Finder {
                                   h.DescribeAt(e->parameter));
         return out;
       }
-      failures += fmt::format("{}the period-2 branch from {} ends ({}): {}",
-                              failures.empty() ? "" : "; ", h.DescribeAt(e->parameter),
-                              ToString(b2.termination), b2.message);
+      failures +=
+          fmt::format("{}the period-2 branch from {} ends ({}): {}", failures.empty() ? "" : "; ",
+                      h.DescribeAt(e->parameter), ToString(b2.termination), b2.message);
     }
     out.message = failures.empty() ? "no located period doubling on the way" : failures;
     return out;
@@ -344,8 +342,7 @@ GaitResult FindGait(const ReturnMap& map, const GaitFinderOptions& options) {
   }
   if (options.source && options.source->z.size() != map.dim()) {
     throw std::invalid_argument(fmt::format("homotopy source has {} entries; model {} needs {}",
-                                            options.source->z.size(), map.model_name(),
-                                            map.dim()));
+                                            options.source->z.size(), map.model_name(), map.dim()));
   }
   const auto t0 = Clock::now();
   Finder finder(map, options);

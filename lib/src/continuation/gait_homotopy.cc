@@ -101,7 +101,8 @@ std::string LegFailure(const HomotopyReturnMap& h, const BranchSummary& b,
 
 Values NumericValues(const ReturnMap& map) {
   Values v;
-  for (const auto& info : map.parameter_info()) v.emplace_back(info.name, map.GetParameter(info.name));
+  for (const auto& info : map.parameter_info())
+    v.emplace_back(info.name, map.GetParameter(info.name));
   return v;
 }
 
@@ -143,8 +144,12 @@ ReferenceSolve SolveReference(const ReturnMap& target, const ReferenceGait& ref,
   static std::mutex mutex;
   static std::map<ReferenceKey, ReferenceSolve> cache;
   const IntegratorOptions& io = target.integrator();
-  const ReferenceKey key{std::string(target.model_name()), ref.name,
-                         static_cast<int>(io.method),  io.rtol, io.atol, io.max_time,
+  const ReferenceKey key{std::string(target.model_name()),
+                         ref.name,
+                         static_cast<int>(io.method),
+                         io.rtol,
+                         io.atol,
+                         io.max_time,
                          user.residual_tolerance};
   {
     const std::lock_guard<std::mutex> lock(mutex);
@@ -219,15 +224,16 @@ Followed FollowPath(const ReturnMap& target, const Values& from, const SectionVe
       return out;
     }
     for (const BranchEvent* e : b.EventsOf(BranchEventType::kFold)) {
-      folds_passed += fmt::format("{}{}", folds_passed.empty() ? "" : "; ", h.DescribeAt(e->parameter));
+      folds_passed +=
+          fmt::format("{}{}", folds_passed.empty() ? "" : "; ", h.DescribeAt(e->parameter));
     }
     z = b.points.back().z;
     at = next;
   }
   out.ok = true;
   out.z = z;
-  out.message = folds_passed.empty() ? "no fold on the way"
-                                     : fmt::format("passed folds at {}", folds_passed);
+  out.message =
+      folds_passed.empty() ? "no fold on the way" : fmt::format("passed folds at {}", folds_passed);
   return out;
 }
 

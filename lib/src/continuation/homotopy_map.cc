@@ -14,9 +14,9 @@ HomotopyReturnMap::HomotopyReturnMap(std::unique_ptr<ReturnMap> base, Values fro
   }
   for (std::size_t i = 0; i < from_.size(); ++i) {
     if (from_[i].first != to_[i].first) {
-      throw std::invalid_argument(fmt::format(
-          "HomotopyReturnMap: parameter {} of one end is '{}', of the other '{}'", i,
-          from_[i].first, to_[i].first));
+      throw std::invalid_argument(
+          fmt::format("HomotopyReturnMap: parameter {} of one end is '{}', of the other '{}'", i,
+                      from_[i].first, to_[i].first));
     }
     (void)base_->GetParameter(from_[i].first);  // throws for an unknown name
   }
@@ -71,8 +71,8 @@ void HomotopyReturnMap::SetParameter(std::string_view name, double value) {
     return;
   }
   if (!(value >= 0.0 && value <= 1.0)) {
-    throw std::invalid_argument(fmt::format(
-        "parameter homotopy = {} is out of range: allowed 0 <= homotopy <= 1", value));
+    throw std::invalid_argument(
+        fmt::format("parameter homotopy = {} is out of range: allowed 0 <= homotopy <= 1", value));
   }
   base_->SetParameters(At(value), {});
   lambda_ = value;

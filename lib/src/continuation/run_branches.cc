@@ -27,9 +27,9 @@ BranchSummary NoStart(const ContinuationOptions& o, const std::string& why) {
   s.start_solve.termination = FixedPointTermination::kNoProgress;
   s.start_solve.message = why;
   s.start_solve.residual = std::numeric_limits<double>::quiet_NaN();
-  internal::EndAtStart(&s, BranchTermination::kStartFailed, s.start,
-                       fmt::format("no gait at {} = {}: {}", o.parameter, FormatDouble(s.start),
-                                   why));
+  internal::EndAtStart(
+      &s, BranchTermination::kStartFailed, s.start,
+      fmt::format("no gait at {} = {}: {}", o.parameter, FormatDouble(s.start), why));
   return s;
 }
 

@@ -3,8 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cmath>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -13,8 +13,8 @@
 #include <stdexcept>
 
 #include "gaitcont/common/demand.h"
-#include "gaitcont/common/output_file.h"
 #include "gaitcont/common/input_file.h"
+#include "gaitcont/common/output_file.h"
 #include "gaitcont/poincare/walk.h"
 #include "gnuplot_script.h"
 #include "subprocess.h"
@@ -24,10 +24,10 @@ namespace gaitcont {
 namespace fs = std::filesystem;
 
 using internal::Finish;
-using internal::Path;
 using internal::GpLines;
 using internal::GpString;
 using internal::GpText;
+using internal::Path;
 using internal::Terminals;
 
 namespace {
@@ -50,8 +50,11 @@ SectionVector Check(const ReturnMap& map, const SectionVector& z, const FigureOp
   if (!o.IsValid(&why)) throw std::invalid_argument("figure options: " + why);
   std::error_code ec;
   fs::create_directories(o.out_dir, ec);
-  if (ec) throw std::invalid_argument(fmt::format("--out: cannot create '{}' ({})", o.out_dir, ec.message()));
-  if (z.size() != map.dim()) throw std::invalid_argument("figure: the gait has the wrong dimension");
+  if (ec)
+    throw std::invalid_argument(
+        fmt::format("--out: cannot create '{}' ({})", o.out_dir, ec.message()));
+  if (z.size() != map.dim())
+    throw std::invalid_argument("figure: the gait has the wrong dimension");
   return z;
 }
 
@@ -62,12 +65,18 @@ bool FigureOptions::IsValid(std::string* why) const {
     if (why) *why = std::move(m);
     return false;
   };
-  if (width < 100 || width > 8000) return fail(fmt::format("width = {} is out of range: allowed 100..8000", width));
-  if (height < 100 || height > 8000) return fail(fmt::format("height = {} is out of range: allowed 100..8000", height));
-  if (steps < 1 || steps > 100) return fail(fmt::format("steps = {} is out of range: allowed 1..100", steps));
-  if (!(sample_dt >= 1e-4 && sample_dt <= 0.1)) return fail(fmt::format("sample_dt = {} is out of range: allowed 1e-4..0.1", sample_dt));
-  if (stick_poses < 2 || stick_poses > 100) return fail(fmt::format("stick_poses = {} is out of range: allowed 2..100", stick_poses));
-  if (!(frame_dt >= 0.01 && frame_dt <= 1.0)) return fail(fmt::format("frame_dt = {} is out of range: allowed 0.01..1", frame_dt));
+  if (width < 100 || width > 8000)
+    return fail(fmt::format("width = {} is out of range: allowed 100..8000", width));
+  if (height < 100 || height > 8000)
+    return fail(fmt::format("height = {} is out of range: allowed 100..8000", height));
+  if (steps < 1 || steps > 100)
+    return fail(fmt::format("steps = {} is out of range: allowed 1..100", steps));
+  if (!(sample_dt >= 1e-4 && sample_dt <= 0.1))
+    return fail(fmt::format("sample_dt = {} is out of range: allowed 1e-4..0.1", sample_dt));
+  if (stick_poses < 2 || stick_poses > 100)
+    return fail(fmt::format("stick_poses = {} is out of range: allowed 2..100", stick_poses));
+  if (!(frame_dt >= 0.01 && frame_dt <= 1.0))
+    return fail(fmt::format("frame_dt = {} is out of range: allowed 0.01..1", frame_dt));
   if (out_dir.empty()) return fail("out_dir is empty");
   return true;
 }
@@ -78,12 +87,14 @@ void RunGnuplot(const std::string& gnuplot, const std::string& script) {
   const internal::ProgramRun run = internal::RunProgram({gnuplot, file});
   if (run.interrupted) throw Interrupted();
   if (run.spawn_error == ENOENT) {
-    throw std::runtime_error(fmt::format(
-        "'{}' was not found: figures need gnuplot (Debian package gnuplot-nox; `make run` installs it)",
-        gnuplot));
+    throw std::runtime_error(
+        fmt::format("'{}' was not found: figures need gnuplot (Debian package gnuplot-nox; `make "
+                    "run` installs it)",
+                    gnuplot));
   }
   if (run.spawn_error != 0) {
-    throw std::runtime_error(fmt::format("cannot run '{}' ({})", gnuplot, std::strerror(run.spawn_error)));
+    throw std::runtime_error(
+        fmt::format("cannot run '{}' ({})", gnuplot, std::strerror(run.spawn_error)));
   }
   if (!run.ok()) {
     const std::string how = run.exited ? fmt::format("exit status {}", run.exit_code)
@@ -94,7 +105,8 @@ void RunGnuplot(const std::string& gnuplot, const std::string& script) {
 
 namespace internal {
 
-void RunGnuplotFor(const std::string& gnuplot, const std::string& script, const std::vector<std::string>& images) {
+void RunGnuplotFor(const std::string& gnuplot, const std::string& script,
+                   const std::vector<std::string>& images) {
   try {
     RunGnuplot(gnuplot, script);
     for (const auto& image : images) {
@@ -119,7 +131,8 @@ void RunGnuplotFor(const std::string& gnuplot, const std::string& script, const 
 std::string ParameterLine(const ReturnMap& map) {
   std::string s;
   for (const auto& p : map.parameter_info()) {
-    s += fmt::format("{}{}={}", s.empty() ? "" : " ", p.name, FormatDouble(map.GetParameter(p.name)));
+    s += fmt::format("{}{}={}", s.empty() ? "" : " ", p.name,
+                     FormatDouble(map.GetParameter(p.name)));
   }
   for (const auto& c : map.choice_info()) s += fmt::format(" {}={}", c.name, map.GetChoice(c.name));
   return s;
@@ -141,7 +154,8 @@ std::vector<std::string> RenderFig8(const ReturnMap& map, const SectionVector& z
   wo.steps = o.steps;
   wo.sample_dt = o.sample_dt;
   const WalkResult w = Walk(map, z_star, wo, &sink);
-  if (!w.completed) throw std::runtime_error("fig8: the gait failed to walk: " + w.steps.back().message);
+  if (!w.completed)
+    throw std::runtime_error("fig8: the gait failed to walk: " + w.steps.back().message);
   std::vector<std::string> files = {Path(o, "fig8.dat")};
   WriteFileAtomically(files[0], data);
 
@@ -151,24 +165,27 @@ std::vector<std::string> RenderFig8(const ReturnMap& map, const SectionVector& z
   for (std::size_t i = 0; i < panels.size(); ++i) {
     panels[i].title = fmt::format("({}) {}", static_cast<char>('a' + i % 26), panels[i].title);
     for (const auto& c : panels[i].columns) {
-      GAITCONT_DEMAND(std::find(cols.begin(), cols.end(), c) != cols.end(),
-                      fmt::format("fig8: panel '{}' names '{}', which is not a trajectory column of {}",
-                                  panels[i].title, c, map.model_name()));
+      GAITCONT_DEMAND(
+          std::find(cols.begin(), cols.end(), c) != cols.end(),
+          fmt::format("fig8: panel '{}' names '{}', which is not a trajectory column of {}",
+                      panels[i].title, c, map.model_name()));
     }
   }
-  const std::string title = GpLines(
-      GpText(fmt::format("{}: {} steps of the periodic gait (period {:.4f} s)", map.model_name(), o.steps,
-                         w.steps.front().duration)),
-      GpString("{/*0.75 " + internal::EnhancedLiteral(ParameterLine(map)) + "}"));
+  const std::string title =
+      GpLines(GpText(fmt::format("{}: {} steps of the periodic gait (period {:.4f} s)",
+                                 map.model_name(), o.steps, w.steps.front().duration)),
+              GpString("{/*0.75 " + internal::EnhancedLiteral(ParameterLine(map)) + "}"));
   const std::size_t columns = panels.size() > 1 ? 2 : 1;
-  std::string body = fmt::format("set multiplot layout {},{} title {}\nset grid\nset key top right\nset xlabel 't [s]'\n",
-                                 (panels.size() + columns - 1) / columns, columns, title);
+  std::string body = fmt::format(
+      "set multiplot layout {},{} title {}\nset grid\nset key top right\nset xlabel 't [s]'\n",
+      (panels.size() + columns - 1) / columns, columns, title);
   for (const auto& p : panels) {
     if (p.columns.empty()) continue;
     body += fmt::format("set title {}\nset ylabel {}\nplot ", GpText(p.title), GpText(p.ylabel));
     for (std::size_t i = 0; i < p.columns.size(); ++i) {
-      body += fmt::format("{}{} using 1:{} with lines lw 2 title {}", i ? ", " : "", internal::GpFile(files[0]),
-                          ColumnIndex(cols, p.columns[i]) + 2, GpText(p.columns[i]));
+      body += fmt::format("{}{} using 1:{} with lines lw 2 title {}", i ? ", " : "",
+                          internal::GpFile(files[0]), ColumnIndex(cols, p.columns[i]) + 2,
+                          GpText(p.columns[i]));
     }
     body += "\n";
   }
@@ -189,12 +206,12 @@ struct ShapeData {
     for (const auto& s : shapes) {
       switch (s.kind) {
         case Shape::Kind::kLine:
-          lines += fmt::format("{:.9g} {:.9g} {:.9g} {:.9g} {}\n", s.x0, s.z0, s.x1 - s.x0, s.z1 - s.z0,
-                               RoleColor(s.role));
+          lines += fmt::format("{:.9g} {:.9g} {:.9g} {:.9g} {}\n", s.x0, s.z0, s.x1 - s.x0,
+                               s.z1 - s.z0, RoleColor(s.role));
           break;
         case Shape::Kind::kCircle:
-          circles += fmt::format("{:.9g} {:.9g} {:.9g} {:.9g} {:.9g} {}\n", s.x0, s.z0, s.radius, s.arc_from,
-                                 s.arc_to, RoleColor(s.role));
+          circles += fmt::format("{:.9g} {:.9g} {:.9g} {:.9g} {:.9g} {}\n", s.x0, s.z0, s.radius,
+                                 s.arc_from, s.arc_to, RoleColor(s.role));
           break;
         case Shape::Kind::kPoint:
           points += fmt::format("{:.9g} {:.9g}\n", s.x0, s.z0);
@@ -204,10 +221,12 @@ struct ShapeData {
   }
 };
 
-std::vector<std::pair<double, StateVector>> StatesOfOneStep(const ReturnMap& map, const SectionVector& z, double dt,
+std::vector<std::pair<double, StateVector>> StatesOfOneStep(const ReturnMap& map,
+                                                            const SectionVector& z, double dt,
                                                             StepRecord* rec) {
   std::vector<std::pair<double, StateVector>> states;
-  *rec = map.SampleStates(map.Embed(z), dt, [&states](double t, const StateVector& x) { states.emplace_back(t, x); });
+  *rec = map.SampleStates(map.Embed(z), dt,
+                          [&states](double t, const StateVector& x) { states.emplace_back(t, x); });
   if (!rec->ok()) throw std::runtime_error("the gait failed to walk: " + rec->message);
   states.emplace_back(rec->duration, rec->x_minus);
   return states;
@@ -215,7 +234,8 @@ std::vector<std::pair<double, StateVector>> StatesOfOneStep(const ReturnMap& map
 
 }  // namespace
 
-std::vector<std::string> RenderFig9(const ReturnMap& map, const SectionVector& z_star, const FigureOptions& o) {
+std::vector<std::string> RenderFig9(const ReturnMap& map, const SectionVector& z_star,
+                                    const FigureOptions& o) {
   Check(map, z_star, o);
   StepRecord rec;
   const auto probe = StatesOfOneStep(map, z_star, 1e3, &rec);  // only the period
@@ -228,7 +248,9 @@ std::vector<std::string> RenderFig9(const ReturnMap& map, const SectionVector& z
   for (std::size_t k = 0; k < states.size(); ++k) {
     if (k > 0 && k + 1 < states.size() && states[k].first > T - 1e-9) continue;
     const auto shapes = map.Draw(states[k].second, 0.0);
-    if (shapes.empty()) throw std::invalid_argument("fig9: model " + std::string(map.model_name()) + " draws no stick figure");
+    if (shapes.empty())
+      throw std::invalid_argument("fig9: model " + std::string(map.model_name()) +
+                                  " draws no stick figure");
     d.Add(shapes);
     for (const auto& s : shapes) {
       xmin = std::min({xmin, s.x0 - s.radius, s.x1});
@@ -236,8 +258,11 @@ std::vector<std::string> RenderFig9(const ReturnMap& map, const SectionVector& z
       zmax = std::max({zmax, s.z0, s.z1});
     }
   }
-  data = "# stick diagram of one step; block 0: lines x0 z0 dx dz, block 1: circles x z r, block 2: points x z\n" +
-         d.lines + "\n\n" + (d.circles.empty() ? "nan nan nan 0 360 4\n" : d.circles) + "\n\n" + d.points;
+  data =
+      "# stick diagram of one step; block 0: lines x0 z0 dx dz, block 1: circles x z r, block 2: "
+      "points x z\n" +
+      d.lines + "\n\n" + (d.circles.empty() ? "nan nan nan 0 360 4\n" : d.circles) + "\n\n" +
+      d.points;
   std::vector<std::string> files = {Path(o, "fig9.dat")};
   WriteFileAtomically(files[0], data);
   const double pad = 0.1 * (xmax - xmin);
@@ -246,13 +271,14 @@ std::vector<std::string> RenderFig9(const ReturnMap& map, const SectionVector& z
       "set size ratio -1\nset xrange [{:.6g}:{:.6g}]\nset yrange [-0.05:{:.6g}]\n"
       "set xlabel 'x [m]'\nset ylabel 'z [m]'\nset grid\nunset key\n"
       "set arrow from graph 0, first 0 to graph 1, first 0 nohead lw 2 lc rgb '#555555'\n"
-      "set linetype 1 lc rgb '#1f4e9c'\nset linetype 2 lc rgb '#27ae60'\nset linetype 3 lc rgb '#333333'\n"
+      "set linetype 1 lc rgb '#1f4e9c'\nset linetype 2 lc rgb '#27ae60'\nset linetype 3 lc rgb "
+      "'#333333'\n"
       "set linetype 4 lc rgb '#c0392b'\n"
       "plot {} index 0 using 1:2:3:4:5 with vectors nohead lw 2 lc variable, "
       "'' index 1 using 1:2:3:4:5:6 with circles lw 1.5 lc variable, "
       "'' index 2 using 1:2 with points pt 7 ps 0.8 lc rgb '#000000'\n",
-      GpLines(GpText(fmt::format("{}: one step, {} poses every {:.4f} s (step length {:.4f} m)", map.model_name(),
-                                 o.stick_poses, dt, rec.figures.step_length)),
+      GpLines(GpText(fmt::format("{}: one step, {} poses every {:.4f} s (step length {:.4f} m)",
+                                 map.model_name(), o.stick_poses, dt, rec.figures.step_length)),
               GpString("{/*0.75 " + internal::EnhancedLiteral(ParameterLine(map)) + "}")),
       xmin - pad, xmax + pad, zmax * 1.1, internal::GpFile(files[0]));
   (void)probe;
@@ -263,7 +289,8 @@ std::vector<std::string> RenderFig9(const ReturnMap& map, const SectionVector& z
   return files;
 }
 
-std::vector<std::string> RenderAnimation(const ReturnMap& map, const SectionVector& z_star, const FigureOptions& o) {
+std::vector<std::string> RenderAnimation(const ReturnMap& map, const SectionVector& z_star,
+                                         const FigureOptions& o) {
   Check(map, z_star, o);
   std::string data;
   int frames = 0;
@@ -289,7 +316,8 @@ std::vector<std::string> RenderAnimation(const ReturnMap& map, const SectionVect
         zmax = std::max({zmax, sh.z0, sh.z1});
       }
       data += fmt::format("# frame {} t = {:.4f}\n", frames, t + t_offset) + d.lines + "\n\n" +
-              (d.circles.empty() ? "nan nan nan 0 360 4\n" : d.circles) + "\n\n" + d.points + "\n\n";
+              (d.circles.empty() ? "nan nan nan 0 360 4\n" : d.circles) + "\n\n" + d.points +
+              "\n\n";
       ++frames;
     }
     x_offset += map.ProgressCoordinate(rec.x_minus) - map.ProgressCoordinate(rec.x_plus);
@@ -301,9 +329,11 @@ std::vector<std::string> RenderAnimation(const ReturnMap& map, const SectionVect
   const std::string gif = Path(o, "animation.gif");
   std::string script = fmt::format(
       "set terminal gif animate delay {} size {},{} optimize\nset output {}\n"
-      "set size ratio -1\nset xrange [{:.6g}:{:.6g}]\nset yrange [-0.05:{:.6g}]\nset xlabel 'x [m]'\n"
+      "set size ratio -1\nset xrange [{:.6g}:{:.6g}]\nset yrange [-0.05:{:.6g}]\nset xlabel 'x "
+      "[m]'\n"
       "set ylabel 'z [m]'\nunset key\nset grid\n"
-      "set linetype 1 lc rgb '#1f4e9c'\nset linetype 2 lc rgb '#27ae60'\nset linetype 3 lc rgb '#333333'\n"
+      "set linetype 1 lc rgb '#1f4e9c'\nset linetype 2 lc rgb '#27ae60'\nset linetype 3 lc rgb "
+      "'#333333'\n"
       "set linetype 4 lc rgb '#c0392b'\n"
       "set arrow from graph 0, first 0 to graph 1, first 0 nohead lw 2 lc rgb '#555555'\n"
       "do for [i=0:{}] {{\n"
@@ -311,8 +341,9 @@ std::vector<std::string> RenderAnimation(const ReturnMap& map, const SectionVect
       "  plot {} index 3*i using 1:2:3:4:5 with vectors nohead lw 3 lc variable, "
       "'' index 3*i+1 using 1:2:3:4:5:6 with circles lw 2 lc variable, "
       "'' index 3*i+2 using 1:2 with points pt 7 ps 1 lc rgb '#000000'\n}}\nunset output\n",
-      static_cast<int>(std::lround(o.frame_dt * 100)), o.width, o.height, internal::GpFile(internal::TempImage(gif)), xmin - 0.1, xmax + 0.1, zmax * 1.1,
-      frames - 1, GpText(map.model_name()), o.steps, o.frame_dt, internal::GpFile(files[0]));
+      static_cast<int>(std::lround(o.frame_dt * 100)), o.width, o.height,
+      internal::GpFile(internal::TempImage(gif)), xmin - 0.1, xmax + 0.1, zmax * 1.1, frames - 1,
+      GpText(map.model_name()), o.steps, o.frame_dt, internal::GpFile(files[0]));
   const std::string gp = Path(o, "animation.gp");
   WriteFileAtomically(gp, script);
   internal::RunGnuplotFor(o.gnuplot, gp, {gif});
@@ -320,8 +351,9 @@ std::vector<std::string> RenderAnimation(const ReturnMap& map, const SectionVect
   return files;
 }
 
-std::vector<std::string> RenderCsvPlot(const std::string& csv, const std::string& x, const std::vector<std::string>& ys,
-                                       const std::string& out, const std::string& title, const FigureOptions& o) {
+std::vector<std::string> RenderCsvPlot(const std::string& csv, const std::string& x,
+                                       const std::vector<std::string>& ys, const std::string& out,
+                                       const std::string& title, const FigureOptions& o) {
   std::istringstream in(ReadInputFile(csv, "", "the CSV file", kMaxCsvFileBytes));
   std::string header;
   std::getline(in, header);
@@ -337,7 +369,8 @@ std::vector<std::string> RenderCsvPlot(const std::string& csv, const std::string
     if (i < 0) {
       std::string known;
       for (const auto& c : cols) known += (known.empty() ? "" : ", ") + c;
-      throw std::invalid_argument(fmt::format("{} '{}' is not a column of {}: columns are {}", opt, name, csv, known));
+      throw std::invalid_argument(
+          fmt::format("{} '{}' is not a column of {}: columns are {}", opt, name, csv, known));
     }
     return i + 1;
   };
@@ -348,24 +381,28 @@ std::vector<std::string> RenderCsvPlot(const std::string& csv, const std::string
   }
   CheckOutputPath(out, "--out");
   const int si = ColumnIndex(cols, "stable");
-  std::string s = ext == ".svg"
-                      ? fmt::format("set terminal svg size {},{} dynamic enhanced background '#ffffff'\n", o.width, o.height)
-                      : fmt::format("set terminal pngcairo size {},{} enhanced\n", o.width, o.height);
-  s += fmt::format("set output {}\nset datafile separator ','\nset datafile missing ''\nset grid\n"
-                   "set key outside right\nset title {}\nset xlabel {}\nset ylabel {}\nplot ",
-                   internal::GpFile(internal::TempImage(out)), GpText(title), GpText(x),
-                   GpText(ys.size() == 1 ? ys.front() : std::string("value")));
+  std::string s =
+      ext == ".svg"
+          ? fmt::format("set terminal svg size {},{} dynamic enhanced background '#ffffff'\n",
+                        o.width, o.height)
+          : fmt::format("set terminal pngcairo size {},{} enhanced\n", o.width, o.height);
+  s += fmt::format(
+      "set output {}\nset datafile separator ','\nset datafile missing ''\nset grid\n"
+      "set key outside right\nset title {}\nset xlabel {}\nset ylabel {}\nplot ",
+      internal::GpFile(internal::TempImage(out)), GpText(title), GpText(x),
+      GpText(ys.size() == 1 ? ys.front() : std::string("value")));
   for (std::size_t k = 0; k < ys.size(); ++k) {
     const int yi = index(ys[k], "--y");
     if (si >= 0) {
       // Stable points solid, unstable dashed (NaN breaks the other style's line).
-      s += fmt::format("{}{} using {}:(${}==1?${}:NaN) with lines lw 2 lc {} title {}, "
-                       "'' using {}:(${}==0?${}:NaN) with lines lw 2 dt 2 lc {} title {}",
-                       k ? ", " : "", internal::GpFile(csv), xi, si + 1, yi, k + 1, GpText(ys[k] + " (stable)"), xi, si + 1,
-                       yi, k + 1, GpText(ys[k] + " (unstable)"));
+      s += fmt::format(
+          "{}{} using {}:(${}==1?${}:NaN) with lines lw 2 lc {} title {}, "
+          "'' using {}:(${}==0?${}:NaN) with lines lw 2 dt 2 lc {} title {}",
+          k ? ", " : "", internal::GpFile(csv), xi, si + 1, yi, k + 1, GpText(ys[k] + " (stable)"),
+          xi, si + 1, yi, k + 1, GpText(ys[k] + " (unstable)"));
     } else {
-      s += fmt::format("{}{} using {}:{} with lines lw 2 title {}", k ? ", " : "", internal::GpFile(csv), xi, yi,
-                       GpText(ys[k]));
+      s += fmt::format("{}{} using {}:{} with lines lw 2 title {}", k ? ", " : "",
+                       internal::GpFile(csv), xi, yi, GpText(ys[k]));
     }
   }
   s += "\nunset output\n";

@@ -9,9 +9,9 @@
 #include <string_view>
 #include <vector>
 
-#include "gaitcont/io/figures.h"
 #include "gaitcont/common/output_file.h"
 #include "gaitcont/common/printable.h"
+#include "gaitcont/io/figures.h"
 
 namespace gaitcont::internal {
 
@@ -35,9 +35,12 @@ inline std::string GpString(std::string_view s) {
   out += "'";
   for (char c : s) {
     const auto u = static_cast<unsigned char>(c);
-    if (c == '\'') out += "''";
-    else if (u < 0x20 || u == 0x7f) out += ' ';
-    else out += c;
+    if (c == '\'')
+      out += "''";
+    else if (u < 0x20 || u == 0x7f)
+      out += ' ';
+    else
+      out += c;
   }
   return out + "'";
 }
@@ -49,7 +52,8 @@ inline std::string GpFile(const std::string& path) {
     const auto u = static_cast<unsigned char>(c);
     if (u < 0x20 || u == 0x7f) {
       throw std::invalid_argument(
-          fmt::format("'{}': a file name with a control character cannot be drawn by gnuplot", Printable(path)));
+          fmt::format("'{}': a file name with a control character cannot be drawn by gnuplot",
+                      Printable(path)));
     }
   }
   return GpString(path);
@@ -80,15 +84,18 @@ inline std::string TempImage(const std::string& image) {
   return (p.parent_path() / (p.stem().string() + ".tmp" + p.extension().string())).string();
 }
 
-inline std::string Terminals(const FigureOptions& o, const std::string& stem, const std::string& body,
-                             std::vector<std::string>* files) {
+inline std::string Terminals(const FigureOptions& o, const std::string& stem,
+                             const std::string& body, std::vector<std::string>* files) {
   std::string s;
   for (const char* ext : {"svg", "png"}) {
     const std::string image = Path(o, stem + "." + ext);
     s += std::string(ext) == "svg"
-             ? fmt::format("set terminal svg size {},{} dynamic enhanced font 'Helvetica,12' background '#ffffff'\n",
-                           o.width, o.height)
-             : fmt::format("set terminal pngcairo size {},{} enhanced font 'Helvetica,10'\n", o.width, o.height);
+             ? fmt::format(
+                   "set terminal svg size {},{} dynamic enhanced font 'Helvetica,12' background "
+                   "'#ffffff'\n",
+                   o.width, o.height)
+             : fmt::format("set terminal pngcairo size {},{} enhanced font 'Helvetica,10'\n",
+                           o.width, o.height);
     s += fmt::format("set output {}\n{}\nunset output\n", GpFile(TempImage(image)), body);
     files->push_back(image);
   }
@@ -97,7 +104,8 @@ inline std::string Terminals(const FigureOptions& o, const std::string& stem, co
 
 // Runs gnuplot on the script, then renames each image's temporary file (TempImage) to the
 // image; on a failure or an interrupt the temporary files are removed and the error thrown.
-void RunGnuplotFor(const std::string& gnuplot, const std::string& script, const std::vector<std::string>& images);
+void RunGnuplotFor(const std::string& gnuplot, const std::string& script,
+                   const std::vector<std::string>& images);
 
 // Runs the script; the temporary images become the images, or are removed when gnuplot
 // failed or was interrupted.

@@ -45,12 +45,9 @@ void to_json(OrderedJson& j, const FloquetResult& f) {
 }
 
 void to_json(OrderedJson& j, const GaitFigures& f) {
-  j = {{"period", JsonNumber(f.period)},
-       {"step_length", JsonNumber(f.step_length)},
-       {"speed", JsonNumber(f.speed)},
-       {"specific_resistance", JsonNumber(f.specific_resistance)},
-       {"alpha", JsonNumber(f.alpha)},
-       {"monitor_min", JsonNumber(f.thetaH_dot_min)}};
+  j = {{"period", JsonNumber(f.period)}, {"step_length", JsonNumber(f.step_length)},
+       {"speed", JsonNumber(f.speed)},   {"specific_resistance", JsonNumber(f.specific_resistance)},
+       {"alpha", JsonNumber(f.alpha)},   {"monitor_min", JsonNumber(f.thetaH_dot_min)}};
 }
 
 void to_json(OrderedJson& j, const FixedPointSummary& s) {

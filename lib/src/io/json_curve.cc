@@ -27,7 +27,8 @@ namespace {
 OrderedJson EndJson(const CurveEnd& e) {
   OrderedJson j = OrderedJson::object();
   j["termination"] = std::string(ToString(e.termination));
-  if (e.termination == CurveTermination::kPhysicalEnd) j["outcome"] = std::string(ToString(e.outcome));
+  if (e.termination == CurveTermination::kPhysicalEnd)
+    j["outcome"] = std::string(ToString(e.outcome));
   j["message"] = e.message;
   return j;
 }

@@ -81,17 +81,20 @@ double ParseNumber(std::string_view text, std::string_view field) {
     // A number beyond the range of double: too small (1e-400) or too large (1e400).
     const double approx = std::strtod(std::string(t).c_str(), nullptr);
     if (std::fabs(approx) < 1.0) {
-      throw std::invalid_argument(fmt::format(
-          "{}: '{}' underflows: its magnitude is below the smallest normal double, about 2.2e-308 (write 0 for "
-          "zero)",
-          field, Printable(text)));
+      throw std::invalid_argument(
+          fmt::format("{}: '{}' underflows: its magnitude is below the smallest normal double, "
+                      "about 2.2e-308 (write 0 for "
+                      "zero)",
+                      field, Printable(text)));
     }
-    throw std::invalid_argument(fmt::format(
-        "{}: '{}' overflows: its magnitude is above the largest double, about 1.8e308 (not a finite number)", field,
-        Printable(text)));
+    throw std::invalid_argument(
+        fmt::format("{}: '{}' overflows: its magnitude is above the largest double, about 1.8e308 "
+                    "(not a finite number)",
+                    field, Printable(text)));
   }
   if (t.empty() || ec != std::errc() || ptr != t.data() + t.size() || !std::isfinite(value)) {
-    throw std::invalid_argument(fmt::format("{}: '{}' is not a finite number", field, Printable(text)));
+    throw std::invalid_argument(
+        fmt::format("{}: '{}' is not a finite number", field, Printable(text)));
   }
   return value;
 }
@@ -153,8 +156,8 @@ ParameterSettings ParseParameterDocument(std::string_view text, std::string_view
     const int documents = DocumentCount(text);
     if (documents > 1) {
       throw std::invalid_argument(fmt::format(
-          "{}the file holds {} YAML documents (a '---' or content after '...'): allowed one",
-          where, documents));
+          "{}the file holds {} YAML documents (a '---' or content after '...'): allowed one", where,
+          documents));
     }
     root = YAML::Load(std::string(text));
   } catch (const YAML::Exception& e) {
@@ -172,12 +175,13 @@ ParameterSettings ParseParameterDocument(std::string_view text, std::string_view
     if (!n.IsScalar()) throw std::invalid_argument(where + "key 'model' must be a model name");
     file_model = n.as<std::string>();
     if (n.Tag() != "?" && n.Tag() != "!") {
-      throw std::invalid_argument(fmt::format("{}key 'model' must be a plain model name, not a tagged scalar", where));
+      throw std::invalid_argument(
+          fmt::format("{}key 'model' must be a plain model name, not a tagged scalar", where));
     }
   }
   if (!model.empty() && !file_model.empty() && file_model != model) {
-    throw std::invalid_argument(fmt::format("{}the file is for model '{}', not '{}'", where,
-                                            Printable(file_model), model));
+    throw std::invalid_argument(
+        fmt::format("{}the file is for model '{}', not '{}'", where, Printable(file_model), model));
   }
   s.model = !model.empty() ? std::string(model)
                            : (!file_model.empty() ? file_model : std::string(kDefaultModel));
@@ -206,13 +210,14 @@ ParameterSettings ParseParameterDocument(std::string_view text, std::string_view
       // One rule: a number is a plain scalar; quoting ("5.0") or an explicit tag
       // (!!str 5, !!float 5) is refused alike.
       if (v.Tag() == "!") {
-        throw std::invalid_argument(fmt::format("{}key '{}' must be a number ({}), not the quoted string '{}'",
-                                                where, key, p->unit, Printable(v.as<std::string>())));
+        throw std::invalid_argument(
+            fmt::format("{}key '{}' must be a number ({}), not the quoted string '{}'", where, key,
+                        p->unit, Printable(v.as<std::string>())));
       }
       if (v.Tag() != "?") {
         throw std::invalid_argument(fmt::format(
-            "{}key '{}' must be a plain number ({}), not the scalar '{}' with the explicit tag {}", where, key,
-            p->unit, Printable(v.as<std::string>()), Printable(v.Tag())));
+            "{}key '{}' must be a plain number ({}), not the scalar '{}' with the explicit tag {}",
+            where, key, p->unit, Printable(v.as<std::string>()), Printable(v.Tag())));
       }
       const double x = ParseNumber(v.as<std::string>(), where + "key '" + key + "'");
       if (!p->Admits(x)) {
@@ -225,7 +230,8 @@ ParameterSettings ParseParameterDocument(std::string_view text, std::string_view
         throw std::invalid_argument(fmt::format("{}key '{}' must be a name", where, key));
       }
       if (v.Tag() != "?" && v.Tag() != "!") {
-        throw std::invalid_argument(fmt::format("{}key '{}' must be a plain name, not a tagged scalar", where, key));
+        throw std::invalid_argument(
+            fmt::format("{}key '{}' must be a plain name, not a tagged scalar", where, key));
       }
       CheckChoice(*c, v.as<std::string>(), where);
       s.choices.emplace_back(key, v.as<std::string>());
@@ -244,15 +250,14 @@ ParameterSettings ParseParameterDocument(std::string_view text, std::string_view
 }
 
 ParameterSettings ReadParameterFile(const std::string& path, std::string_view model) {
-  return ParseParameterDocument(ReadInputFile(path, "", "the parameter file", kMaxParameterFileBytes), path,
-                                model);
+  return ParseParameterDocument(
+      ReadInputFile(path, "", "the parameter file", kMaxParameterFileBytes), path, model);
 }
 
 void ParseAssignment(std::string_view text, ParameterSettings* s) {
   const std::size_t eq = text.find('=');
   if (eq == std::string_view::npos || eq == 0) {
-    throw std::invalid_argument(
-        fmt::format("--set: '{}' is not KEY=VALUE", Printable(text)));
+    throw std::invalid_argument(fmt::format("--set: '{}' is not KEY=VALUE", Printable(text)));
   }
   // Blanks around the key and the value are ignored ("m = 7").
   auto trim = [](std::string_view t) {
@@ -270,16 +275,18 @@ void ParseAssignment(std::string_view text, ParameterSettings* s) {
   if (const ParameterInfo* p = FindParameter(info, key)) {
     const double x = ParseNumber(value, "--set " + key);  // the key is a known name here
     if (!p->Admits(x)) {
-      throw std::invalid_argument(fmt::format("--set: parameter {} = {} is out of range: allowed {}",
-                                              key, FormatDouble(x), p->RangeText()));
+      throw std::invalid_argument(
+          fmt::format("--set: parameter {} = {} is out of range: allowed {}", key, FormatDouble(x),
+                      p->RangeText()));
     }
     Set(&s->values, key, x);
   } else if (const ChoiceInfo* c = FindChoice(info, key)) {
     CheckChoice(*c, value, "--set: ");
     Set(&s->choices, key, value);
   } else {
-    throw std::invalid_argument(fmt::format("--set: unknown parameter '{}' for model {}: known are {}",
-                                            Printable(key), s->model, KnownKeys(info)));
+    throw std::invalid_argument(
+        fmt::format("--set: unknown parameter '{}' for model {}: known are {}", Printable(key),
+                    s->model, KnownKeys(info)));
   }
 }
 

@@ -37,7 +37,8 @@ std::string ParametersText(const ReturnMap& map) {
                        FormatDouble(map.GetParameter(info.name)), info.unit, info.description);
   }
   for (const auto& c : map.choice_info()) {
-    out += fmt::format("  {:<6} = {:<10} {:<7} {}\n", c.name, map.GetChoice(c.name), "", c.description);
+    out += fmt::format("  {:<6} = {:<10} {:<7} {}\n", c.name, map.GetChoice(c.name), "",
+                       c.description);
   }
   return out;
 }
@@ -50,7 +51,8 @@ std::string GaitReportText(const ReturnMap& map, const GaitResult& g, const Gait
     out += g.period > 1 ? fmt::format("NO PERIOD-{} GAIT FOUND\n", g.period) : "NO GAIT FOUND\n";
     out += SearchText(g);
     if (g.attempts.empty()) {
-      out += fmt::format("  {}: {}\n\n", ToString(g.fixed_point.termination), g.fixed_point.message);
+      out +=
+          fmt::format("  {}: {}\n\n", ToString(g.fixed_point.termination), g.fixed_point.message);
       out += g.fixed_point.FullReport();
     }
     return out;
@@ -70,17 +72,22 @@ std::string GaitReportText(const ReturnMap& map, const GaitResult& g, const Gait
   out += fmt::format("  min thetadot_H        = {:.12f}\n", f.thetaH_dot_min);
   out += fmt::format("  impact energy loss    = {:.12f}\n", f.impact_energy_loss);
   out += fmt::format("  invariant drift       = {:.2e}\n\n", f.invariant_drift);
-  if (g.floquet_exact) out += "Floquet multipliers (exact: variational equations + saltation)\n" + MultipliersText(*g.floquet_exact);
-  if (g.floquet_fd) out += "Floquet multipliers (central finite differences)\n" + MultipliersText(*g.floquet_fd);
+  if (g.floquet_exact)
+    out += "Floquet multipliers (exact: variational equations + saltation)\n" +
+           MultipliersText(*g.floquet_exact);
+  if (g.floquet_fd)
+    out += "Floquet multipliers (central finite differences)\n" + MultipliersText(*g.floquet_fd);
   if (g.floquet_exact && g.floquet_fd && g.floquet_exact->ok && g.floquet_fd->ok) {
-    out += fmt::format("  max |exact - fd| of DP = {:.2e}\n",
-                       (g.floquet_exact->jacobian - g.floquet_fd->jacobian).lpNorm<Eigen::Infinity>());
+    out +=
+        fmt::format("  max |exact - fd| of DP = {:.2e}\n",
+                    (g.floquet_exact->jacobian - g.floquet_fd->jacobian).lpNorm<Eigen::Infinity>());
   }
   const FloquetResult* fl = g.floquet();
-  out += fmt::format("\nVerdict: {} (max |multiplier| = {:.12f})\n\n",
-                     fl == nullptr ? "stability not computed"
-                                   : (g.stable() ? "STABLE periodic gait" : "UNSTABLE periodic gait"),
-                     g.max_multiplier_abs());
+  out +=
+      fmt::format("\nVerdict: {} (max |multiplier| = {:.12f})\n\n",
+                  fl == nullptr ? "stability not computed"
+                                : (g.stable() ? "STABLE periodic gait" : "UNSTABLE periodic gait"),
+                  g.max_multiplier_abs());
   out += SearchText(g);
   if (!g.other_gaits.empty()) {
     out += fmt::format("Other gaits at these parameters ({})\n", g.other_gaits.size());
@@ -101,21 +108,22 @@ std::string GaitReportText(const ReturnMap& map, const GaitResult& g, const Gait
 }
 
 std::string WalkReportText(const ReturnMap& map, const WalkResult& w) {
-  std::string out = fmt::format("gaitcont {} — walking model {}\n\nParameters\n{}\n", GAITCONT_VERSION,
-                                map.model_name(), ParametersText(map));
+  std::string out = fmt::format("gaitcont {} — walking model {}\n\nParameters\n{}\n",
+                                GAITCONT_VERSION, map.model_name(), ParametersText(map));
   const auto names = map.section_names();
   out += fmt::format("{:>4} {:>12} {:>10} {:>10} {:>12} {:>11} {:>10} {:>9}  outcome\n", "step",
                      "T", "dX_g", "speed", "spec.resist", "min thHdot", "E loss", "drift");
   for (std::size_t k = 0; k < w.steps.size(); ++k) {
     const StepRecord& r = w.steps[k];
     if (r.ok()) {
-      out += fmt::format("{:>4} {:>12.9f} {:>10.7f} {:>10.7f} {:>12.9f} {:>11.7f} {:>10.3e} {:>9.1e}  {}\n",
-                         k + 1, r.duration, r.figures.step_length, r.speed(), r.specific_resistance(),
-                         r.min_monitor, r.impact_energy_loss(), r.invariant_drift,
-                         ToString(r.outcome));
+      out += fmt::format(
+          "{:>4} {:>12.9f} {:>10.7f} {:>10.7f} {:>12.9f} {:>11.7f} {:>10.3e} {:>9.1e}  {}\n", k + 1,
+          r.duration, r.figures.step_length, r.speed(), r.specific_resistance(), r.min_monitor,
+          r.impact_energy_loss(), r.invariant_drift, ToString(r.outcome));
     } else {
-      out += fmt::format("{:>4} {:>12.9f} {:>10} {:>10} {:>12} {:>11} {:>10} {:>9}  {}: {}\n", k + 1,
-                         r.duration, "-", "-", "-", "-", "-", "-", ToString(r.outcome), r.message);
+      out +=
+          fmt::format("{:>4} {:>12.9f} {:>10} {:>10} {:>12} {:>11} {:>10} {:>9}  {}: {}\n", k + 1,
+                      r.duration, "-", "-", "-", "-", "-", "-", ToString(r.outcome), r.message);
     }
   }
   if (!w.steps.empty() && w.steps.back().ok()) {
@@ -124,8 +132,10 @@ std::string WalkReportText(const ReturnMap& map, const WalkResult& w) {
     for (int i = 0; i < z.size(); ++i) out += fmt::format(" {} = {:+.12f}", names[i], z[i]);
     out += "\n";
   }
-  out += w.completed ? fmt::format("\nAll {} steps completed ({:.6f} s).\n", w.steps.size(), w.total_time)
-                     : fmt::format("\nThe walker FAILED at step {}: {}\n", w.steps.size(), w.steps.back().message);
+  out += w.completed
+             ? fmt::format("\nAll {} steps completed ({:.6f} s).\n", w.steps.size(), w.total_time)
+             : fmt::format("\nThe walker FAILED at step {}: {}\n", w.steps.size(),
+                           w.steps.back().message);
   return out;
 }
 

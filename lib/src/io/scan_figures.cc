@@ -9,11 +9,11 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "gaitcont/io/figures.h"
-#include "gaitcont/common/output_file.h"
-#include "gaitcont/common/input_file.h"
-#include "gaitcont/models.h"
 #include "csv_record.h"
+#include "gaitcont/common/input_file.h"
+#include "gaitcont/common/output_file.h"
+#include "gaitcont/io/figures.h"
+#include "gaitcont/models.h"
 #include "gnuplot_script.h"
 
 namespace gaitcont {
@@ -227,15 +227,13 @@ std::vector<std::string> RenderScanFigures(const std::string& csv_path,
         "lc palette notitle",
         internal::GpFile(dat), dx / 2, dy / 2);
     if (!boundary.empty()) {
-      body +=
-          fmt::format(", {} using 1:2:3:4 with vectors nohead lw 2.5 lc rgb 'black' title {}",
-                      internal::GpFile(boundary_file), internal::GpString(boundary_title));
+      body += fmt::format(", {} using 1:2:3:4 with vectors nohead lw 2.5 lc rgb 'black' title {}",
+                          internal::GpFile(boundary_file), internal::GpString(boundary_title));
     }
     if (!failed.empty()) {
-      body +=
-          fmt::format(", {} using 1:2 with points pt 7 ps 0.4 lc rgb '#808080' title {}",
-                      internal::GpFile(failed_file),
-                      internal::GpString(gait ? "no gait (failed point)" : "no arrival"));
+      body += fmt::format(", {} using 1:2 with points pt 7 ps 0.4 lc rgb '#808080' title {}",
+                          internal::GpFile(failed_file),
+                          internal::GpString(gait ? "no gait (failed point)" : "no arrival"));
     }
     body += "\n";
     const std::string fig = fmt::format("{}_{}", stem, m.name);

@@ -26,13 +26,11 @@ std::vector<std::string_view> Split(std::string_view text, char sep) {
   }
 }
 
-
 std::string_view Trim(std::string_view t) {
   while (!t.empty() && (t.front() == ' ' || t.front() == '\t')) t.remove_prefix(1);
   while (!t.empty() && (t.back() == ' ' || t.back() == '\t')) t.remove_suffix(1);
   return t;
 }
-
 
 // Comma-separated items with their blanks trimmed.
 std::vector<std::string_view> SplitTrimmed(std::string_view text, char sep) {

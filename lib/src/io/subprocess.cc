@@ -50,7 +50,8 @@ struct SpawnSetup {
 }  // namespace
 
 ProgramRun RunProgram(const std::vector<std::string>& argv, std::size_t max_output) {
-  if (argv.empty() || argv.front().empty()) throw std::invalid_argument("RunProgram: no program given");
+  if (argv.empty() || argv.front().empty())
+    throw std::invalid_argument("RunProgram: no program given");
   ProgramRun run;
   const int out = OutputFile();
   if (out < 0) {

@@ -8,12 +8,12 @@
 namespace gaitcont::internal {
 
 struct ProgramRun {
-  int spawn_error = 0;      // errno of posix_spawnp (ENOENT: not found); 0 when it started
-  bool exited = false;      // ended by exit(): exit_code is valid
+  int spawn_error = 0;  // errno of posix_spawnp (ENOENT: not found); 0 when it started
+  bool exited = false;  // ended by exit(): exit_code is valid
   int exit_code = -1;
-  int signal = 0;           // the signal that ended it, when it did not exit
-  bool interrupted = false; // an interrupt was requested while it ran (and forwarded to it)
-  std::string output;       // its stdout and stderr, at most the first max_output bytes
+  int signal = 0;            // the signal that ended it, when it did not exit
+  bool interrupted = false;  // an interrupt was requested while it ran (and forwarded to it)
+  std::string output;        // its stdout and stderr, at most the first max_output bytes
   bool ok() const { return spawn_error == 0 && exited && exit_code == 0; }
 };
 

@@ -25,17 +25,79 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 const std::vector<ParameterInfo>& KneedWalkerParams::Info() {
   static const std::vector<ParameterInfo> info = {
-      {.name = "m_H", .unit = "kg", .description = "hip point mass", .default_value = 0.5, .lower = 0.0, .upper = kInf},
-      {.name = "m_t", .unit = "kg", .description = "thigh mass", .default_value = 0.5, .lower = 0.0, .upper = kInf},
-      {.name = "m_s", .unit = "kg", .description = "shank mass", .default_value = 0.05, .lower = 0.0, .upper = kInf},
-      {.name = "I_t", .unit = "kg m^2", .description = "thigh inertia about its centre of mass", .default_value = 0.0, .lower = 0.0, .upper = kInf, .required = false},
-      {.name = "I_s", .unit = "kg m^2", .description = "shank inertia about its centre of mass", .default_value = 0.0, .lower = 0.0, .upper = kInf, .required = false},
-      {.name = "l_t", .unit = "m", .description = "thigh length (hip to knee)", .default_value = 0.5, .lower = 0.0, .upper = kInf, .lower_inclusive = false},
-      {.name = "l_s", .unit = "m", .description = "shank length (knee to foot)", .default_value = 0.5, .lower = 0.0, .upper = kInf, .lower_inclusive = false},
-      {.name = "c_t", .unit = "m", .description = "hip to thigh centre of mass (at most l_t)", .default_value = 0.325, .lower = 0.0, .upper = kInf},
-      {.name = "c_s", .unit = "m", .description = "knee to shank centre of mass (at most l_s)", .default_value = 0.125, .lower = 0.0, .upper = kInf},
-      {.name = "gamma", .unit = "rad", .description = "slope, downhill", .default_value = 0.0504, .lower = -std::numbers::pi / 2, .upper = std::numbers::pi / 2, .lower_inclusive = false, .upper_inclusive = false},
-      {.name = "g", .unit = "m/s^2", .description = "gravity", .default_value = 9.81, .lower = 0.0, .upper = kInf, .lower_inclusive = false},
+      {.name = "m_H",
+       .unit = "kg",
+       .description = "hip point mass",
+       .default_value = 0.5,
+       .lower = 0.0,
+       .upper = kInf},
+      {.name = "m_t",
+       .unit = "kg",
+       .description = "thigh mass",
+       .default_value = 0.5,
+       .lower = 0.0,
+       .upper = kInf},
+      {.name = "m_s",
+       .unit = "kg",
+       .description = "shank mass",
+       .default_value = 0.05,
+       .lower = 0.0,
+       .upper = kInf},
+      {.name = "I_t",
+       .unit = "kg m^2",
+       .description = "thigh inertia about its centre of mass",
+       .default_value = 0.0,
+       .lower = 0.0,
+       .upper = kInf,
+       .required = false},
+      {.name = "I_s",
+       .unit = "kg m^2",
+       .description = "shank inertia about its centre of mass",
+       .default_value = 0.0,
+       .lower = 0.0,
+       .upper = kInf,
+       .required = false},
+      {.name = "l_t",
+       .unit = "m",
+       .description = "thigh length (hip to knee)",
+       .default_value = 0.5,
+       .lower = 0.0,
+       .upper = kInf,
+       .lower_inclusive = false},
+      {.name = "l_s",
+       .unit = "m",
+       .description = "shank length (knee to foot)",
+       .default_value = 0.5,
+       .lower = 0.0,
+       .upper = kInf,
+       .lower_inclusive = false},
+      {.name = "c_t",
+       .unit = "m",
+       .description = "hip to thigh centre of mass (at most l_t)",
+       .default_value = 0.325,
+       .lower = 0.0,
+       .upper = kInf},
+      {.name = "c_s",
+       .unit = "m",
+       .description = "knee to shank centre of mass (at most l_s)",
+       .default_value = 0.125,
+       .lower = 0.0,
+       .upper = kInf},
+      {.name = "gamma",
+       .unit = "rad",
+       .description = "slope, downhill",
+       .default_value = 0.0504,
+       .lower = -std::numbers::pi / 2,
+       .upper = std::numbers::pi / 2,
+       .lower_inclusive = false,
+       .upper_inclusive = false},
+      {.name = "g",
+       .unit = "m/s^2",
+       .description = "gravity",
+       .default_value = 9.81,
+       .lower = 0.0,
+       .upper = kInf,
+       .lower_inclusive = false},
   };
   return info;
 }
@@ -50,12 +112,12 @@ std::vector<ChoiceInfo> KneedWalkerParams::Choices() {
 void KneedWalkerParams::Validate() const {
   for (const auto& p : Info()) CheckParameter(p, Get(p.name));
   if (c_t > l_t) {
-    throw std::invalid_argument(fmt::format(
-        "c_t = {} is out of range: 0 <= c_t <= l_t = {}", FormatDouble(c_t), FormatDouble(l_t)));
+    throw std::invalid_argument(fmt::format("c_t = {} is out of range: 0 <= c_t <= l_t = {}",
+                                            FormatDouble(c_t), FormatDouble(l_t)));
   }
   if (c_s > l_s) {
-    throw std::invalid_argument(fmt::format(
-        "c_s = {} is out of range: 0 <= c_s <= l_s = {}", FormatDouble(c_s), FormatDouble(l_s)));
+    throw std::invalid_argument(fmt::format("c_s = {} is out of range: 0 <= c_s <= l_s = {}",
+                                            FormatDouble(c_s), FormatDouble(l_s)));
   }
   if (!(total_mass() > 0.0)) {
     throw std::invalid_argument("m_H + 2 (m_t + m_s) must be > 0: the walker has no mass");
@@ -71,7 +133,8 @@ void KneedWalkerParams::Validate() const {
   if (!knee_locked && !(m_s * c_s * c_s + I_s > 0.0)) {
     throw std::invalid_argument(fmt::format(
         "with knee = free the shank needs inertia about the knee: m_s c_s^2 + I_s = {} must "
-        "be > 0 (or set knee = locked)", FormatDouble(m_s * c_s * c_s + I_s)));
+        "be > 0 (or set knee = locked)",
+        FormatDouble(m_s * c_s * c_s + I_s)));
   }
 }
 
@@ -129,11 +192,11 @@ namespace kneed_walker {
 std::array<Body, kNumBodies> Bodies(const KneedWalkerParams& p) {
   const double L = p.L();
   return {{
-      {p.m_s, p.I_s, 0, {p.l_s - p.c_s, 0.0, 0.0}},     // stance shank
-      {p.m_t, p.I_t, 0, {L - p.c_t, 0.0, 0.0}},         // stance thigh
-      {p.m_H, 0.0, -1, {L, 0.0, 0.0}},                  // hip
-      {p.m_t, p.I_t, 1, {L, -p.c_t, 0.0}},              // swing thigh
-      {p.m_s, p.I_s, 2, {L, -p.l_t, -p.c_s}},           // swing shank
+      {p.m_s, p.I_s, 0, {p.l_s - p.c_s, 0.0, 0.0}},  // stance shank
+      {p.m_t, p.I_t, 0, {L - p.c_t, 0.0, 0.0}},      // stance thigh
+      {p.m_H, 0.0, -1, {L, 0.0, 0.0}},               // hip
+      {p.m_t, p.I_t, 1, {L, -p.c_t, 0.0}},           // swing thigh
+      {p.m_s, p.I_s, 2, {L, -p.l_t, -p.c_s}},        // swing shank
   }};
 }
 

@@ -27,12 +27,10 @@ std::string ParameterInfo::RangeText() const {
     if (lower == -upper && !lower_inclusive && !upper_inclusive) {
       return fmt::format("|{}| < {}", name, Bound(upper));
     }
-    return fmt::format("{} {} {} {} {}", Bound(lower), lo_op, name, hi_op,
-                       Bound(upper));
+    return fmt::format("{} {} {} {} {}", Bound(lower), lo_op, name, hi_op, Bound(upper));
   }
   if (has_lower) {
-    return fmt::format("{} {} {}", name, lower_inclusive ? ">=" : ">",
-                       Bound(lower));
+    return fmt::format("{} {} {}", name, lower_inclusive ? ">=" : ">", Bound(lower));
   }
   if (has_upper) return fmt::format("{} {} {}", name, hi_op, Bound(upper));
   return fmt::format("{} finite", name);
@@ -47,9 +45,9 @@ bool ParameterInfo::Admits(double value) const {
 
 void CheckParameter(const ParameterInfo& info, double value) {
   if (!info.Admits(value)) {
-    throw std::invalid_argument(fmt::format(
-        "parameter {} = {} is out of range: allowed {}{}", info.name,
-        FormatDouble(value), info.RangeText(), ", finite"));
+    throw std::invalid_argument(fmt::format("parameter {} = {} is out of range: allowed {}{}",
+                                            info.name, FormatDouble(value), info.RangeText(),
+                                            ", finite"));
   }
 }
 

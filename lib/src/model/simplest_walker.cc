@@ -10,8 +10,8 @@ namespace gaitcont {
 namespace {
 
 [[noreturn]] void Unknown(std::string_view name) {
-  throw std::invalid_argument(fmt::format(
-      "unknown parameter '{}' for model simplest_walker: known are gamma", name));
+  throw std::invalid_argument(
+      fmt::format("unknown parameter '{}' for model simplest_walker: known are gamma", name));
 }
 
 }  // namespace
@@ -19,7 +19,14 @@ namespace {
 const std::vector<ParameterInfo>& SimplestWalkerParams::Info() {
   // Default: the slope of Garcia's and Bhounsule's reference gaits (simplest_walker.yaml).
   static const std::vector<ParameterInfo> info = {
-      {.name = "gamma", .unit = "rad", .description = "slope, downhill (nondimensional model, tau = t sqrt(g/l))", .default_value = 0.009, .lower = -std::numbers::pi / 2, .upper = std::numbers::pi / 2, .lower_inclusive = false, .upper_inclusive = false},
+      {.name = "gamma",
+       .unit = "rad",
+       .description = "slope, downhill (nondimensional model, tau = t sqrt(g/l))",
+       .default_value = 0.009,
+       .lower = -std::numbers::pi / 2,
+       .upper = std::numbers::pi / 2,
+       .lower_inclusive = false,
+       .upper_inclusive = false},
   };
   return info;
 }

@@ -39,9 +39,12 @@ std::string KnownNames() {
 
 std::string_view ToString(Control control) {
   switch (control) {
-    case Control::kUvpdw: return "uvpdw";
-    case Control::kUvpdwU2: return "uvpdw_u2";
-    case Control::kPassive: return "passive";
+    case Control::kUvpdw:
+      return "uvpdw";
+    case Control::kUvpdwU2:
+      return "uvpdw_u2";
+    case Control::kPassive:
+      return "passive";
   }
   return "unknown";
 }
@@ -51,24 +54,85 @@ Control ControlFromString(std::string_view name) {
   if (name == "uvpdw_u2") return Control::kUvpdwU2;
   if (name == "passive") return Control::kPassive;
   throw std::invalid_argument(fmt::format(
-      "parameter control = '{}' is not allowed: one of uvpdw, uvpdw_u2, passive",
-      name));
+      "parameter control = '{}' is not allowed: one of uvpdw, uvpdw_u2, passive", name));
 }
 
 const std::vector<ParameterInfo>& TorsoBipedParams::Info() {
   static const std::vector<ParameterInfo> info = {
-      {.name = "m", .unit = "kg", .description = "leg mass", .default_value = 5.0, .lower = 0.0, .lower_inclusive = false},
-      {.name = "m_T", .unit = "kg", .description = "torso mass", .default_value = 5.0, .lower = 0.0},
-      {.name = "I", .unit = "kg m^2", .description = "leg inertia about the leg's own CoM", .default_value = 0.001, .lower = 0.0},
-      {.name = "I_T", .unit = "kg m^2", .description = "torso inertia about its CoM", .default_value = 0.001, .lower = 0.0},
-      {.name = "a", .unit = "m", .description = "foot tip to leg CoM", .default_value = 0.5, .lower = 0.0, .lower_inclusive = false},
-      {.name = "b", .unit = "m", .description = "leg CoM to hip", .default_value = 0.5, .lower = 0.0, .lower_inclusive = false},
-      {.name = "l_T", .unit = "m", .description = "hip to torso CoM", .default_value = 0.3, .lower = 0.0},
-      {.name = "R", .unit = "m", .description = "foot radius (0 <= R < l = a + b)", .default_value = 0.3, .lower = 0.0, .upper_inclusive = false},
-      {.name = "psi", .unit = "rad", .description = "torso offset angle of the BHM, Eq. (3)", .default_value = 0.0, .lower = -std::numbers::pi / 2, .upper = std::numbers::pi / 2, .lower_inclusive = false, .upper_inclusive = false},
-      {.name = "phi", .unit = "rad", .description = "virtual slope of UVPDW, Eq. (41)", .default_value = 0.01, .lower = 0.0, .upper = std::numbers::pi / 2, .upper_inclusive = false},
-      {.name = "g", .unit = "m/s^2", .description = "gravitational acceleration", .default_value = 9.81, .lower = 0.0, .lower_inclusive = false},
-      {.name = "gamma", .unit = "rad", .description = "ground slope, downhill towards +x (0: level)", .default_value = 0.0, .lower = -std::numbers::pi / 2, .upper = std::numbers::pi / 2, .lower_inclusive = false, .upper_inclusive = false, .required = false},
+      {.name = "m",
+       .unit = "kg",
+       .description = "leg mass",
+       .default_value = 5.0,
+       .lower = 0.0,
+       .lower_inclusive = false},
+      {.name = "m_T",
+       .unit = "kg",
+       .description = "torso mass",
+       .default_value = 5.0,
+       .lower = 0.0},
+      {.name = "I",
+       .unit = "kg m^2",
+       .description = "leg inertia about the leg's own CoM",
+       .default_value = 0.001,
+       .lower = 0.0},
+      {.name = "I_T",
+       .unit = "kg m^2",
+       .description = "torso inertia about its CoM",
+       .default_value = 0.001,
+       .lower = 0.0},
+      {.name = "a",
+       .unit = "m",
+       .description = "foot tip to leg CoM",
+       .default_value = 0.5,
+       .lower = 0.0,
+       .lower_inclusive = false},
+      {.name = "b",
+       .unit = "m",
+       .description = "leg CoM to hip",
+       .default_value = 0.5,
+       .lower = 0.0,
+       .lower_inclusive = false},
+      {.name = "l_T",
+       .unit = "m",
+       .description = "hip to torso CoM",
+       .default_value = 0.3,
+       .lower = 0.0},
+      {.name = "R",
+       .unit = "m",
+       .description = "foot radius (0 <= R < l = a + b)",
+       .default_value = 0.3,
+       .lower = 0.0,
+       .upper_inclusive = false},
+      {.name = "psi",
+       .unit = "rad",
+       .description = "torso offset angle of the BHM, Eq. (3)",
+       .default_value = 0.0,
+       .lower = -std::numbers::pi / 2,
+       .upper = std::numbers::pi / 2,
+       .lower_inclusive = false,
+       .upper_inclusive = false},
+      {.name = "phi",
+       .unit = "rad",
+       .description = "virtual slope of UVPDW, Eq. (41)",
+       .default_value = 0.01,
+       .lower = 0.0,
+       .upper = std::numbers::pi / 2,
+       .upper_inclusive = false},
+      {.name = "g",
+       .unit = "m/s^2",
+       .description = "gravitational acceleration",
+       .default_value = 9.81,
+       .lower = 0.0,
+       .lower_inclusive = false},
+      {.name = "gamma",
+       .unit = "rad",
+       .description = "ground slope, downhill towards +x (0: level)",
+       .default_value = 0.0,
+       .lower = -std::numbers::pi / 2,
+       .upper = std::numbers::pi / 2,
+       .lower_inclusive = false,
+       .upper_inclusive = false,
+       .required = false},
   };
   return info;
 }
@@ -98,8 +162,7 @@ double TorsoBipedParams::Get(std::string_view name) const {
   auto field = FieldOf(name);
   if (field == nullptr) {
     throw std::invalid_argument(fmt::format(
-        "unknown parameter '{}' for model torso_biped: known are {}", name,
-        KnownNames()));
+        "unknown parameter '{}' for model torso_biped: known are {}", name, KnownNames()));
   }
   return this->*field;
 }
@@ -108,8 +171,7 @@ void TorsoBipedParams::Set(std::string_view name, double value) {
   auto field = FieldOf(name);
   if (field == nullptr) {
     throw std::invalid_argument(fmt::format(
-        "unknown parameter '{}' for model torso_biped: known are {}", name,
-        KnownNames()));
+        "unknown parameter '{}' for model torso_biped: known are {}", name, KnownNames()));
   }
   this->*field = value;
 }

@@ -108,7 +108,8 @@ class Run {
     if (e.defined) {
       GAITCONT_DEMAND(static_cast<int>(e.constraints.size()) == m(),
                       fmt::format("the evaluator returned {} constraint values, the problem "
-                                  "declares {}", e.constraints.size(), m()));
+                                  "declares {}",
+                                  e.constraints.size(), m()));
       bool finite = std::isfinite(e.objective);
       for (double c : e.constraints) finite = finite && std::isfinite(c);
       if (!finite) {

@@ -50,8 +50,7 @@ class ReturnMapResidual final : public ceres::CostFunction {
 
 }  // namespace
 
-void SolveWithCeres(const ReturnMap& map, const FixedPointOptions& options,
-                    FixedPointSummary* s) {
+void SolveWithCeres(const ReturnMap& map, const FixedPointOptions& options, FixedPointSummary* s) {
   const int n = map.dim();
   Eigen::VectorXd z = s->initial;
   const StepRecord r0 = map.Evaluate(s->initial);

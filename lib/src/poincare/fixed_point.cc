@@ -27,12 +27,18 @@ std::string_view ToString(JacobianMethod method) {
 
 std::string_view ToString(FixedPointTermination t) {
   switch (t) {
-    case FixedPointTermination::kConverged: return "converged";
-    case FixedPointTermination::kMaxIterations: return "max_iterations";
-    case FixedPointTermination::kNoProgress: return "no_progress";
-    case FixedPointTermination::kStepFailed: return "step_failed";
-    case FixedPointTermination::kSingularJacobian: return "singular_jacobian";
-    case FixedPointTermination::kWarmupFailed: return "warmup_failed";
+    case FixedPointTermination::kConverged:
+      return "converged";
+    case FixedPointTermination::kMaxIterations:
+      return "max_iterations";
+    case FixedPointTermination::kNoProgress:
+      return "no_progress";
+    case FixedPointTermination::kStepFailed:
+      return "step_failed";
+    case FixedPointTermination::kSingularJacobian:
+      return "singular_jacobian";
+    case FixedPointTermination::kWarmupFailed:
+      return "warmup_failed";
   }
   return "unknown";
 }
@@ -48,16 +54,15 @@ bool FixedPointOptions::IsValid(std::string* why) const {
     return fail(
         fmt::format("max_iterations = {} is out of range: allowed 1..10000", max_iterations));
   if (!(residual_tolerance > 0 && std::isfinite(residual_tolerance)))
-    return fail(fmt::format("residual_tolerance = {} is out of range: allowed > 0",
-                            residual_tolerance));
+    return fail(
+        fmt::format("residual_tolerance = {} is out of range: allowed > 0", residual_tolerance));
   if (!(warmup_tolerance >= 0 && std::isfinite(warmup_tolerance)))
-    return fail(fmt::format("warmup_tolerance = {} is out of range: allowed >= 0",
-                            warmup_tolerance));
+    return fail(
+        fmt::format("warmup_tolerance = {} is out of range: allowed >= 0", warmup_tolerance));
   if (!(fd_relative_step >= 0 && fd_relative_step < 0.1))
     return fail(fmt::format("fd_relative_step = {} is out of range: allowed 0 <= h < 0.1",
                             fd_relative_step));
-  if (initial_guess && !initial_guess->allFinite())
-    return fail("initial_guess must be finite");
+  if (initial_guess && !initial_guess->allFinite()) return fail("initial_guess must be finite");
   if (warmup_start && !warmup_start->allFinite()) return fail("warmup_start must be finite");
   return true;
 }
@@ -107,8 +112,7 @@ bool WarmUp(const ReturnMap& map, const FixedPointOptions& o, FixedPointSummary*
     if (!r.ok()) {
       s->termination = FixedPointTermination::kWarmupFailed;
       s->message = fmt::format("walking from the {} failed at step {}: {}",
-                               o.warmup_start ? "given start" : "default start", k + 1,
-                               r.message);
+                               o.warmup_start ? "given start" : "default start", k + 1, r.message);
       s->record = r;
       return false;
     }
@@ -125,8 +129,8 @@ void Newton(const ReturnMap& map, const FixedPointOptions& o, FixedPointSummary*
   const double h = o.fd_relative_step > 0 ? o.fd_relative_step : DefaultFiniteDifferenceStep(map);
   SectionVector z = s->initial;
   SectionMatrix DP(n, n);
-  StepRecord r = o.jacobian == JacobianMethod::kExact ? map.EvaluateWithJacobian(z, &DP)
-                                                      : map.Evaluate(z);
+  StepRecord r =
+      o.jacobian == JacobianMethod::kExact ? map.EvaluateWithJacobian(z, &DP) : map.Evaluate(z);
   ++s->map_evaluations;
   s->record = r;
   s->z = z;
@@ -153,8 +157,8 @@ void Newton(const ReturnMap& map, const FixedPointOptions& o, FixedPointSummary*
     const Eigen::FullPivLU<SectionMatrix> lu(A);
     if (!lu.isInvertible() || lu.rcond() < 1e-14) {
       s->termination = FixedPointTermination::kSingularJacobian;
-      s->message = fmt::format("DP - I is singular (rcond {:.2e} < 1e-14): a multiplier is 1",
-                               lu.rcond());
+      s->message =
+          fmt::format("DP - I is singular (rcond {:.2e} < 1e-14): a multiplier is 1", lu.rcond());
       return;
     }
     const SectionVector F = r.z_next - z;
@@ -220,8 +224,8 @@ FixedPointSummary FindFixedPoint(const ReturnMap& map, const FixedPointOptions& 
   const auto t0 = Clock::now();
   FixedPointSummary s;
   s.solver = options.solver;
-  s.jacobian = options.solver == FixedPointSolverType::kCeres ? JacobianMethod::kExact
-                                                              : options.jacobian;
+  s.jacobian =
+      options.solver == FixedPointSolverType::kCeres ? JacobianMethod::kExact : options.jacobian;
   SectionVector z;
   if (options.initial_guess) {
     z = *options.initial_guess;
@@ -241,10 +245,11 @@ FixedPointSummary FindFixedPoint(const ReturnMap& map, const FixedPointOptions& 
 }
 
 std::string FixedPointSummary::BriefReport() const {
-  return fmt::format("{} ({}): {} after {} iterations, ||P(z) - z|| = {:.2e}, {} map evaluations, "
-                     "{:.3g} ms",
-                     ToString(solver), ToString(jacobian), ToString(termination), iterations,
-                     residual, map_evaluations, seconds * 1e3);
+  return fmt::format(
+      "{} ({}): {} after {} iterations, ||P(z) - z|| = {:.2e}, {} map evaluations, "
+      "{:.3g} ms",
+      ToString(solver), ToString(jacobian), ToString(termination), iterations, residual,
+      map_evaluations, seconds * 1e3);
 }
 
 std::string FixedPointSummary::FullReport() const {

@@ -42,11 +42,16 @@ GaitFigures FiguresOf(const StepRecord& r) {
 
 std::string_view ToString(GaitStrategy strategy) {
   switch (strategy) {
-    case GaitStrategy::kGuess: return "guess";
-    case GaitStrategy::kHomotopy: return "homotopy";
-    case GaitStrategy::kWarmup: return "warmup";
-    case GaitStrategy::kMultiStart: return "multistart";
-    case GaitStrategy::kWarmStart: return "warm_start";
+    case GaitStrategy::kGuess:
+      return "guess";
+    case GaitStrategy::kHomotopy:
+      return "homotopy";
+    case GaitStrategy::kWarmup:
+      return "warmup";
+    case GaitStrategy::kMultiStart:
+      return "multistart";
+    case GaitStrategy::kWarmStart:
+      return "warm_start";
   }
   return "unknown";
 }

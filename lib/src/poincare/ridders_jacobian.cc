@@ -11,7 +11,7 @@ namespace gaitcont {
 
 namespace {
 
-constexpr double kShrink = 1.4;                // step ratio between levels (NR's CON)
+constexpr double kShrink = 1.4;                 // step ratio between levels (NR's CON)
 constexpr double kShrink2 = kShrink * kShrink;  // the tableau's factor (h^2 terms)
 constexpr double kSafe = 2.0;                   // stop when the error grows by this much
 
@@ -72,7 +72,8 @@ RiddersJacobian RiddersDifferenceJacobian(const ReturnMap& map, const SectionVec
     }
     if (!done) {
       r.message = fmt::format(
-          "a perturbed step of section coordinate {} failed down to a step of {:.3g}: the gait is at the "
+          "a perturbed step of section coordinate {} failed down to a step of {:.3g}: the gait is "
+          "at the "
           "edge of viability",
           j, 4.0 * h);
       return r;

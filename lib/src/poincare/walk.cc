@@ -13,7 +13,8 @@ bool WalkOptions::IsValid(std::string* why) const {
     return false;
   }
   if (!(std::isfinite(sample_dt) && sample_dt >= 1e-6 && sample_dt <= 10.0)) {
-    if (why) *why = fmt::format("sample_dt = {} is out of range: allowed 1e-6 <= dt <= 10", sample_dt);
+    if (why)
+      *why = fmt::format("sample_dt = {} is out of range: allowed 1e-6 <= dt <= 10", sample_dt);
     return false;
   }
   return true;

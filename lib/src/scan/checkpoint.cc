@@ -2,9 +2,9 @@
 #include "gaitcont/scan/checkpoint.h"
 
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <sys/file.h>
 #include <sys/stat.h>
-#include <fmt/format.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -54,8 +54,10 @@ bool ValidLineText(const std::string& text, long line, int line_length, std::siz
     pos = nl + 1;
     std::size_t fields = 1;
     for (char c : row) {
-      if (c == ',') ++fields;
-      else if (static_cast<unsigned char>(c) < 0x20) return false;
+      if (c == ',')
+        ++fields;
+      else if (static_cast<unsigned char>(c) < 0x20)
+        return false;
     }
     if (fields != columns) return false;
     const std::string_view first = row.substr(0, row.find(','));
@@ -151,24 +153,26 @@ void ScanCheckpoint::Lock() {
   for (int attempt = 0; attempt < 10; ++attempt) {
     const int fd = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
     if (fd < 0) {
-      throw std::invalid_argument(fmt::format("--csv: cannot create the checkpoint lock '{}' ({})", lock_path,
-                                              std::strerror(errno)));
+      throw std::invalid_argument(fmt::format("--csv: cannot create the checkpoint lock '{}' ({})",
+                                              lock_path, std::strerror(errno)));
     }
     if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
       const int err = errno;
       ::close(fd);
       if (err == EWOULDBLOCK) {
-        throw std::invalid_argument(fmt::format(
-            "--csv: the checkpoint '{}' is in use by another scan (locked through '{}'): allowed one run "
-            "per output file at a time",
-            path_, lock_path));
+        throw std::invalid_argument(
+            fmt::format("--csv: the checkpoint '{}' is in use by another scan (locked through "
+                        "'{}'): allowed one run "
+                        "per output file at a time",
+                        path_, lock_path));
       }
-      throw std::invalid_argument(
-          fmt::format("--csv: cannot lock the checkpoint '{}' ({})", lock_path, std::strerror(err)));
+      throw std::invalid_argument(fmt::format("--csv: cannot lock the checkpoint '{}' ({})",
+                                              lock_path, std::strerror(err)));
     }
-    struct stat held {}, at_path {};
-    if (::fstat(fd, &held) == 0 && ::stat(lock_path.c_str(), &at_path) == 0 && held.st_dev == at_path.st_dev &&
-        held.st_ino == at_path.st_ino) {
+    struct stat held {
+    }, at_path{};
+    if (::fstat(fd, &held) == 0 && ::stat(lock_path.c_str(), &at_path) == 0 &&
+        held.st_dev == at_path.st_dev && held.st_ino == at_path.st_ino) {
       lock_fd_ = fd;
       return;
     }

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <stdexcept>
 
-
 namespace gaitcont {
 
 double GridAxis::Value(int i) const {

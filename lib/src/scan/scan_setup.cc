@@ -228,7 +228,8 @@ ScanPoint ScanSetup::SolveGaitPoint(ReturnMap* work, long index, const ScanPoint
         fo.max_homotopy_points = 60;
         GaitResult h = FindGait(*work, fo);
         if (h.converged) {
-          if ((h.fixed_point.z - g.fixed_point.z).lpNorm<Eigen::Infinity>() > 1e-6) g = std::move(h);
+          if ((h.fixed_point.z - g.fixed_point.z).lpNorm<Eigen::Infinity>() > 1e-6)
+            g = std::move(h);
           p.found_by = "homotopy";
         } else {
           p.branch_switch = true;  // the neighbour's branch does not reach this cell
@@ -266,9 +267,9 @@ ScanPoint ScanSetup::SolveGaitPoint(ReturnMap* work, long index, const ScanPoint
     for (const GaitResult* f : found) {
       if (have && (f->fixed_point.z - g.fixed_point.z).lpNorm<Eigen::Infinity>() < 1e-7) continue;
       ++p.gaits;
-      p.other_gaits += fmt::format("{}{}/{}/{}", p.other_gaits.empty() ? "" : ";",
-                                   Num(f->figures.speed), Num(f->max_multiplier_abs()),
-                                   f->stable() ? 1 : 0);
+      p.other_gaits +=
+          fmt::format("{}{}/{}/{}", p.other_gaits.empty() ? "" : ";", Num(f->figures.speed),
+                      Num(f->max_multiplier_abs()), f->stable() ? 1 : 0);
     }
     if (!have && all.converged) g = all;  // the finder's first gait is the cell's
   }
@@ -364,7 +365,7 @@ ScanPoint ScanSetup::FollowToPoint(ReturnMap* work, long index, const ScanPoint*
 // not followed again. Each line is computed alone, so the CSV does not depend on threads or
 // ranks.
 std::vector<ScanPoint> ScanSetup::SolveGaitLine(ReturnMap* work, long line,
-                                               bool* interrupted) const {
+                                                bool* interrupted) const {
   const int n = grid().line_length();
   std::vector<ScanPoint> out;
   out.reserve(n);
@@ -460,8 +461,8 @@ std::string ScanSetup::LineCsv(const std::vector<ScanPoint>& points) const {
       } else {
         s += ",,,,,";
         for (int i = 0; i < dim; ++i) s += ",";
-        s += fmt::format(",,{},{},,{}", p.iterations, p.warm_start ? 1 : 0,
-                         p.branch_switch ? 1 : 0);
+        s +=
+            fmt::format(",,{},{},,{}", p.iterations, p.warm_start ? 1 : 0, p.branch_switch ? 1 : 0);
         if (options_.all_gaits) s += fmt::format(",{},{}", p.gaits, p.other_gaits);
       }
     } else {

@@ -9,8 +9,10 @@ namespace gaitcont {
 
 std::string_view ToString(IntegrationMethod method) {
   switch (method) {
-    case IntegrationMethod::kDop853: return "dop853";
-    case IntegrationMethod::kDopri5: return "dopri5";
+    case IntegrationMethod::kDop853:
+      return "dop853";
+    case IntegrationMethod::kDopri5:
+      return "dopri5";
   }
   return "unknown";
 }

@@ -11,21 +11,21 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "gaitcont/model/parameter.h"
+#include "csv_record.h"
 #include "gaitcont/common/input_file.h"
 #include "gaitcont/common/printable.h"
+#include "gaitcont/model/parameter.h"
 #include "gaitcont/models.h"
-#include "csv_record.h"
 #include "gnuplot_script.h"
 
 namespace gaitcont {
 
 namespace {
 
-using internal::Finish;
-using internal::Path;
 using internal::EnhancedLiteral;
+using internal::Finish;
 using internal::GpString;
+using internal::Path;
 using internal::Terminals;
 
 using internal::SplitCsvRecord;
@@ -79,7 +79,8 @@ std::string AxisLabel(const std::string& parameter) {
   if (parameter == "l_T") description = "torso length";
   if (parameter == "m_T") description = "torso mass";
   if (parameter == "psi") description = "torso offset angle";
-  const std::string name = (description.empty() ? "" : EnhancedLiteral(description) + " ") + Symbol(parameter);
+  const std::string name =
+      (description.empty() ? "" : EnhancedLiteral(description) + " ") + Symbol(parameter);
   return unit.empty() || unit == "-" ? name : fmt::format("{} [{}]", name, unit);
 }
 
@@ -99,9 +100,10 @@ struct PanelScript {
 
 PanelScript BuildPanel(const Fig10PanelData& panel, const std::string& dat_path) {
   PanelScript out;
-  out.data = fmt::format("# Fig. 10 panel: speed [m/s] against {}; one block per curve and style, then "
-                         "one per event kind\n",
-                         panel.parameter);
+  out.data = fmt::format(
+      "# Fig. 10 panel: speed [m/s] against {}; one block per curve and style, then "
+      "one per event kind\n",
+      panel.parameter);
   int index = 0;
   std::vector<std::string> clauses;
   const std::string file = internal::GpFile(dat_path);
@@ -122,7 +124,8 @@ PanelScript BuildPanel(const Fig10PanelData& panel, const std::string& dat_path)
       if (p.stable != style) {
         if (style >= 0) blocks[style] += "\n";
         style = p.stable;
-        if (last != nullptr) blocks[style] += fmt::format("{:.17g} {:.17g}\n", last->value, last->speed);
+        if (last != nullptr)
+          blocks[style] += fmt::format("{:.17g} {:.17g}\n", last->value, last->speed);
       }
       blocks[style] += row;
       last = &p;
@@ -131,8 +134,9 @@ PanelScript BuildPanel(const Fig10PanelData& panel, const std::string& dat_path)
     for (int s : {1, 0}) {
       if (blocks[s].empty()) continue;
       out.data += fmt::format("# {} {}\n{}\n\n", c.label, s ? "stable" : "unstable", blocks[s]);
-      clauses.push_back(fmt::format("{} index {} with lines lw 2 lt {} dt {} {}", file, index++, lt, s ? 1 : 2,
-                                    s ? "title " + GpString(RadiusLegend(c.label)) : std::string("notitle")));
+      clauses.push_back(
+          fmt::format("{} index {} with lines lw 2 lt {} dt {} {}", file, index++, lt, s ? 1 : 2,
+                      s ? "title " + GpString(RadiusLegend(c.label)) : std::string("notitle")));
     }
   }
   clauses.push_back("NaN with lines lw 2 dt 2 lc rgb '#777777' title 'unstable (dashed)'");
@@ -145,11 +149,12 @@ PanelScript BuildPanel(const Fig10PanelData& panel, const std::string& dat_path)
     }
     if (block.empty()) continue;
     out.data += fmt::format("# event {}\n{}\n\n", e.kind, block);
-    clauses.push_back(fmt::format("{} index {} with points pt {} ps 1.4 lc rgb '#000000' title {}", file,
-                                  index++, e.point_type, GpString(e.legend)));
+    clauses.push_back(fmt::format("{} index {} with points pt {} ps 1.4 lc rgb '#000000' title {}",
+                                  file, index++, e.point_type, GpString(e.legend)));
   }
   out.plot = "plot ";
-  for (std::size_t i = 0; i < clauses.size(); ++i) out.plot += (i ? ", \\\n     " : "") + clauses[i];
+  for (std::size_t i = 0; i < clauses.size(); ++i)
+    out.plot += (i ? ", \\\n     " : "") + clauses[i];
   out.plot += "\n";
   return out;
 }
@@ -162,7 +167,8 @@ std::string PanelSettings(const Fig10PanelData& panel) {
       // four-row legend run into the x label in a multiplot).
       "set bmargin 8\nset autoscale\n"
       "set offsets 0, 0, graph 0.05, graph 0.05\n",
-      GpString("walking speed against " + Symbol(panel.parameter)), GpString(AxisLabel(panel.parameter)));
+      GpString("walking speed against " + Symbol(panel.parameter)),
+      GpString(AxisLabel(panel.parameter)));
 }
 
 constexpr const char* kCaption = "Table I parameters, tan({/Symbol f}) = 0.01";
@@ -172,17 +178,19 @@ constexpr const char* kCaption = "Table I parameters, tan({/Symbol f}) = 0.01";
 Fig10PanelData ReadFig10Csv(const std::string& csv_path) {
   std::istringstream in(ReadInputFile(csv_path, "", "the study CSV", kMaxCsvFileBytes));
   std::string line;
-  if (!std::getline(in, line)) throw std::invalid_argument(fmt::format("{}: the file is empty", csv_path));
+  if (!std::getline(in, line))
+    throw std::invalid_argument(fmt::format("{}: the file is empty", csv_path));
   const std::vector<std::string> header = SplitCsvRecord(line);
   auto column = [&](const char* name) {
     for (std::size_t i = 0; i < header.size(); ++i) {
       if (header[i] == name) return i;
     }
-    throw std::invalid_argument(
-        fmt::format("{}: no column '{}' (not a `gaitcont study fig10` or `continue` CSV)", csv_path, name));
+    throw std::invalid_argument(fmt::format(
+        "{}: no column '{}' (not a `gaitcont study fig10` or `continue` CSV)", csv_path, name));
   };
   const std::size_t c_label = column("label"), c_param = column("param"), c_value = column("value"),
-                    c_event = column("event"), c_speed = column("speed"), c_stable = column("stable");
+                    c_event = column("event"), c_speed = column("speed"),
+                    c_stable = column("stable");
   Fig10PanelData panel;
   std::map<std::string, std::size_t> curve_of;
   int line_no = 1;
@@ -191,22 +199,25 @@ Fig10PanelData ReadFig10Csv(const std::string& csv_path) {
     if (line.empty()) continue;
     const std::vector<std::string> f = SplitCsvRecord(line);
     if (f.size() != header.size()) {
-      throw std::invalid_argument(fmt::format("{}:{}: {} fields, the header has {}", csv_path, line_no, f.size(),
-                                              header.size()));
+      throw std::invalid_argument(fmt::format("{}:{}: {} fields, the header has {}", csv_path,
+                                              line_no, f.size(), header.size()));
     }
     if (panel.parameter.empty()) {
       // The parameter names the panel's files (fig10_<param>.*) and its axis: a name only.
       const std::string& p = f[c_param];
-      if (p.empty() || p.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") !=
-                           std::string::npos) {
-        throw std::invalid_argument(fmt::format("{}:{}: param '{}' is not a parameter name (letters, digits, _)",
-                                                csv_path, line_no, Printable(p)));
+      if (p.empty() ||
+          p.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") !=
+              std::string::npos) {
+        throw std::invalid_argument(
+            fmt::format("{}:{}: param '{}' is not a parameter name (letters, digits, _)", csv_path,
+                        line_no, Printable(p)));
       }
       panel.parameter = p;
     }
     if (f[c_param] != panel.parameter) {
-      throw std::invalid_argument(fmt::format("{}:{}: parameter '{}' after '{}': one parameter per panel", csv_path,
-                                              line_no, f[c_param], panel.parameter));
+      throw std::invalid_argument(
+          fmt::format("{}:{}: parameter '{}' after '{}': one parameter per panel", csv_path,
+                      line_no, f[c_param], panel.parameter));
     }
     const std::string where = fmt::format("{}:{}", csv_path, line_no);
     if (f[c_value].empty() || f[c_speed].empty()) continue;  // an end without a gait
@@ -219,17 +230,21 @@ Fig10PanelData ReadFig10Csv(const std::string& csv_path) {
     if (added) panel.curves.push_back({f[c_label], {}});
     panel.curves[it->second].points.push_back(std::move(p));
   }
-  if (panel.curves.empty()) throw std::invalid_argument(fmt::format("{}: no gaits to draw", csv_path));
+  if (panel.curves.empty())
+    throw std::invalid_argument(fmt::format("{}: no gaits to draw", csv_path));
   return panel;
 }
 
-std::vector<std::string> RenderFig10(const std::vector<std::string>& csv_paths, const FigureOptions& o) {
+std::vector<std::string> RenderFig10(const std::vector<std::string>& csv_paths,
+                                     const FigureOptions& o) {
   std::string why;
   if (!o.IsValid(&why)) throw std::invalid_argument("figure options: " + why);
   if (csv_paths.empty()) throw std::invalid_argument("fig10: no study CSV given");
   std::error_code ec;
   std::filesystem::create_directories(o.out_dir, ec);
-  if (ec) throw std::invalid_argument(fmt::format("--out: cannot create '{}' ({})", o.out_dir, ec.message()));
+  if (ec)
+    throw std::invalid_argument(
+        fmt::format("--out: cannot create '{}' ({})", o.out_dir, ec.message()));
 
   std::vector<std::string> files;
   std::string combined;
@@ -243,7 +258,9 @@ std::vector<std::string> RenderFig10(const std::vector<std::string>& csv_paths, 
     const std::string body = PanelSettings(panel) + ps.plot;
     std::vector<std::string> images;
     const std::string script =
-        Terminals(o, stem, fmt::format("set label 99 {} at screen 0.01, screen 0.02 font ',8'\n{}", GpString(kCaption), body),
+        Terminals(o, stem,
+                  fmt::format("set label 99 {} at screen 0.01, screen 0.02 font ',8'\n{}",
+                              GpString(kCaption), body),
                   &images);
     Finish(o, stem, script, images);
     files.push_back(Path(o, stem + ".gp"));
@@ -253,14 +270,15 @@ std::vector<std::string> RenderFig10(const std::vector<std::string>& csv_paths, 
   FigureOptions wide = o;
   wide.width = std::min(8000, o.width * static_cast<int>(csv_paths.size()));
   std::vector<std::string> images;
-  const std::string script = Terminals(
-      wide, "fig10",
-      fmt::format("set multiplot layout 1,{} title {} font ',11'\n{}unset multiplot\n", csv_paths.size(),
-                  GpString(fmt::format("Fig. 10: walking speed of the UVPDW walker ({}); "
-                                       "stable gaits solid, unstable dashed",
-                                       kCaption)),
-                  combined),
-      &images);
+  const std::string script =
+      Terminals(wide, "fig10",
+                fmt::format("set multiplot layout 1,{} title {} font ',11'\n{}unset multiplot\n",
+                            csv_paths.size(),
+                            GpString(fmt::format("Fig. 10: walking speed of the UVPDW walker ({}); "
+                                                 "stable gaits solid, unstable dashed",
+                                                 kCaption)),
+                            combined),
+                &images);
   Finish(wide, "fig10", script, images);
   files.push_back(Path(o, "fig10.gp"));
   files.insert(files.end(), images.begin(), images.end());

@@ -14,7 +14,8 @@
 namespace gaitcont {
 
 std::vector<StudySweep> Fig10Options::DefaultSweeps() {
-  return {{"l_T", 0.0, 1.0, 0.3, 1.0 / 60}, {"m_T", 0.0, 20.0, 5.0, 1.0 / 3},
+  return {{"l_T", 0.0, 1.0, 0.3, 1.0 / 60},
+          {"m_T", 0.0, 20.0, 5.0, 1.0 / 3},
           {"psi", -0.4, 0.4, 0.0, 0.003}};
 }
 
@@ -53,8 +54,7 @@ bool Fig10Options::IsValid(std::string* why) const {
                             FormatDouble(step_scale)));
   }
   if (!(max_step_time > 0 && std::isfinite(max_step_time))) {
-    return fail(fmt::format("max_step_time = {} is out of range: allowed > 0 (s)",
-                            max_step_time));
+    return fail(fmt::format("max_step_time = {} is out of range: allowed > 0 (s)", max_step_time));
   }
   if (threads < 0 || threads > 1024) {
     return fail(fmt::format("threads = {} is out of range: allowed 0..1024", threads));
@@ -82,9 +82,12 @@ std::string Describe(const BranchEvent& e) {
   if (IsBifurcation(e.type)) return fmt::format("{} at {:.6g}", ToString(e.type), e.parameter);
   switch (e.termination) {
     case BranchTermination::kReachedFrom:
-    case BranchTermination::kReachedTo: return fmt::format("interval end {:.6g}", e.parameter);
-    case BranchTermination::kStopEvent: return fmt::format("stop at {:.6g}", e.parameter);
-    default: return fmt::format("{} at {:.6g}", ToString(e.type), e.parameter);
+    case BranchTermination::kReachedTo:
+      return fmt::format("interval end {:.6g}", e.parameter);
+    case BranchTermination::kStopEvent:
+      return fmt::format("stop at {:.6g}", e.parameter);
+    default:
+      return fmt::format("{} at {:.6g}", ToString(e.type), e.parameter);
   }
 }
 
@@ -150,8 +153,7 @@ Fig10Study RunFig10Study(const Fig10Options& options) {
   const double r0 = map->GetParameter(kFootRadius);
 
   // The starting gait for each R: continued in R from Table I's gait.
-  const FixedPointSummary table1 =
-      FindFixedPoint(*map, ContinuationOptions::DefaultStartSolver());
+  const FixedPointSummary table1 = FindFixedPoint(*map, ContinuationOptions::DefaultStartSolver());
   std::vector<BranchJob> start_jobs;
   std::vector<int> start_job_of(options.foot_radii.size(), -1);
   for (std::size_t i = 0; i < options.foot_radii.size(); ++i) {
@@ -201,7 +203,8 @@ Fig10Study RunFig10Study(const Fig10Options& options) {
       if (!o.start_solver.initial_guess) {
         // No start from Table I's R branch: the gait finder (homotopy from the references,
         // walking, multi-start).
-        job.find_start = [](const ReturnMap& m, std::string* reason) -> std::optional<SectionVector> {
+        job.find_start = [](const ReturnMap& m,
+                            std::string* reason) -> std::optional<SectionVector> {
           GaitFinderOptions fo;
           fo.gait.fixed_point = ContinuationOptions::DefaultStartSolver();
           fo.gait.floquet_exact = fo.gait.floquet_fd = false;
@@ -239,8 +242,8 @@ std::string Fig10Report(const Fig10Study& study) {
     const StudySweep& sw = study.sweeps[s];
     out += fmt::format("\n{} in [{}, {}], started at {}\n", sw.parameter, FormatDouble(sw.from),
                        FormatDouble(sw.to), FormatDouble(sw.start));
-    out += fmt::format("  {:<6} {:>7} {:>9} {:>22} {:>22} {:>9} {:>9}\n", "R", "points",
-                       "v(start)", "stable from (end)", "stable to (end)", "v(from)", "v(to)");
+    out += fmt::format("  {:<6} {:>7} {:>9} {:>22} {:>22} {:>9} {:>9}\n", "R", "points", "v(start)",
+                       "stable from (end)", "stable to (end)", "v(from)", "v(to)");
     for (std::size_t r = 0; r < study.foot_radii.size(); ++r) {
       const BranchSummary& b = study.branch(s, r);
       if (!b.IsSolutionUsable()) {

@@ -26,10 +26,10 @@ namespace internal {
 
 // GAITCONT_DEMAND(condition) or GAITCONT_DEMAND(condition, detail): detail is a std::string
 // built only when the condition fails.
-#define GAITCONT_DEMAND(condition, ...)                                                \
-  do {                                                                                  \
-    if (!(condition)) [[unlikely]] {                                                    \
-      ::gaitcont::internal::DemandFailed(#condition, __FILE__, __LINE__,                \
-                                         ::std::string(__VA_OPT__(__VA_ARGS__)));       \
-    }                                                                                   \
+#define GAITCONT_DEMAND(condition, ...)                                           \
+  do {                                                                            \
+    if (!(condition)) [[unlikely]] {                                              \
+      ::gaitcont::internal::DemandFailed(#condition, __FILE__, __LINE__,          \
+                                         ::std::string(__VA_OPT__(__VA_ARGS__))); \
+    }                                                                             \
   } while (false)

@@ -17,9 +17,9 @@ inline constexpr std::size_t kMaxCsvFileBytes = std::size_t{256} << 20;      // 
 std::string ByteLimitText(std::size_t bytes);
 
 // The bytes of the regular file at `path`. Throws std::invalid_argument
-// "LABEL: 'PATH': REASON" ("'PATH': REASON" when the label is empty) when it cannot be opened (with the system's reason), is a
-// directory or not a regular file, or holds more than max_bytes (naming the limit); `what`
-// says what the file is ("the parameter file").
+// "LABEL: 'PATH': REASON" ("'PATH': REASON" when the label is empty) when it cannot be opened (with
+// the system's reason), is a directory or not a regular file, or holds more than max_bytes (naming
+// the limit); `what` says what the file is ("the parameter file").
 std::string ReadInputFile(const std::string& path, std::string_view label, std::string_view what,
                           std::size_t max_bytes);
 

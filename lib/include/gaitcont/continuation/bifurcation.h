@@ -47,8 +47,8 @@ BranchEventType EventTypeOfFailure(StepOutcome outcome);
 bool IsPhysicalFailure(StepOutcome outcome);
 
 // The test functions, on DP and its multipliers.
-double PeriodDoublingTest(const SectionMatrix& DP);                   // det(DP + I)
-double FoldMultiplierTest(const SectionMatrix& DP);                   // det(DP - I)
+double PeriodDoublingTest(const SectionMatrix& DP);                    // det(DP + I)
+double FoldMultiplierTest(const SectionMatrix& DP);                    // det(DP - I)
 double NeimarkSackerTest(const std::vector<Multiplier>& multipliers);  // prod_{i<j}(mu_i mu_j - 1)
 
 // The multiplier a located event is about: nearest +1 (fold), nearest -1 (period doubling),

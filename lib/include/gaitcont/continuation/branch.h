@@ -46,7 +46,7 @@ enum class ContinuationMethod {
   kPseudoArclength,   // passes turning points
   kNaturalParameter,  // p stepped directly; stops at a turning point
 };
-std::string_view ToString(ContinuationMethod method);  // "arclength", "natural"
+std::string_view ToString(ContinuationMethod method);                    // "arclength", "natural"
 ContinuationMethod ContinuationMethodFromString(std::string_view name);  // throws
 
 // Reported after every accepted point (from the thread computing the branch; RunBranches
@@ -122,17 +122,17 @@ struct ContinuationOptions {
 
 // Why one direction of a branch ended.
 enum class BranchTermination {
-  kReachedTo,       // a last point was placed exactly on p = to
-  kReachedFrom,     // ... on p = from (the backward direction, or a branch that turned back)
-  kStopEvent,       // an event listed in ContinuationOptions::stop_at was located
-  kPhysicalEnd,     // beyond a located parameter the step fails (singularity, fall, ...)
-  kStepFailed,      // ... fails numerically (integrator failure, non-finite state)
-  kStepTooSmall,    // the corrector failed at steps below min_step (the message says why)
-  kTurningPoint,    // natural-parameter continuation met a fold it cannot pass
-  kMaxPoints,       // max_points accepted
-  kStartFailed,     // no gait at the start (the start solver's message)
-  kSwitchFailed,    // branch switching found no period-2 gait next to the period doubling
-  kNotRun,          // that direction was not computed (the start is at `from`)
+  kReachedTo,     // a last point was placed exactly on p = to
+  kReachedFrom,   // ... on p = from (the backward direction, or a branch that turned back)
+  kStopEvent,     // an event listed in ContinuationOptions::stop_at was located
+  kPhysicalEnd,   // beyond a located parameter the step fails (singularity, fall, ...)
+  kStepFailed,    // ... fails numerically (integrator failure, non-finite state)
+  kStepTooSmall,  // the corrector failed at steps below min_step (the message says why)
+  kTurningPoint,  // natural-parameter continuation met a fold it cannot pass
+  kMaxPoints,     // max_points accepted
+  kStartFailed,   // no gait at the start (the start solver's message)
+  kSwitchFailed,  // branch switching found no period-2 gait next to the period doubling
+  kNotRun,        // that direction was not computed (the start is at `from`)
 };
 std::string_view ToString(BranchTermination termination);
 
@@ -143,9 +143,9 @@ struct BranchPoint {
   GaitFigures figures;
   std::vector<Multiplier> multipliers;  // sorted by modulus, largest first
   double max_multiplier_abs = 0.0;
-  bool stable = false;                  // every |multiplier| < 1
-  double residual = 0.0;                // ||P(z) - z||_inf
-  double arclength = 0.0;               // signed, from the start point, in parameter units
+  bool stable = false;     // every |multiplier| < 1
+  double residual = 0.0;   // ||P(z) - z||_inf
+  double arclength = 0.0;  // signed, from the start point, in parameter units
   int corrector_iterations = 0;
 };
 

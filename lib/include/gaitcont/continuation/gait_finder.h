@@ -14,8 +14,9 @@
 //                  to the reference;
 //   3. warmup      walking from the model's default start, then the solver (stable gaits);
 //   4. multistart  walking from default starts scaled by a few factors, then the solver.
-// The first gait found ends the search (unless all_gaits); it is polished at the target by the requested solver
-// (Newton or Ceres) so that its residual and multipliers are those of the requested method.
+// The first gait found ends the search (unless all_gaits); it is polished at the target by the
+// requested solver (Newton or Ceres) so that its residual and multipliers are those of the
+// requested method.
 //
 // Model-agnostic: it sees only the ReturnMap interface.
 #pragma once
@@ -34,9 +35,9 @@ namespace gaitcont {
 // A solved gait to follow by homotopy instead of the model's references (e.g. a neighbouring
 // cell of a scan, the base gait of a continuation family).
 struct HomotopySource {
-  std::string name;                                       // e.g. "psi = -0.05, R = 0.1"
-  std::vector<std::pair<std::string, double>> values;     // its numeric parameters (all)
-  SectionVector z;                                        // its fixed point
+  std::string name;                                    // e.g. "psi = -0.05, R = 0.1"
+  std::vector<std::pair<std::string, double>> values;  // its numeric parameters (all)
+  SectionVector z;                                     // its fixed point
 };
 
 struct GaitFinderOptions {

@@ -15,12 +15,12 @@ namespace gaitcont {
 
 struct FigureOptions {
   std::string out_dir = "figures";
-  int width = 900;             // image width (px; the SVG's size too)
-  int height = 600;            // image height
-  int steps = 3;               // steps of the gait shown in Fig. 8 and the animation
-  double sample_dt = 0.005;    // trajectory sampling (s)
-  int stick_poses = 9;         // poses over one step in Fig. 9 (both ends included)
-  double frame_dt = 0.04;      // time between animation frames (s); the GIF plays in real time
+  int width = 900;           // image width (px; the SVG's size too)
+  int height = 600;          // image height
+  int steps = 3;             // steps of the gait shown in Fig. 8 and the animation
+  double sample_dt = 0.005;  // trajectory sampling (s)
+  int stick_poses = 9;       // poses over one step in Fig. 9 (both ends included)
+  double frame_dt = 0.04;    // time between animation frames (s); the GIF plays in real time
   std::string gnuplot = "gnuplot";
 
   bool IsValid(std::string* why) const;

@@ -18,7 +18,6 @@ namespace gaitcont {
 // with N > 1, more than 6 axes or more than 1e8 points.
 Grid ParseGrid(std::string_view spec, std::string_view field = "--grid");
 
-
 // Command-line forms. "psi,R" -> {"psi", "R"}: names separated by commas, none empty, none
 // repeated. Throws std::invalid_argument naming `field`.
 std::vector<std::string> ParseNameList(std::string_view text, std::string_view field);

@@ -16,7 +16,7 @@ struct Shape {
   double radius = 0.0;        // circle
   double arc_from = 0.0;      // arc of the circle drawn, degrees counter-clockwise from +x
   double arc_to = 360.0;
-  std::string role;           // "stance_leg", "swing_leg", "torso", "foot", "hip", ...
+  std::string role;  // "stance_leg", "swing_leg", "torso", "foot", "hip", ...
 };
 
 // One panel of a trajectory figure (Fig. 8 of the paper for the seed walker): trajectory

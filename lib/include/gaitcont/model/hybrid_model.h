@@ -101,7 +101,8 @@ concept HasTypes = requires {
   typename M::State;
   typename M::Section;
   typename M::Params;
-} && std::same_as<typename M::State, Eigen::Matrix<double, M::kStateDim, 1>> &&
+}
+&&std::same_as<typename M::State, Eigen::Matrix<double, M::kStateDim, 1>>&&
     std::same_as<typename M::Section, Eigen::Matrix<double, M::kSectionDim, 1>>;
 template <class M>
 concept HasName = requires {
@@ -111,11 +112,12 @@ template <class M>
 concept HasParams = requires(const M& m, const typename M::Params& p) {
   M(p);
   { m.params() } -> std::convertible_to<const typename M::Params&>;
-  { M::Params::Info() };
-  { M::Params::Choices() };
+  {M::Params::Info()};
+  {M::Params::Choices()};
   { p.Get("") } -> std::convertible_to<double>;
   { p.GetChoice("") } -> std::convertible_to<std::string>;
-} && requires(typename M::Params& p) {
+}
+&&requires(typename M::Params& p) {
   p.Set("", 0.0);
   p.SetChoice("", "");
 };
@@ -128,58 +130,80 @@ concept HasNames = requires(const M& m, const typename M::State& x) {
 };
 // Flow, guard and reset: on the state alone for one phase, with the phase index for several.
 template <class M>
-concept HasFlowAndReset =
-    (NumPhases<M>() == 1 && requires(const M& m, const typename M::State& x) {
-      { m.template Flow<double>(x) } -> std::convertible_to<typename M::State>;
-      { m.template Reset<double>(x) } -> std::convertible_to<typename M::State>;
-    }) ||
-    (NumPhases<M>() > 1 && requires(const M& m, const typename M::State& x) {
-      { m.template Flow<double>(x, 0) } -> std::convertible_to<typename M::State>;
-      { m.template Reset<double>(x, 0) } -> std::convertible_to<typename M::State>;
-    });
+concept HasFlowAndReset = (NumPhases<M>() == 1 &&
+                           requires(const M& m, const typename M::State& x) {
+                             {
+                               m.template Flow<double>(x)
+                               } -> std::convertible_to<typename M::State>;
+                             {
+                               m.template Reset<double>(x)
+                               } -> std::convertible_to<typename M::State>;
+                           }) ||
+                          (NumPhases<M>() > 1 && requires(const M& m, const typename M::State& x) {
+                            {
+                              m.template Flow<double>(x, 0)
+                              } -> std::convertible_to<typename M::State>;
+                            {
+                              m.template Reset<double>(x, 0)
+                              } -> std::convertible_to<typename M::State>;
+                          });
 template <class M>
-concept HasGuard =
-    (NumPhases<M>() == 1 && requires(const M& m, const typename M::State& x) {
-      { m.Guard(x) } -> std::convertible_to<double>;
-      { m.GuardArmed(x) } -> std::convertible_to<bool>;
-      { m.GuardGradient(x) } -> std::convertible_to<Eigen::Matrix<double, 1, M::kStateDim>>;
-    }) ||
-    (NumPhases<M>() > 1 && requires(const M& m, const typename M::State& x) {
-      { m.Guard(x, 0) } -> std::convertible_to<double>;
-      { m.GuardArmed(x, 0) } -> std::convertible_to<bool>;
-      { m.GuardGradient(x, 0) } -> std::convertible_to<Eigen::Matrix<double, 1, M::kStateDim>>;
-    });
+concept HasGuard = (NumPhases<M>() == 1 &&
+                    requires(const M& m, const typename M::State& x) {
+                      { m.Guard(x) } -> std::convertible_to<double>;
+                      { m.GuardArmed(x) } -> std::convertible_to<bool>;
+                      {
+                        m.GuardGradient(x)
+                        } -> std::convertible_to<Eigen::Matrix<double, 1, M::kStateDim>>;
+                    }) ||
+                   (NumPhases<M>() > 1 && requires(const M& m, const typename M::State& x) {
+                     { m.Guard(x, 0) } -> std::convertible_to<double>;
+                     { m.GuardArmed(x, 0) } -> std::convertible_to<bool>;
+                     {
+                       m.GuardGradient(x, 0)
+                       } -> std::convertible_to<Eigen::Matrix<double, 1, M::kStateDim>>;
+                   });
 template <class M>
 concept HasFailures = requires(const M& m, const typename M::State& x) {
   { m.FailureOutcome(0) } -> std::convertible_to<StepOutcome>;
   { m.FailureText(0) } -> std::convertible_to<const char*>;
-} && (requires(const M& m, const typename M::State& x) {
-  { m.FailureValues(x) } -> std::convertible_to<std::array<double, M::kNumFailures>>;
-} || requires(const M& m, const typename M::State& x) {
-  { m.FailureValues(x, 0) } -> std::convertible_to<std::array<double, M::kNumFailures>>;
-});
+}
+&&(
+    requires(const M& m, const typename M::State& x) {
+      { m.FailureValues(x) } -> std::convertible_to<std::array<double, M::kNumFailures>>;
+    } ||
+    requires(const M& m, const typename M::State& x) {
+      { m.FailureValues(x, 0) } -> std::convertible_to<std::array<double, M::kNumFailures>>;
+    });
 template <class M>
 concept HasStanceQuantities =
-    (requires(const M& m, const typename M::State& x) {
-      { m.Integrands(x) } -> std::convertible_to<Eigen::Matrix<double, M::kQuadratureDim, 1>>;
-    } || requires(const M& m, const typename M::State& x) {
-      { m.Integrands(x, 0) } -> std::convertible_to<Eigen::Matrix<double, M::kQuadratureDim, 1>>;
-    }) &&
-    (requires(const M& m, const typename M::State& x) {
-      { m.Invariant(x) } -> std::convertible_to<double>;
-      { m.Monitor(x) } -> std::convertible_to<double>;
-    } || requires(const M& m, const typename M::State& x) {
-      { m.Invariant(x, 0) } -> std::convertible_to<double>;
-      { m.Monitor(x, 0) } -> std::convertible_to<double>;
-    });
+    (
+        requires(const M& m, const typename M::State& x) {
+          { m.Integrands(x) } -> std::convertible_to<Eigen::Matrix<double, M::kQuadratureDim, 1>>;
+        } ||
+        requires(const M& m, const typename M::State& x) {
+          {
+            m.Integrands(x, 0)
+            } -> std::convertible_to<Eigen::Matrix<double, M::kQuadratureDim, 1>>;
+        }) &&
+    (
+        requires(const M& m, const typename M::State& x) {
+          { m.Invariant(x) } -> std::convertible_to<double>;
+          { m.Monitor(x) } -> std::convertible_to<double>;
+        } ||
+        requires(const M& m, const typename M::State& x) {
+          { m.Invariant(x, 0) } -> std::convertible_to<double>;
+          { m.Monitor(x, 0) } -> std::convertible_to<double>;
+        });
 template <class M>
 concept HasSection = requires(const M& m, const typename M::State& x,
                               const typename M::Section& z) {
   { m.Embed(z) } -> std::convertible_to<typename M::State>;
   { m.Project(x) } -> std::convertible_to<typename M::Section>;
   { m.EmbedJacobian() } -> std::convertible_to<Eigen::Matrix<double, M::kStateDim, M::kSectionDim>>;
-  { m.ProjectJacobian() }
-      -> std::convertible_to<Eigen::Matrix<double, M::kSectionDim, M::kStateDim>>;
+  {
+    m.ProjectJacobian()
+    } -> std::convertible_to<Eigen::Matrix<double, M::kSectionDim, M::kStateDim>>;
   { m.DefaultStart() } -> std::convertible_to<typename M::Section>;
 };
 template <class M>
@@ -188,13 +212,13 @@ concept HasStepFigures = requires(const M& m, const typename M::State& x) {
   { m.Figures(x, x, x) } -> std::convertible_to<StepFigures>;
 };
 template <class M>
-concept HasPhases = NumPhases<M>() >= 1;
+concept HasPhases = NumPhases<M>()
+>= 1;
 
 }  // namespace model_requirements
 
 template <class M>
-concept HybridModel =
-    model_requirements::HasDimensions<M> && model_requirements::HasTypes<M> &&
+concept HybridModel = model_requirements::HasDimensions<M> && model_requirements::HasTypes<M> &&
     model_requirements::HasName<M> && model_requirements::HasParams<M> &&
     model_requirements::HasNames<M> && model_requirements::HasPhases<M> &&
     model_requirements::HasFlowAndReset<M> && model_requirements::HasGuard<M> &&

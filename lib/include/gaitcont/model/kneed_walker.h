@@ -54,17 +54,17 @@ struct KneedWalkerParams {
   // Defaults: the point-foot parameter set reported for [Hsu Chen 2007] (kneed_walker.yaml:
   // not checked against the thesis here). c_t is measured from the hip (b2), c_s from the
   // knee (b1).
-  double m_H = 0.5;    // hip mass [kg]
-  double m_t = 0.5;    // thigh mass [kg]
-  double m_s = 0.05;   // shank mass [kg]
-  double I_t = 0.0;    // thigh inertia about its centre of mass [kg m^2]
-  double I_s = 0.0;    // shank inertia about its centre of mass [kg m^2]
-  double l_t = 0.5;    // thigh length [m]
-  double l_s = 0.5;    // shank length [m]
-  double c_t = 0.325;  // hip to thigh centre of mass [m]
-  double c_s = 0.125;  // knee to shank centre of mass [m]
-  double gamma = 0.0504;  // slope [rad]
-  double g = 9.81;        // gravity [m/s^2]
+  double m_H = 0.5;          // hip mass [kg]
+  double m_t = 0.5;          // thigh mass [kg]
+  double m_s = 0.05;         // shank mass [kg]
+  double I_t = 0.0;          // thigh inertia about its centre of mass [kg m^2]
+  double I_s = 0.0;          // shank inertia about its centre of mass [kg m^2]
+  double l_t = 0.5;          // thigh length [m]
+  double l_s = 0.5;          // shank length [m]
+  double c_t = 0.325;        // hip to thigh centre of mass [m]
+  double c_s = 0.125;        // knee to shank centre of mass [m]
+  double gamma = 0.0504;     // slope [rad]
+  double g = 9.81;           // gravity [m/s^2]
   bool knee_locked = false;  // choice "knee": free (two phases) or locked (compass gait)
 
   double L() const { return l_t + l_s; }
@@ -98,17 +98,16 @@ std::array<Body, kNumBodies> Bodies(const KneedWalkerParams& p);
 // The constants of the equations of motion of a chain of K links.
 template <int K>
 struct Chain {
-  Eigen::Matrix<double, K, K> H;   // sum_i m_i r_i r_i^T
-  Eigen::Matrix<double, K, 1> I;   // inertia turning with each link
-  Eigen::Matrix<double, K, 1> G;   // sum_i m_i r_i
+  Eigen::Matrix<double, K, K> H;  // sum_i m_i r_i r_i^T
+  Eigen::Matrix<double, K, 1> I;  // inertia turning with each link
+  Eigen::Matrix<double, K, 1> G;  // sum_i m_i r_i
 };
 Chain<3> FreeChain(const KneedWalkerParams& p);    // stance leg, swing thigh, swing shank
 Chain<2> LockedChain(const KneedWalkerParams& p);  // stance leg, swing leg
 
 // q'' of a chain: M(q) q'' = -sum_k H_jk sin(q_j - q_k) q_k'^2 + g G_j sin q_j (header).
 template <class T, int K>
-Eigen::Matrix<T, K, 1> Accelerations(const Chain<K>& c, double g,
-                                     const Eigen::Matrix<T, K, 1>& q,
+Eigen::Matrix<T, K, 1> Accelerations(const Chain<K>& c, double g, const Eigen::Matrix<T, K, 1>& q,
                                      const Eigen::Matrix<T, K, 1>& qd) {
   using std::cos;
   using std::sin;
@@ -134,8 +133,7 @@ Eigen::Matrix<T, K, 1> Accelerations(const Chain<K>& c, double g,
 // The row A with (angular momentum of `bodies` about O) = A q', O = sum_j o_j e(q_j).
 template <class T>
 Eigen::Matrix<T, 1, 3> MomentumRow(const std::array<Body, kNumBodies>& bodies,
-                                   std::initializer_list<int> which,
-                                   const std::array<double, 3>& o,
+                                   std::initializer_list<int> which, const std::array<double, 3>& o,
                                    const Eigen::Matrix<T, 3, 1>& q) {
   using std::cos;
   Eigen::Matrix<T, 1, 3> A = Eigen::Matrix<T, 1, 3>::Zero();
@@ -174,8 +172,7 @@ class KneedWalker {
 
   int FirstPhase() const { return p_.knee_locked ? kLockedKnee : kFreeKnee; }
   static const char* PhaseName(int phase) {
-    return phase == kFreeKnee ? "free knee (until knee strike)"
-                              : "locked knee (until heel strike)";
+    return phase == kFreeKnee ? "free knee (until knee strike)" : "locked knee (until heel strike)";
   }
 
   static std::vector<std::string> SectionNames() { return {"q1", "q1dot", "q2dot"}; }
@@ -205,8 +202,8 @@ class KneedWalker {
     Eigen::Matrix<T, 6, 1> dx;
     dx << x[3], x[4], x[5], T(0.0), T(0.0), T(0.0);
     if (phase == kFreeKnee) {
-      dx.template tail<3>() = kneed_walker::Accelerations<T, 3>(
-          free_, p_.g, x.template head<3>(), x.template tail<3>());
+      dx.template tail<3>() = kneed_walker::Accelerations<T, 3>(free_, p_.g, x.template head<3>(),
+                                                                x.template tail<3>());
     } else {
       // Locked: the swing leg at the thigh's angle and rate; the shank follows it.
       const Eigen::Matrix<T, 2, 1> q(x[0], x[1]), qd(x[3], x[4]);

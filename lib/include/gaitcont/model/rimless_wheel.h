@@ -156,7 +156,8 @@ class RimlessWheel {
   // Energy per unit mass, conserved over a stance:
   // E = (l^2 + r^2) thetadot^2 / 2 + g l cos(theta + gamma).
   double Invariant(const State& x) const {
-    return 0.5 * (p_.l * p_.l + p_.r * p_.r) * x[1] * x[1] + p_.g * p_.l * std::cos(x[0] + p_.gamma);
+    return 0.5 * (p_.l * p_.l + p_.r * p_.r) * x[1] * x[1] +
+           p_.g * p_.l * std::cos(x[0] + p_.gamma);
   }
   // The monitored quantity (minimum over the stance reported): thetadot, the rolling rate.
   double Monitor(const State& x) const { return x[1]; }

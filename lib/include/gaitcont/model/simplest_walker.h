@@ -133,8 +133,7 @@ class SimplestWalker {
     const T sp = sin(x[2]);
     // theta'' = sin(theta - gamma);
     // phi'' = sin(theta - gamma) + thetadot^2 sin(phi) - cos(theta - gamma) sin(phi).
-    return Eigen::Matrix<T, 4, 1>(x[1], s, x[3],
-                                  s + x[1] * x[1] * sp - cos(x[0] - p_.gamma) * sp);
+    return Eigen::Matrix<T, 4, 1>(x[1], s, x[3], s + x[1] * x[1] * sp - cos(x[0] - p_.gamma) * sp);
   }
 
   // Heel strike: the swing foot meets the slope where phi = 2 theta, crossed upwards.
@@ -156,9 +155,7 @@ class SimplestWalker {
 
   // Failure function, positive while the step may go on: the hip height above the slope,
   // cos theta, which reaches 0 when the stance leg falls flat (|theta| = pi/2).
-  std::array<double, kNumFailures> FailureValues(const State& x) const {
-    return {std::cos(x[0])};
-  }
+  std::array<double, kNumFailures> FailureValues(const State& x) const { return {std::cos(x[0])}; }
   StepOutcome FailureOutcome(int) const { return StepOutcome::kFall; }
   const char* FailureText(int) const {
     return "the walker fell: the stance leg reached the slope (|theta| = pi/2)";

@@ -28,13 +28,13 @@ struct StepFigures {
 
 struct StepRecord {
   StepOutcome outcome = StepOutcome::kHeelStrike;
-  std::string message;     // what failed and the measured value; empty on a heel strike
-  double duration = 0.0;   // step period T, or the time of the failure
-  SectionVector z_start;   // section coordinates at the start (filled by the return map)
-  SectionVector z_next;    // ... and after the heel strike: P(z_start)
-  StateVector x_start;     // state at the start of the step
-  StateVector x_minus;     // state at the heel strike (or at the failure)
-  StateVector x_plus;      // state after impact and relabelling (heel strike only)
+  std::string message;    // what failed and the measured value; empty on a heel strike
+  double duration = 0.0;  // step period T, or the time of the failure
+  SectionVector z_start;  // section coordinates at the start (filled by the return map)
+  SectionVector z_next;   // ... and after the heel strike: P(z_start)
+  StateVector x_start;    // state at the start of the step
+  StateVector x_minus;    // state at the heel strike (or at the failure)
+  StateVector x_plus;     // state after impact and relabelling (heel strike only)
   StepFigures figures;
   double input_work = 0.0;       // integral of Eq. (23)'s integrand over the stance
   double invariant_drift = 0.0;  // max |I(x(t)) - I(x(0))| / max(1, |I(x(0))|) at the steps
@@ -44,11 +44,9 @@ struct StepRecord {
 
   bool ok() const { return outcome == StepOutcome::kHeelStrike; }
   double speed() const { return figures.step_length / duration; }  // Eq. (24)
-  double input_power() const { return input_work / duration; }      // p of Eq. (23)
+  double input_power() const { return input_work / duration; }     // p of Eq. (23)
   // p / (M g v) = W / (M g Delta X_g).
-  double specific_resistance() const {
-    return input_work / (figures.weight * figures.step_length);
-  }
+  double specific_resistance() const { return input_work / (figures.weight * figures.step_length); }
   double impact_energy_loss() const { return figures.energy_minus - figures.energy_plus; }
 };
 

@@ -31,11 +31,16 @@
 
 namespace gaitcont::torso_biped {
 
-template <class T> using Vec2 = Eigen::Matrix<T, 2, 1>;
-template <class T> using Vec3 = Eigen::Matrix<T, 3, 1>;
-template <class T> using Vec4 = Eigen::Matrix<T, 4, 1>;
-template <class T> using Mat2 = Eigen::Matrix<T, 2, 2>;
-template <class T> using Mat3 = Eigen::Matrix<T, 3, 3>;
+template <class T>
+using Vec2 = Eigen::Matrix<T, 2, 1>;
+template <class T>
+using Vec3 = Eigen::Matrix<T, 3, 1>;
+template <class T>
+using Vec4 = Eigen::Matrix<T, 4, 1>;
+template <class T>
+using Mat2 = Eigen::Matrix<T, 2, 2>;
+template <class T>
+using Mat3 = Eigen::Matrix<T, 3, 3>;
 
 // theta3 from the BHM, Eq. (3).
 template <class T>
@@ -81,8 +86,7 @@ Vec2<T> CenterOfMass3(const TorsoBipedParams& p, const Vec3<T>& th) {
 
 // d[X_g, Z_g]/d theta (2x3), derived from Eqs. (33)-(34).
 template <class T>
-Eigen::Matrix<T, 2, 3> CenterOfMassJacobian3(const TorsoBipedParams& p,
-                                             const Vec3<T>& th) {
+Eigen::Matrix<T, 2, 3> CenterOfMassJacobian3(const TorsoBipedParams& p, const Vec3<T>& th) {
   using std::cos;
   using std::sin;
   const double Mt = p.total_mass();
@@ -131,8 +135,7 @@ T Potential(const TorsoBipedParams& p, const Vec3<T>& th) {
 
 // Lifts the reduced state to the full coordinates (Eqs. 3-4).
 template <class T>
-void FullCoordinates(const TorsoBipedParams& p, const Vec4<T>& x, Vec3<T>* th,
-                     Vec3<T>* thd) {
+void FullCoordinates(const TorsoBipedParams& p, const Vec4<T>& x, Vec3<T>* th, Vec3<T>* thd) {
   *th << x[0], x[1], TorsoAngle(p, x[0], x[1]);
   *thd << x[2], x[3], (x[2] + x[3]) / 2.0;
 }
@@ -222,9 +225,13 @@ T KineticEnergy(const TorsoBipedParams& p, const Vec4<T>& x) {
 // Constants of the stance flow, computed once per parameter set.
 struct StanceConstants {
   explicit StanceConstants(const TorsoBipedParams& p)
-      : R(p.R), lR(p.l() - p.R), psi(p.psi),
+      : R(p.R),
+        lR(p.l() - p.R),
+        psi(p.psi),
         K(p.m * (p.a - p.R) + (p.m + p.m_T) * (p.l() - p.R)),
-        Mt(p.total_mass()), mb(p.m * p.b), mTlT(p.m_T * p.l_T) {
+        Mt(p.total_mass()),
+        mb(p.m * p.b),
+        mTlT(p.m_T * p.l_T) {
     const double aR = p.a - p.R;
     // M11 = A0 + A1 cos(th1) (MassMatrix), A1 = 2 R K.
     A0 = p.m * (aR * aR + R * R) + p.I + (p.m + p.m_T) * (lR * lR + R * R);

@@ -16,8 +16,10 @@
 
 namespace gaitcont::torso_biped {
 
-template <class T> using Vec9 = Eigen::Matrix<T, 9, 1>;
-template <class T> using Mat9 = Eigen::Matrix<T, 9, 9>;
+template <class T>
+using Vec9 = Eigen::Matrix<T, 9, 1>;
+template <class T>
+using Mat9 = Eigen::Matrix<T, 9, 9>;
 
 // Mbar(q) of Eq. (10): block diagonal, legs at their foot-circle centres (CoM a - R up the
 // leg), torso at the hip (CoM l_T up the torso).
@@ -47,13 +49,24 @@ Eigen::Matrix<T, 7, 9> ImpactConstraintJacobian(const TorsoBipedParams& p, const
   using std::sin;
   const double lR = p.l() - p.R;
   Eigen::Matrix<T, 7, 9> J = Eigen::Matrix<T, 7, 9>::Zero();
-  J(0, 0) = T(1.0); J(0, 2) = lR * cos(th[0]);  J(0, 6) = T(-1.0);  // Eq. (12)
-  J(1, 1) = T(1.0); J(1, 2) = -lR * sin(th[0]); J(1, 7) = T(-1.0);  // Eq. (13)
-  J(2, 3) = T(1.0); J(2, 5) = lR * cos(th[1]);  J(2, 6) = T(-1.0);  // Eq. (14)
-  J(3, 4) = T(1.0); J(3, 5) = -lR * sin(th[1]); J(3, 7) = T(-1.0);  // Eq. (15)
-  J(4, 3) = T(1.0); J(4, 5) = T(-p.R);                               // Eq. (16)
-  J(5, 4) = T(1.0);                                                  // Eq. (17)
-  J(6, 2) = T(1.0); J(6, 5) = T(1.0); J(6, 8) = T(-2.0);             // Eq. (18)
+  J(0, 0) = T(1.0);
+  J(0, 2) = lR * cos(th[0]);
+  J(0, 6) = T(-1.0);  // Eq. (12)
+  J(1, 1) = T(1.0);
+  J(1, 2) = -lR * sin(th[0]);
+  J(1, 7) = T(-1.0);  // Eq. (13)
+  J(2, 3) = T(1.0);
+  J(2, 5) = lR * cos(th[1]);
+  J(2, 6) = T(-1.0);  // Eq. (14)
+  J(3, 4) = T(1.0);
+  J(3, 5) = -lR * sin(th[1]);
+  J(3, 7) = T(-1.0);  // Eq. (15)
+  J(4, 3) = T(1.0);
+  J(4, 5) = T(-p.R);  // Eq. (16)
+  J(5, 4) = T(1.0);   // Eq. (17)
+  J(6, 2) = T(1.0);
+  J(6, 5) = T(1.0);
+  J(6, 8) = T(-2.0);  // Eq. (18)
   return J;
 }
 

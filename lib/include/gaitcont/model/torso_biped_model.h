@@ -5,17 +5,17 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <numbers>
 #include <optional>
-#include <cmath>
 #include <string>
 #include <vector>
 
 #include "gaitcont/model/drawing.h"
 #include "gaitcont/model/hybrid_model.h"
+#include "gaitcont/model/step_record.h"
 #include "gaitcont/model/torso_biped.h"
 #include "gaitcont/model/torso_biped_impact.h"
-#include "gaitcont/model/step_record.h"
 
 namespace gaitcont {
 
@@ -54,10 +54,19 @@ class TorsoBiped {
   std::vector<double> TrajectoryRow(const State& x, double x_offset) const {
     const Eigen::Vector2d u = torso_biped::HipTorques<double>(p_, x);
     const Eigen::Vector2d r = torso_biped::CenterOfMass<double>(p_, x[0], x[1]);
-    const double E = torso_biped::Energy<double>(p_, x) -
-                     p_.total_mass() * p_.g * std::sin(p_.gamma) * x_offset;
-    return {x[0], x[1], torso_biped::TorsoAngle<double>(p_, x[0], x[1]), x[2], x[3],
-            (x[2] + x[3]) / 2, u[0], u[1], E, r[0] + x_offset, r[1]};
+    const double E =
+        torso_biped::Energy<double>(p_, x) - p_.total_mass() * p_.g * std::sin(p_.gamma) * x_offset;
+    return {x[0],
+            x[1],
+            torso_biped::TorsoAngle<double>(p_, x[0], x[1]),
+            x[2],
+            x[3],
+            (x[2] + x[3]) / 2,
+            u[0],
+            u[1],
+            E,
+            r[0] + x_offset,
+            r[1]};
   }
   const Params& params() const { return p_; }
 
@@ -154,7 +163,8 @@ class TorsoBiped {
       // The semicircular feet: the half circle on the tip's side of the leg.
       auto foot = [&](const Eigen::Vector2d& c, double th, const char* role) {
         const double down = std::atan2(-std::cos(th), -std::sin(th)) * 180.0 / std::numbers::pi;
-        out.push_back({Shape::Kind::kCircle, c[0], c[1], 0, 0, p_.R, down - 90.0, down + 90.0, role});
+        out.push_back(
+            {Shape::Kind::kCircle, c[0], c[1], 0, 0, p_.R, down - 90.0, down + 90.0, role});
       };
       foot(c1, x[0], "stance_foot");
       foot(c2, x[1], "swing_foot");
@@ -212,8 +222,8 @@ class TorsoBiped {
     f.step_length = ProgressCoordinate(x_minus) - ProgressCoordinate(x_start);
     const double lR = p_.l() - p_.R;
     // Contact point at the start, R th1(0); the new contact under the old swing foot.
-    f.contact_step_length = p_.R * (x_minus[0] - x_start[0]) +
-                            lR * (std::sin(x_minus[0]) - std::sin(x_minus[1]));
+    f.contact_step_length =
+        p_.R * (x_minus[0] - x_start[0]) + lR * (std::sin(x_minus[0]) - std::sin(x_minus[1]));
     f.alpha = x_minus[0];
     // The configuration does not change at impact, only the velocities (and the frame's
     // origin, which matters for the slope's potential): the energy just after impact is the

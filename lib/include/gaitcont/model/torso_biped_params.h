@@ -50,7 +50,7 @@ struct TorsoBipedParams {
   double gamma = 0.0;
   Control control = Control::kUvpdw;
 
-  double l() const { return a + b; }           // leg length
+  double l() const { return a + b; }                 // leg length
   double total_mass() const { return m_T + 2 * m; }  // M := m_T + 2m
 
   // Throws std::invalid_argument naming the first bad field, its value and allowed range.

@@ -62,12 +62,12 @@ struct [[nodiscard]] FixedPointSummary {
   std::string message;  // quotes the measured value and the threshold
   FixedPointSolverType solver = FixedPointSolverType::kNewton;
   JacobianMethod jacobian = JacobianMethod::kFiniteDifference;
-  SectionVector initial;      // where the solve started (after warm-up)
-  SectionVector z;            // the best point found
-  double residual = 0.0;      // ||P(z) - z||_inf at z
+  SectionVector initial;  // where the solve started (after warm-up)
+  SectionVector z;        // the best point found
+  double residual = 0.0;  // ||P(z) - z||_inf at z
   int iterations = 0;
-  int warmup_steps = 0;       // steps walked before the solve
-  long map_evaluations = 0;   // evaluations of P (with or without Jacobian), warm-up included
+  int warmup_steps = 0;      // steps walked before the solve
+  long map_evaluations = 0;  // evaluations of P (with or without Jacobian), warm-up included
   std::vector<double> residual_history;  // ||P - z||_inf at each iterate, start included
   double seconds = 0.0;
   StepRecord record;  // the step from z (valid when a map evaluation succeeded there)

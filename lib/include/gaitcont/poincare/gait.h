@@ -13,8 +13,8 @@ namespace gaitcont {
 
 struct GaitOptions {
   FixedPointOptions fixed_point;
-  bool floquet_fd = false;     // multipliers by finite differences
-  bool floquet_exact = true;   // multipliers from the variational equations
+  bool floquet_fd = false;    // multipliers by finite differences
+  bool floquet_exact = true;  // multipliers from the variational equations
 };
 
 // The figures of a periodic gait (units of the model; seed walker in SI).

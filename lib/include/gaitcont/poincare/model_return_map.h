@@ -63,12 +63,11 @@ class ModelReturnMap final : public ReturnMap {
     return rec;
   }
 
-  StepRecord EvaluateFromState(const StateVector& x0, double floor_height,
-                               StateMatrix* jacobian,
+  StepRecord EvaluateFromState(const StateVector& x0, double floor_height, StateMatrix* jacobian,
                                StateVector* height_derivative) const override {
     if (x0.size() != M::kStateDim || !x0.allFinite()) {
-      throw std::invalid_argument(fmt::format("state must be {} finite numbers for model {}",
-                                              M::kStateDim, M::kName));
+      throw std::invalid_argument(
+          fmt::format("state must be {} finite numbers for model {}", M::kStateDim, M::kName));
     }
     if (!std::isfinite(floor_height)) {
       throw std::invalid_argument("floor_height must be a finite number");
@@ -140,9 +139,7 @@ class ModelReturnMap final : public ReturnMap {
     return rec;
   }
 
-  StateVector Embed(const SectionVector& z) const override {
-    return model_.Embed(ToSection(z));
-  }
+  StateVector Embed(const SectionVector& z) const override { return model_.Embed(ToSection(z)); }
   SectionVector Project(const StateVector& x) const override {
     return model_.Project(typename M::State(x));
   }
@@ -150,9 +147,7 @@ class ModelReturnMap final : public ReturnMap {
     return model_.ProgressCoordinate(typename M::State(x));
   }
   SectionVector DefaultStart() const override { return model_.DefaultStart(); }
-  std::vector<std::string> trajectory_columns() const override {
-    return M::TrajectoryColumns();
-  }
+  std::vector<std::string> trajectory_columns() const override { return M::TrajectoryColumns(); }
   std::vector<TrajectoryPanel> trajectory_panels() const override {
     if constexpr (requires { M::TrajectoryPanels(); }) {
       return M::TrajectoryPanels();
@@ -172,9 +167,7 @@ class ModelReturnMap final : public ReturnMap {
 
   std::vector<ParameterInfo> parameter_info() const override { return Params::Info(); }
   std::vector<ChoiceInfo> choice_info() const override { return Params::Choices(); }
-  double GetParameter(std::string_view name) const override {
-    return model_.params().Get(name);
-  }
+  double GetParameter(std::string_view name) const override { return model_.params().Get(name); }
   void SetParameter(std::string_view name, double value) override {
     Params p = model_.params();
     p.Set(name, value);
@@ -225,9 +218,9 @@ class ModelReturnMap final : public ReturnMap {
  private:
   typename M::Section ToSection(const SectionVector& z) const {
     if (z.size() != M::kSectionDim || !z.allFinite()) {
-      throw std::invalid_argument(fmt::format(
-          "section state must be {} finite numbers ({}) for model {}", M::kSectionDim,
-          fmt::join(M::SectionNames(), ", "), M::kName));
+      throw std::invalid_argument(
+          fmt::format("section state must be {} finite numbers ({}) for model {}", M::kSectionDim,
+                      fmt::join(M::SectionNames(), ", "), M::kName));
     }
     return typename M::Section(z);
   }

@@ -10,18 +10,18 @@
 
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <utility>
-#include <stdexcept>
 #include <vector>
 
 #include "gaitcont/model/drawing.h"
 #include "gaitcont/model/parameter.h"
+#include "gaitcont/model/step_record.h"
 #include "gaitcont/poincare/reference_gait.h"
 #include "gaitcont/sim/integrator_options.h"
 #include "gaitcont/sim/step_extras.h"
-#include "gaitcont/model/step_record.h"
 
 namespace gaitcont {
 
@@ -39,7 +39,7 @@ class ReturnMap {
   virtual ~ReturnMap() = default;
 
   virtual std::string_view model_name() const = 0;
-  virtual int dim() const = 0;       // section dimension
+  virtual int dim() const = 0;  // section dimension
   virtual int state_dim() const = 0;
   virtual std::vector<std::string> section_names() const = 0;
   virtual std::string section_description() const = 0;
@@ -52,8 +52,8 @@ class ReturnMap {
   // One step from a full state, its trajectory sampled every `dt` from `t_offset` on (the
   // sample times are t_offset + k dt in the sink's time), `x_offset` added to the forward
   // position columns.
-  virtual StepRecord SampleStep(const StateVector& x0, double t_offset, double x_offset,
-                                double dt, const TrajectorySink& sink) const = 0;
+  virtual StepRecord SampleStep(const StateVector& x0, double t_offset, double x_offset, double dt,
+                                const TrajectorySink& sink) const = 0;
 
   // One step from x0 with its states sampled every dt (local time, from 0).
   virtual StepRecord SampleStates(const StateVector& x0, double dt, const StateSink& sink) const {

@@ -8,8 +8,8 @@
 namespace gaitcont {
 
 struct WalkOptions {
-  int steps = 10;          // steps to walk (1 .. 100000)
-  double sample_dt = 0.01; // trajectory sampling interval (model time unit), when sampled
+  int steps = 10;           // steps to walk (1 .. 100000)
+  double sample_dt = 0.01;  // trajectory sampling interval (model time unit), when sampled
   bool IsValid(std::string* why) const;
 };
 

@@ -19,7 +19,6 @@ namespace gaitcont {
 // FNV-1a 64-bit hash (the checkpoint's signature and record checksums).
 std::uint64_t Fnv1a64(std::string_view text);
 
-
 struct ScanPoint {
   long index = 0;
   std::vector<double> coordinates;  // one per axis
@@ -38,8 +37,8 @@ struct ScanPoint {
   // cell failed (a fold between them), and the gait here was found otherwise.
   bool branch_switch = false;
   double step_change = 0.0;  // ||z* - z* of the previous cell||_inf (0: no previous cell)
-  int gaits = 0;                    // all_gaits: distinct gaits found
-  std::string other_gaits;          // all_gaits: the others, "speed/max_mu/stable;..."
+  int gaits = 0;             // all_gaits: distinct gaits found
+  std::string other_gaits;   // all_gaits: the others, "speed/max_mu/stable;..."
   // basin
   int steps = -1;         // steps to arrive (ok only)
   double distance = 0.0;  // ||z_k - z*||_inf at the last state reached

@@ -120,14 +120,11 @@ class Dop853 {
       double err5 = 0.0;
       double err3 = 0.0;
       for (int i = 0; i < N; ++i) {
-        const double sk =
-            opt_.atol + opt_.rtol * std::max(std::abs(x_[i]), std::abs(y1_[i]));
+        const double sk = opt_.atol + opt_.rtol * std::max(std::abs(x_[i]), std::abs(y1_[i]));
         // k_[3] holds the increment sum_j b_j k_j (Hairer's k4).
-        const double e3 = k_[3][i] - T::kBhh1 * f_[i] - T::kBhh2 * k_[8][i] -
-                          T::kBhh3 * k_[11][i];
-        const double e5 = T::kEr1 * f_[i] + T::kEr6 * k_[5][i] +
-                          T::kEr7 * k_[6][i] + T::kEr8 * k_[7][i] +
-                          T::kEr9 * k_[8][i] + T::kEr10 * k_[9][i] +
+        const double e3 = k_[3][i] - T::kBhh1 * f_[i] - T::kBhh2 * k_[8][i] - T::kBhh3 * k_[11][i];
+        const double e5 = T::kEr1 * f_[i] + T::kEr6 * k_[5][i] + T::kEr7 * k_[6][i] +
+                          T::kEr8 * k_[7][i] + T::kEr9 * k_[8][i] + T::kEr10 * k_[9][i] +
                           T::kEr11 * k_[10][i] + T::kEr12 * k_[11][i];
         err3 += (e3 / sk) * (e3 / sk);
         err5 += (e5 / sk) * (e5 / sk);
@@ -224,9 +221,7 @@ class Dop853 {
                s * (r_[1][i] +
                     s1 * (r_[2][i] +
                           s * (r_[3][i] +
-                               s1 * (r_[4][i] +
-                                     s * (r_[5][i] +
-                                          s1 * (r_[6][i] + s * r_[7][i]))))));
+                               s1 * (r_[4][i] + s * (r_[5][i] + s1 * (r_[6][i] + s * r_[7][i]))))));
     }
   }
 
@@ -272,8 +267,8 @@ class Dop853 {
   // h. Writes the stages k2..k12 into k, the increment sum_j b_j k_j into
   // k[3], and the 8th order solution into y1. 11 RHS evaluations.
   template <class F>
-  static void RkStages(F& f, double t0, const State& x0, const State& k1,
-                       double h, Stages& k, State& y1) {
+  static void RkStages(F& f, double t0, const State& x0, const State& k1, double h, Stages& k,
+                       State& y1) {
     using T = dop853_detail::Tableau;
     State& k2 = k[1];
     State& k3 = k[2];
@@ -306,46 +301,40 @@ class Dop853 {
     }
     f(y, k6, t0 + T::kC6 * h);
     for (int i = 0; i < N; ++i) {
-      y[i] = x0[i] + h * (T::kA71 * k1[i] + T::kA74 * k4[i] + T::kA75 * k5[i] +
-                          T::kA76 * k6[i]);
+      y[i] = x0[i] + h * (T::kA71 * k1[i] + T::kA74 * k4[i] + T::kA75 * k5[i] + T::kA76 * k6[i]);
     }
     f(y, k7, t0 + T::kC7 * h);
     for (int i = 0; i < N; ++i) {
-      y[i] = x0[i] + h * (T::kA81 * k1[i] + T::kA84 * k4[i] + T::kA85 * k5[i] +
-                          T::kA86 * k6[i] + T::kA87 * k7[i]);
+      y[i] = x0[i] + h * (T::kA81 * k1[i] + T::kA84 * k4[i] + T::kA85 * k5[i] + T::kA86 * k6[i] +
+                          T::kA87 * k7[i]);
     }
     f(y, k8, t0 + T::kC8 * h);
     for (int i = 0; i < N; ++i) {
-      y[i] = x0[i] + h * (T::kA91 * k1[i] + T::kA94 * k4[i] + T::kA95 * k5[i] +
-                          T::kA96 * k6[i] + T::kA97 * k7[i] + T::kA98 * k8[i]);
+      y[i] = x0[i] + h * (T::kA91 * k1[i] + T::kA94 * k4[i] + T::kA95 * k5[i] + T::kA96 * k6[i] +
+                          T::kA97 * k7[i] + T::kA98 * k8[i]);
     }
     f(y, k9, t0 + T::kC9 * h);
     for (int i = 0; i < N; ++i) {
       y[i] = x0[i] +
-             h * (T::kA10_1 * k1[i] + T::kA10_4 * k4[i] + T::kA10_5 * k5[i] +
-                  T::kA10_6 * k6[i] + T::kA10_7 * k7[i] + T::kA10_8 * k8[i] +
-                  T::kA10_9 * k9[i]);
+             h * (T::kA10_1 * k1[i] + T::kA10_4 * k4[i] + T::kA10_5 * k5[i] + T::kA10_6 * k6[i] +
+                  T::kA10_7 * k7[i] + T::kA10_8 * k8[i] + T::kA10_9 * k9[i]);
     }
     f(y, k10, t0 + T::kC10 * h);
     for (int i = 0; i < N; ++i) {
       y[i] = x0[i] +
-             h * (T::kA11_1 * k1[i] + T::kA11_4 * k4[i] + T::kA11_5 * k5[i] +
-                  T::kA11_6 * k6[i] + T::kA11_7 * k7[i] + T::kA11_8 * k8[i] +
-                  T::kA11_9 * k9[i] + T::kA11_10 * k10[i]);
+             h * (T::kA11_1 * k1[i] + T::kA11_4 * k4[i] + T::kA11_5 * k5[i] + T::kA11_6 * k6[i] +
+                  T::kA11_7 * k7[i] + T::kA11_8 * k8[i] + T::kA11_9 * k9[i] + T::kA11_10 * k10[i]);
     }
     f(y, k11, t0 + T::kC11 * h);
     for (int i = 0; i < N; ++i) {
-      y[i] =
-          x0[i] +
-          h * (T::kA12_1 * k1[i] + T::kA12_4 * k4[i] + T::kA12_5 * k5[i] +
-               T::kA12_6 * k6[i] + T::kA12_7 * k7[i] + T::kA12_8 * k8[i] +
-               T::kA12_9 * k9[i] + T::kA12_10 * k10[i] + T::kA12_11 * k11[i]);
+      y[i] = x0[i] + h * (T::kA12_1 * k1[i] + T::kA12_4 * k4[i] + T::kA12_5 * k5[i] +
+                          T::kA12_6 * k6[i] + T::kA12_7 * k7[i] + T::kA12_8 * k8[i] +
+                          T::kA12_9 * k9[i] + T::kA12_10 * k10[i] + T::kA12_11 * k11[i]);
     }
     f(y, k12, t0 + h);
     for (int i = 0; i < N; ++i) {
-      k4[i] = T::kB1 * k1[i] + T::kB6 * k6[i] + T::kB7 * k7[i] +
-              T::kB8 * k8[i] + T::kB9 * k9[i] + T::kB10 * k10[i] +
-              T::kB11 * k11[i] + T::kB12 * k12[i];
+      k4[i] = T::kB1 * k1[i] + T::kB6 * k6[i] + T::kB7 * k7[i] + T::kB8 * k8[i] + T::kB9 * k9[i] +
+              T::kB10 * k10[i] + T::kB11 * k11[i] + T::kB12 * k12[i];
       y1[i] = x0[i] + h * k4[i];
     }
   }
@@ -378,24 +367,21 @@ class Dop853 {
     State k15;
     State k16;
     for (int i = 0; i < N; ++i) {
-      y[i] = x_prev_[i] + h * (T::kA14_1 * k1[i] + T::kA14_7 * k7[i] +
-                               T::kA14_8 * k8[i] + T::kA14_9 * k9[i] +
-                               T::kA14_10 * k10[i] + T::kA14_11 * k11[i] +
+      y[i] = x_prev_[i] + h * (T::kA14_1 * k1[i] + T::kA14_7 * k7[i] + T::kA14_8 * k8[i] +
+                               T::kA14_9 * k9[i] + T::kA14_10 * k10[i] + T::kA14_11 * k11[i] +
                                T::kA14_12 * k12[i] + T::kA14_13 * k13[i]);
     }
     f(y, k14, t_prev_ + T::kC14 * h);
     for (int i = 0; i < N; ++i) {
-      y[i] = x_prev_[i] + h * (T::kA15_1 * k1[i] + T::kA15_6 * k6[i] +
-                               T::kA15_7 * k7[i] + T::kA15_8 * k8[i] +
-                               T::kA15_11 * k11[i] + T::kA15_12 * k12[i] +
+      y[i] = x_prev_[i] + h * (T::kA15_1 * k1[i] + T::kA15_6 * k6[i] + T::kA15_7 * k7[i] +
+                               T::kA15_8 * k8[i] + T::kA15_11 * k11[i] + T::kA15_12 * k12[i] +
                                T::kA15_13 * k13[i] + T::kA15_14 * k14[i]);
     }
     f(y, k15, t_prev_ + T::kC15 * h);
     for (int i = 0; i < N; ++i) {
-      y[i] = x_prev_[i] +
-             h * (T::kA16_1 * k1[i] + T::kA16_6 * k6[i] + T::kA16_7 * k7[i] +
-                  T::kA16_8 * k8[i] + T::kA16_9 * k9[i] + T::kA16_13 * k13[i] +
-                  T::kA16_14 * k14[i] + T::kA16_15 * k15[i]);
+      y[i] = x_prev_[i] + h * (T::kA16_1 * k1[i] + T::kA16_6 * k6[i] + T::kA16_7 * k7[i] +
+                               T::kA16_8 * k8[i] + T::kA16_9 * k9[i] + T::kA16_13 * k13[i] +
+                               T::kA16_14 * k14[i] + T::kA16_15 * k15[i]);
     }
     f(y, k16, t_prev_ + T::kC16 * h);
     rhs_evaluations_ += 3;
@@ -408,25 +394,21 @@ class Dop853 {
       r_[2][i] = bspl;
       r_[3][i] = ydiff - h * k13[i] - bspl;
       r_[4][i] =
-          h * (T::kD41 * k1[i] + T::kD46 * k6[i] + T::kD47 * k7[i] +
-               T::kD48 * k8[i] + T::kD49 * k9[i] + T::kD4_10 * k10[i] +
-               T::kD4_11 * k11[i] + T::kD4_12 * k12[i] + T::kD4_13 * k13[i] +
-               T::kD4_14 * k14[i] + T::kD4_15 * k15[i] + T::kD4_16 * k16[i]);
+          h * (T::kD41 * k1[i] + T::kD46 * k6[i] + T::kD47 * k7[i] + T::kD48 * k8[i] +
+               T::kD49 * k9[i] + T::kD4_10 * k10[i] + T::kD4_11 * k11[i] + T::kD4_12 * k12[i] +
+               T::kD4_13 * k13[i] + T::kD4_14 * k14[i] + T::kD4_15 * k15[i] + T::kD4_16 * k16[i]);
       r_[5][i] =
-          h * (T::kD51 * k1[i] + T::kD56 * k6[i] + T::kD57 * k7[i] +
-               T::kD58 * k8[i] + T::kD59 * k9[i] + T::kD5_10 * k10[i] +
-               T::kD5_11 * k11[i] + T::kD5_12 * k12[i] + T::kD5_13 * k13[i] +
-               T::kD5_14 * k14[i] + T::kD5_15 * k15[i] + T::kD5_16 * k16[i]);
+          h * (T::kD51 * k1[i] + T::kD56 * k6[i] + T::kD57 * k7[i] + T::kD58 * k8[i] +
+               T::kD59 * k9[i] + T::kD5_10 * k10[i] + T::kD5_11 * k11[i] + T::kD5_12 * k12[i] +
+               T::kD5_13 * k13[i] + T::kD5_14 * k14[i] + T::kD5_15 * k15[i] + T::kD5_16 * k16[i]);
       r_[6][i] =
-          h * (T::kD61 * k1[i] + T::kD66 * k6[i] + T::kD67 * k7[i] +
-               T::kD68 * k8[i] + T::kD69 * k9[i] + T::kD6_10 * k10[i] +
-               T::kD6_11 * k11[i] + T::kD6_12 * k12[i] + T::kD6_13 * k13[i] +
-               T::kD6_14 * k14[i] + T::kD6_15 * k15[i] + T::kD6_16 * k16[i]);
+          h * (T::kD61 * k1[i] + T::kD66 * k6[i] + T::kD67 * k7[i] + T::kD68 * k8[i] +
+               T::kD69 * k9[i] + T::kD6_10 * k10[i] + T::kD6_11 * k11[i] + T::kD6_12 * k12[i] +
+               T::kD6_13 * k13[i] + T::kD6_14 * k14[i] + T::kD6_15 * k15[i] + T::kD6_16 * k16[i]);
       r_[7][i] =
-          h * (T::kD71 * k1[i] + T::kD76 * k6[i] + T::kD77 * k7[i] +
-               T::kD78 * k8[i] + T::kD79 * k9[i] + T::kD7_10 * k10[i] +
-               T::kD7_11 * k11[i] + T::kD7_12 * k12[i] + T::kD7_13 * k13[i] +
-               T::kD7_14 * k14[i] + T::kD7_15 * k15[i] + T::kD7_16 * k16[i]);
+          h * (T::kD71 * k1[i] + T::kD76 * k6[i] + T::kD77 * k7[i] + T::kD78 * k8[i] +
+               T::kD79 * k9[i] + T::kD7_10 * k10[i] + T::kD7_11 * k11[i] + T::kD7_12 * k12[i] +
+               T::kD7_13 * k13[i] + T::kD7_14 * k14[i] + T::kD7_15 * k15[i] + T::kD7_16 * k16[i]);
     }
     dense_ready_ = true;
   }
@@ -437,9 +419,8 @@ class Dop853 {
   // (Hairer's norms here are root-sum-of-squares, not RMS.)
   template <class F>
   double InitialStep(F& f) {
-    const double hmax = opt_.max_step > 0.0
-                            ? opt_.max_step
-                            : std::numeric_limits<double>::infinity();
+    const double hmax =
+        opt_.max_step > 0.0 ? opt_.max_step : std::numeric_limits<double>::infinity();
     double dnf = 0.0;
     double dny = 0.0;
     for (int i = 0; i < N; ++i) {
@@ -447,8 +428,7 @@ class Dop853 {
       dnf += (f_[i] / sk) * (f_[i] / sk);
       dny += (x_[i] / sk) * (x_[i] / sk);
     }
-    double h =
-        (dnf <= 1e-10 || dny <= 1e-10) ? 1e-6 : std::sqrt(dny / dnf) * 0.01;
+    double h = (dnf <= 1e-10 || dny <= 1e-10) ? 1e-6 : std::sqrt(dny / dnf) * 0.01;
     h = direction_ * std::min(h, hmax);
 
     State y;
@@ -465,8 +445,8 @@ class Dop853 {
     der2 = std::sqrt(der2) / std::abs(h);
 
     const double der12 = std::max(der2, std::sqrt(dnf));
-    const double h1 = der12 <= 1e-15 ? std::max(1e-6, std::abs(h) * 1e-3)
-                                     : std::pow(0.01 / der12, 1.0 / 8.0);
+    const double h1 =
+        der12 <= 1e-15 ? std::max(1e-6, std::abs(h) * 1e-3) : std::pow(0.01 / der12, 1.0 / 8.0);
     return direction_ * std::min(100.0 * std::abs(h), std::min(h1, hmax));
   }
 

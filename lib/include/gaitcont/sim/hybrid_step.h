@@ -30,15 +30,15 @@
 #include <ceres/jet.h>
 #include <fmt/format.h>
 
+#include "gaitcont/common/interrupt.h"
 #include "gaitcont/model/hybrid_model.h"
+#include "gaitcont/model/step_record.h"
 #include "gaitcont/sim/dop853.h"
 #include "gaitcont/sim/integrator_options.h"
-#include "gaitcont/common/interrupt.h"
 #include "gaitcont/sim/odeint_dopri5.h"
 #include "gaitcont/sim/phase_model.h"
 #include "gaitcont/sim/stance_loop.h"
 #include "gaitcont/sim/step_extras.h"
-#include "gaitcont/model/step_record.h"
 
 namespace gaitcont {
 
@@ -64,7 +64,9 @@ struct QuadratureSystem {
   const M* model;
   void operator()(const S& s, S& ds, double) const {
     const Eigen::Map<const Vec<double, N>> x(s.data());
-    if constexpr (requires(Vec<double, M::kQuadratureDim>* q) { model->FlowWithIntegrands(x, q); }) {
+    if constexpr (requires(Vec<double, M::kQuadratureDim> * q) {
+                    model->FlowWithIntegrands(x, q);
+                  }) {
       // A model may compute both from one evaluation of its trigonometry.
       Vec<double, M::kQuadratureDim> q;
       Eigen::Map<Vec<double, N>>(ds.data()) = model->FlowWithIntegrands(x, &q);
@@ -187,8 +189,8 @@ void FillRecord(const M& model, const typename M::State& x0, const typename M::S
       rec->message = fmt::format("the state became non-finite at t = {:.6g}", end.t);
       break;
     case StepOutcome::kIntegratorFailure:
-      rec->message = fmt::format("the integrator gave up at t = {:.6g} after {} steps", end.t,
-                                 end.steps);
+      rec->message =
+          fmt::format("the integrator gave up at t = {:.6g} after {} steps", end.t, end.steps);
       break;
     case StepOutcome::kInterrupted:
       rec->message = fmt::format("interrupted at t = {:.6g}", end.t);
@@ -220,9 +222,9 @@ struct PhaseStep {
 
 // What the phases of one step did together.
 struct PhasedEnd {
-  StanceEnd end;          // totals: time, steps, evaluations; outcome of the last phase run
-  int last_phase = 0;     // the phase the step ended in
-  PhaseStep min_monitor;  // where the monitor's sampled minimum lies
+  StanceEnd end;              // totals: time, steps, evaluations; outcome of the last phase run
+  int last_phase = 0;         // the phase the step ended in
+  PhaseStep min_monitor;      // where the monitor's sampled minimum lies
   bool reset_failed = false;  // an intermediate reset returned a non-finite state
 };
 
@@ -279,13 +281,15 @@ PhasedEnd RunPhases(const M& model, const typename System<PhaseModel<M>>::S& s0,
 // The step's record from the phases' totals: as for one phase, with the phase named when
 // the step ended before its last phase.
 template <class M>
-void FillPhasedRecord(const M& model, const typename M::State& x0,
-                      const typename M::State& x_end, const PhasedEnd& run, StepRecord* rec) {
+void FillPhasedRecord(const M& model, const typename M::State& x0, const typename M::State& x_end,
+                      const PhasedEnd& run, StepRecord* rec) {
   FillRecord(PhaseModel<M>(model, run.last_phase), x0, x_end, run.end, rec);
   if (run.reset_failed) {
     rec->x_plus = x_end;
-    rec->message = fmt::format("the reset ending phase {} returned a non-finite state at "
-                               "t = {:.6g}", PhaseName(model, run.last_phase), run.end.t);
+    rec->message = fmt::format(
+        "the reset ending phase {} returned a non-finite state at "
+        "t = {:.6g}",
+        PhaseName(model, run.last_phase), run.end.t);
   } else if (!rec->ok() && run.last_phase + 1 < NumPhases<M>()) {
     rec->message += fmt::format(" (in phase {})", PhaseName(model, run.last_phase));
   }
@@ -304,16 +308,15 @@ StepRecord SimulatePhasedStep(const M& model, const typename M::State& x0,
   std::optional<PhaseStep> refine;
   if (extras.refine_monitor_min) {
     // As for one phase: a first pass finds the phase and step of the sampled minimum.
-    refine = RunPhases<M, QuadratureSystem>(model, s0, options, extras, std::nullopt, none,
-                                            &s_end, keep)
-                 .min_monitor;
+    refine =
+        RunPhases<M, QuadratureSystem>(model, s0, options, extras, std::nullopt, none, &s_end, keep)
+            .min_monitor;
   }
   const PhasedEnd run =
       sampler != nullptr
           ? RunPhases<M, QuadratureSystem>(model, s0, options, extras, refine, *sampler, &s_end,
                                            keep)
-          : RunPhases<M, QuadratureSystem>(model, s0, options, extras, refine, none, &s_end,
-                                           keep);
+          : RunPhases<M, QuadratureSystem>(model, s0, options, extras, refine, none, &s_end, keep);
   StepRecord rec;
   const typename M::State x_end = Eigen::Map<const typename M::State>(s_end.data());
   FillPhasedRecord(model, x0, x_end, run, &rec);
@@ -340,15 +343,14 @@ StepRecord SimulatePhasedStepWithJacobian(
     Phi.setIdentity();
   };
   NoSampler none;
-  const PhasedEnd run = RunPhases<M, VariationalSystem>(model, s0, options, {}, std::nullopt,
-                                                        none, &s_end, fold);
+  const PhasedEnd run =
+      RunPhases<M, VariationalSystem>(model, s0, options, {}, std::nullopt, none, &s_end, fold);
   StepRecord rec;
   const State x_minus = Eigen::Map<const State>(s_end.data());
   FillPhasedRecord(model, x0, x_minus, run, &rec);
   if (!rec.ok()) return rec;
   const Mat Phi = Eigen::Map<const Mat>(s_end.data() + N);
-  *jacobian =
-      GuardResetJacobian(PhaseModel<M>(model, run.last_phase), x_minus, Phi) * chain;
+  *jacobian = GuardResetJacobian(PhaseModel<M>(model, run.last_phase), x_minus, Phi) * chain;
   if (!jacobian->allFinite()) {
     rec.outcome = StepOutcome::kNonFinite;
     rec.message = "the step's Jacobian is not finite (a guard hit tangentially?)";
@@ -370,14 +372,13 @@ StepRecord SimulateOnePhaseStep(const M& model, const typename M::State& x0,
   if (extras.refine_monitor_min) {
     // A first pass finds the integrator step whose end has the smallest sampled monitor; the
     // minimum lies in that step or the next, where the second pass searches the dense output.
-    refine = internal::RunStanceWithMethod(model, sys, s0, options, extras, std::nullopt, none,
-                                           &s_end)
-                 .min_monitor_step;
+    refine =
+        internal::RunStanceWithMethod(model, sys, s0, options, extras, std::nullopt, none, &s_end)
+            .min_monitor_step;
   }
   const internal::StanceEnd end =
       sampler != nullptr
-          ? internal::RunStanceWithMethod(model, sys, s0, options, extras, refine, *sampler,
-                                          &s_end)
+          ? internal::RunStanceWithMethod(model, sys, s0, options, extras, refine, *sampler, &s_end)
           : internal::RunStanceWithMethod(model, sys, s0, options, extras, refine, none, &s_end);
   StepRecord rec;
   const typename M::State x_end = Eigen::Map<const typename M::State>(s_end.data());
@@ -433,9 +434,9 @@ StepRecord SimulateStep(const M& model, const typename M::State& x0,
 // reset), *jacobian receives d x_plus / d x0 (state to state, resets included); the record
 // has no quadratures.
 template <HybridModel M>
-StepRecord SimulateStepWithJacobian(
-    const M& model, const typename M::State& x0, const IntegratorOptions& options,
-    Eigen::Matrix<double, M::kStateDim, M::kStateDim>* jacobian) {
+StepRecord SimulateStepWithJacobian(const M& model, const typename M::State& x0,
+                                    const IntegratorOptions& options,
+                                    Eigen::Matrix<double, M::kStateDim, M::kStateDim>* jacobian) {
   if constexpr (NumPhases<M>() > 1) {
     return internal::SimulatePhasedStepWithJacobian(model, x0, options, jacobian);
   } else {

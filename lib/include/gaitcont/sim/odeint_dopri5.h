@@ -33,8 +33,7 @@ class OdeintDopri5 {
 
   explicit OdeintDopri5(const OdeintDopri5Options& options = {})
       : stepper_(boost::numeric::odeint::make_dense_output(
-            options.atol, options.rtol,
-            boost::numeric::odeint::runge_kutta_dopri5<State>())),
+            options.atol, options.rtol, boost::numeric::odeint::runge_kutta_dopri5<State>())),
         initial_step_(options.initial_step) {}
 
   template <class F>

@@ -89,9 +89,11 @@ class PhaseModel {
     }
   }
   template <class X, class Q>
-    requires(requires(const M& m, const X& x, Q* q) { m.FlowWithIntegrands(x, q, 0); } ||
-             requires(const M& m, const X& x, Q* q) { m.FlowWithIntegrands(x, q); })
-  auto FlowWithIntegrands(const X& x, Q* q) const {
+  requires(
+      requires(const M& m, const X& x, Q* q) { m.FlowWithIntegrands(x, q, 0); } ||
+      requires(const M& m, const X& x, Q* q) {
+        m.FlowWithIntegrands(x, q);
+      }) auto FlowWithIntegrands(const X& x, Q* q) const {
     if constexpr (requires { m_->FlowWithIntegrands(x, q, phase_); }) {
       return m_->FlowWithIntegrands(x, q, phase_);
     } else {

@@ -200,8 +200,7 @@ class StanceLoop {
     boost::uintmax_t iters = 100;
     const double tol = options_.event_time_tolerance;
     auto r = boost::math::tools::toms748_solve(
-        fun, t0, t1, fa, fb, [tol](double a, double b) { return std::abs(b - a) <= tol; },
-        iters);
+        fun, t0, t1, fa, fb, [tol](double a, double b) { return std::abs(b - a) <= tol; }, iters);
     return 0.5 * (r.first + r.second);
   }
 

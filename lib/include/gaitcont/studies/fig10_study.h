@@ -56,11 +56,11 @@ struct Fig10Options {
 // The largest run of consecutive stable points around a branch's start, bounded by the
 // located events just beyond it (period doubling, fold, physical end, interval end).
 struct StableRange {
-  bool exists = false;     // the start gait is stable
-  double lower = 0.0;      // the parameter range
+  bool exists = false;  // the start gait is stable
+  double lower = 0.0;   // the parameter range
   double upper = 0.0;
   double speed_at_lower = 0.0, speed_at_upper = 0.0;
-  std::string lower_end;   // the event (or branch end) just beyond, e.g. "fold at 0.0853"
+  std::string lower_end;  // the event (or branch end) just beyond, e.g. "fold at 0.0853"
   std::string upper_end;
 };
 StableRange StableRangeOf(const BranchSummary& branch);
