@@ -38,10 +38,11 @@ int Main(int argc, char** argv) {
       ->type_name("FILE")
       ->allow_extra_args(false);
   const std::vector<Command> commands = {
-      AddSimulateCommand(app), AddGaitCommand(app),  AddModelsCommand(app),
-      AddFiguresCommand(app),  AddPlotCommand(app),  AddOptimizeCommand(app),
-      AddContinueCommand(app), AddStudyCommand(app), AddScanCommand(app),
-      AddCurveCommand(app),
+      AddSimulateCommand(app), AddGaitCommand(app),        AddModelsCommand(app),
+      AddFiguresCommand(app),  AddPlotCommand(app),        AddOptimizeCommand(app),
+      AddContinueCommand(app), AddStudyCommand(app),       AddScanCommand(app),
+      AddCurveCommand(app),    AddSensitivityCommand(app), AddLyapunovCommand(app),
+      AddOrbitCommand(app),    AddFloorStepsCommand(app),
   };
   try {
     app.parse(argc, argv);
