@@ -111,6 +111,22 @@ TEST(ClassicCli, KneedWalkerGaitFromItsParametersAlone) {
   ASSERT_EQ(j["multipliers"].size(), 3u);
 }
 
+// The compass gait as the seed walker's passive limit (data/params/compass_gait.yaml), found
+// by the gait finder from the parameters alone: its hip rate runs negative over the step, which
+// is no standstill. Period as reproduced in data/benchmarks/compass_gait.yaml (10 digits, the
+// CLI's rtol 1e-11 leaves a margin of 10).
+TEST(ClassicCli, CompassGaitFromItsParameterFileAlone) {
+  const std::string dir = TempDir("classic_compass");
+  const CliResult r = RunCli("gait --params " + std::string(GAITCONT_DATA_DIR) +
+                             "/params/compass_gait.yaml --json " + dir + "/g.json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const auto j = nlohmann::json::parse(ReadFile(dir + "/g.json"));
+  EXPECT_TRUE(j["converged"].get<bool>());
+  EXPECT_TRUE(j["stable"].get<bool>());
+  const YAML::Node v = BenchmarkValue("compass_gait.yaml", "fixed_point_3deg_reproduced");
+  EXPECT_NEAR(j["period"].get<double>(), v["step_period_s"]["g_9_81"].as<double>(), 1e-9);
+}
+
 TEST(ClassicCli, RimlessWheelGaitIsTheClosedForm) {
   const std::string dir = TempDir("classic_rimless");
   const CliResult r = RunCli("gait --model rimless_wheel --json " + dir + "/g.json");

@@ -183,8 +183,10 @@ class Finder {
     // The model's monitor (the forward rate a gait keeps positive: thetadot_H for the seed
     // walker) at ~0 over the step: the standstill that a branch approaches where the energy
     // input vanishes (phi -> 0), not a walking gait. Gaits at a branch's singular end keep
-    // minima of 1e-4 and more (docs/continuation.md); 1e-9 is far below them.
-    if (s.record.ok() && s.record.min_monitor < 1e-9) {
+    // minima of 1e-4 and more (docs/continuation.md); 1e-9 is far below them. A monitor well
+    // below 0 is a walker whose monitor is no forward rate (the passive compass-gait limit of
+    // the seed walker swings its hip rate through negative values), not a standstill.
+    if (s.record.ok() && std::abs(s.record.min_monitor) < 1e-9) {
       *why = fmt::format(
           "{}{}converged to a standstill, not a walking gait (the monitor's minimum "
           "over the step is {:.3g}, the edge of viability)",
