@@ -217,7 +217,7 @@ std::vector<std::string> RenderScanFigures(const std::string& csv_path,
     WriteFileAtomically(failed_file, failed);
   } else {
     std::string blocks;
-    for (const auto& [why, points] : failed_by) blocks += points + "\n\n";
+    for (const auto& [failure, points] : failed_by) blocks += points + "\n\n";
     WriteFileAtomically(failed_file, blocks);
   }
   // Basin: z* in the axes' coordinates, and the other coordinates held at their z* values.
@@ -330,10 +330,10 @@ std::vector<std::string> RenderScanFigures(const std::string& csv_path,
     if (!gait) {
       // A marker per way of failing, in the order of the map (std::map: by name).
       int block = 0;
-      for (const auto& [why, points] : failed_by) {
+      for (const auto& [failure, points] : failed_by) {
         body += fmt::format(", {} index {} using 1:2 with points pt {} ps 0.6 lc rgb '{}' title {}",
-                            internal::GpFile(failed_file), block++, FailureMarker(why).first,
-                            FailureMarker(why).second, internal::GpText(FailureText(why)));
+                            internal::GpFile(failed_file), block++, FailureMarker(failure).first,
+                            FailureMarker(failure).second, internal::GpText(FailureText(failure)));
       }
       if (have_gait_point) {
         body += fmt::format(", '-' using 1:2 with points pt 3 ps 2.5 lw 2 lc rgb 'black' title {}",
