@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -41,8 +42,10 @@ inline CliResult RunCli(const std::string& args) {
 }
 
 // Runs `gaitcont ARGS...` without a shell (each argument reaches the program as it is), in
-// the directory `cwd` when it is not empty; stdin is /dev/null.
-inline CliResult RunCliArgs(const std::vector<std::string>& args, const std::string& cwd = "") {
+// the directory `cwd` when it is not empty; stdin is /dev/null. `started`, when given, is
+// called with the child's pid once it is spawned, before its output is read.
+inline CliResult RunCliArgs(const std::vector<std::string>& args, const std::string& cwd = "",
+                            const std::function<void(pid_t)>& started = {}) {
   CliResult r;
   int fds[2];
   if (::pipe(fds) != 0) return r;
@@ -67,6 +70,7 @@ inline CliResult RunCliArgs(const std::vector<std::string>& args, const std::str
     ::close(fds[0]);
     return r;
   }
+  if (started) started(pid);
   std::array<char, 4096> buf{};
   for (;;) {
     const ssize_t n = ::read(fds[0], buf.data(), buf.size());

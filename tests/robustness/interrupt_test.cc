@@ -2,23 +2,15 @@
 // or partial, and no temporary file behind.
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-#include <array>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "cli/cli_test_util.h"
-
-extern char** environ;
 
 namespace gaitcont {
 namespace {
@@ -45,48 +37,18 @@ bool CatchesSigint(pid_t pid) {
 // the signal to the exit. Each run below needs far longer than 0.5 s uninterrupted (tens of
 // seconds at least), so the signal always lands mid-computation.
 CliResult Interrupted(const std::vector<std::string>& args, double* seconds) {
-  CliResult r;
-  int fds[2];
-  if (::pipe(fds) != 0) return r;
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_adddup2(&actions, fds[1], 1);
-  posix_spawn_file_actions_adddup2(&actions, fds[1], 2);
-  posix_spawn_file_actions_addclose(&actions, fds[0]);
-  posix_spawn_file_actions_addclose(&actions, fds[1]);
-  std::vector<std::string> all = {GAITCONT_CLI};
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  const int err = ::posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  ::close(fds[1]);
-  if (err != 0) {
-    ::close(fds[0]);
-    return r;
-  }
-  // A sanitised build on a loaded machine can take seconds to reach main().
-  const auto start = std::chrono::steady_clock::now();
-  while (!CatchesSigint(pid) &&
-         std::chrono::steady_clock::now() - start < std::chrono::seconds(60)) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  const auto t0 = std::chrono::steady_clock::now();
-  ::kill(pid, SIGINT);
-  std::array<char, 4096> buf{};
-  for (;;) {
-    const ssize_t n = ::read(fds[0], buf.data(), buf.size());
-    if (n <= 0) break;
-    r.out.append(buf.data(), static_cast<std::size_t>(n));
-  }
-  ::close(fds[0]);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::chrono::steady_clock::time_point t0;
+  const CliResult r = testing::RunCliArgs(args, "", [&t0](pid_t pid) {
+    // A sanitised build on a loaded machine can take seconds to reach main().
+    const auto start = std::chrono::steady_clock::now();
+    while (!CatchesSigint(pid) &&
+           std::chrono::steady_clock::now() - start < std::chrono::seconds(60)) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    t0 = std::chrono::steady_clock::now();
+    ::kill(pid, SIGINT);
+  });
   *seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
