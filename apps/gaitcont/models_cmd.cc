@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -43,7 +44,28 @@ Command AddModelsCommand(CLI::App& app) {
                                          width[0], r[1], width[1], r[2], width[2], r[3], width[3],
                                          r[4]);
               }
-              std::cout << "\n";
+              const MonitorInfo& mon = m.monitor;
+              std::cout << fmt::format("  monitor: {} ({}{}): {}", mon.name, mon.symbol,
+                                       mon.unit.empty() ? "" : fmt::format(", {}", mon.unit),
+                                       mon.description);
+              if (std::isfinite(mon.threshold)) {
+                std::cout << fmt::format("; a usable gait keeps its minimum >= {}",
+                                         FormatDouble(mon.threshold));
+              }
+              std::cout << "\n  failures:";
+              for (std::size_t i = 0; i < m.failures.size(); ++i) {
+                const StepOutcome& f = m.failures[i];
+                std::cout << fmt::format("{} {} ({}: {})", i ? "," : "", f.name(),
+                                         f.physical() ? "physical" : "numerical", f.description());
+              }
+              std::cout << "\n  design variables:";
+              if (m.design_variables.empty()) std::cout << " none proposed (optimize --vars)";
+              for (std::size_t i = 0; i < m.design_variables.size(); ++i) {
+                const auto& v = m.design_variables[i];
+                std::cout << fmt::format("{} {} in [{}, {}]", i ? "," : "", v.name,
+                                         FormatDouble(v.lower), FormatDouble(v.upper));
+              }
+              std::cout << "\n\n";
             }
             return kExitOk;
           }};

@@ -16,10 +16,11 @@ namespace gaitcont::cli {
 Command AddOptimizeCommand(CLI::App& app) {
   struct Args {
     ModelOptions model;
-    std::string vars = "psi,R", bounds, algorithm = "direct-l", json, save_params;
+    std::string vars, bounds, algorithm = "direct-l", json, save_params;
     std::string objective = "speed";
     GaitOptimizationOptions options;
     bool no_polish = false, quiet = false;
+    std::optional<double> min_monitor;
   };
   auto args = std::make_shared<Args>();
   GaitOptimizationOptions& o = args->options;
@@ -29,12 +30,11 @@ Command AddOptimizeCommand(CLI::App& app) {
       "or the least specific resistance at a target speed");
   args->model.Add(sub);
   sub->add_option("--vars", args->vars,
-                  "Parameters to optimise, comma-separated (phi may be named too, but then "
-                  "tan(phi) is not held fixed)")
-      ->capture_default_str();
+                  "Parameters to optimise, comma-separated; default: the model's design "
+                  "variables (torso_biped: psi,R; see `gaitcont models MODEL`)");
   sub->add_option("--bounds", args->bounds,
-                  "Bounds NAME=LOWER:UPPER,... in the parameters' units (see `gaitcont models`; "
-                  "defaults psi=-0.3:0.3 rad, R=0:0.5 m; other names need bounds)");
+                  "Bounds NAME=LOWER:UPPER,... in the parameters' units; default: the model's "
+                  "(torso_biped: psi=-0.3:0.3 rad, R=0:0.5 m); other names need bounds");
   sub->add_option("--objective", args->objective,
                   "speed (maximise v), stability_margin (maximise 1 - max |multiplier|) or "
                   "specific_resistance (minimise it at --target-speed)")
@@ -50,9 +50,10 @@ Command AddOptimizeCommand(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--margin", o.margin, "Stability margin: max |multiplier| <= 1 - margin")
       ->capture_default_str();
-  sub->add_option("--min-thetaH-dot", o.min_thetaH_dot,
-                  "Lower bound on min thetadot_H over the stance (rad/s)")
-      ->capture_default_str();
+  sub->add_option("--min-monitor,--min-thetaH-dot", args->min_monitor,
+                  "Lower bound on the stance minimum of the model's monitor (torso_biped: "
+                  "thetadot_H in rad/s); default: the model's threshold (torso_biped: 0.05); "
+                  "-inf: none");
   sub->add_option("--max-evaluations", o.optimizer.max_global_evaluations,
                   "Evaluations of the global phase")
       ->capture_default_str();
@@ -81,10 +82,16 @@ Command AddOptimizeCommand(CLI::App& app) {
                               {"--params", a.model.params_file, FileUse::kInput}});
             auto map = a.model.Build();
             GaitOptimizationOptions options = a.options;
-            const std::vector<std::string> names = ParseNameList(a.vars, "--vars");
+            const std::vector<std::string> names =
+                a.vars.empty() ? std::vector<std::string>{} : ParseNameList(a.vars, "--vars");
             CheckParameterNames(*map, names, "--vars");
+            if (names.empty() && map->design_variables().empty()) {
+              throw std::invalid_argument(fmt::format(
+                  "--vars: model {} proposes no design variables: name them", map->model_name()));
+            }
+            options.min_monitor = a.min_monitor;
             options.variables =
-                ResolveVariables(names,
+                ResolveVariables(*map, names,
                                  a.bounds.empty() ? std::vector<OptimizationVariable>{}
                                                   : ParseBounds(a.bounds, "--bounds"),
                                  "--bounds");
@@ -107,7 +114,7 @@ Command AddOptimizeCommand(CLI::App& app) {
                                  {"optimizer.xtol", "--xtol"},
                                  {"optimizer.max_seconds", "--max-seconds"},
                                  {"margin", "--margin"},
-                                 {"min_thetaH_dot", "--min-thetaH-dot"},
+                                 {"min_monitor", "--min-monitor"},
                                  {"variables", "--vars"},
                                  {"target_speed", "--target-speed"},
                                  {"speed_tolerance", "--speed-tolerance"}}));

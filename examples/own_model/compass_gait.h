@@ -25,6 +25,8 @@ namespace own_model {
 
 using gaitcont::CheckParameter;
 using gaitcont::ChoiceInfo;
+using gaitcont::MonitorInfo;
+using gaitcont::OutcomeKind;
 using gaitcont::ParameterInfo;
 using gaitcont::StepFigures;
 using gaitcont::StepOutcome;
@@ -169,13 +171,20 @@ class CompassGait {
                                   (A(0, 0) * before[1] - A(1, 0) * before[0]) / det);
   }
 
+  // The model's own failure kind: gaitcont names it in every report without knowing it.
+  static constexpr OutcomeKind kLegDown{"leg_down", true, "the stance leg came down to the slope"};
   std::array<double, 1> FailureValues(const State& x) const { return {std::cos(x[0] + p_.phi)}; }
-  StepOutcome FailureOutcome(int) const { return StepOutcome::kFall; }
-  const char* FailureText(int) const { return "fell"; }
+  StepOutcome FailureOutcome(int) const { return StepOutcome(kLegDown); }
+  const char* FailureText(int) const { return "the stance leg reached the slope"; }
   Eigen::Matrix<double, 0, 1> Integrands(const State&) const { return {}; }
   double Invariant(const State&) const { return 0.0; }
+  // The monitor: the stance leg's forward rate, whose minimum every gait reports as
+  // stance_rate_min.
+  static constexpr MonitorInfo kMonitor{.name = "stance_rate",
+                                        .symbol = "-theta1dot",
+                                        .unit = "rad/s",
+                                        .description = "the stance leg's forward rate"};
   double Monitor(const State& x) const { return -x[2]; }
-  double MonitorRate(const State&, const State& dx) const { return -dx[2]; }
   double ProgressCoordinate(const State& x) const { return -p_.l() * std::sin(x[0]); }
   State Embed(const Section& z) const { return State(z[0], -z[0] - 2 * p_.phi, z[1], z[2]); }
   Eigen::Matrix<double, 4, 3> EmbedJacobian() const {

@@ -19,32 +19,35 @@ namespace gaitcont::python {
 
 namespace {
 
-const std::vector<std::string>& PointColumns() {
-  static const std::vector<std::string> columns = {"value",
-                                                   "speed",
-                                                   "period",
-                                                   "step_length",
-                                                   "specific_resistance",
-                                                   "alpha",
-                                                   "monitor_min",
-                                                   "impact_energy_loss",
-                                                   "input_work",
-                                                   "max_multiplier_abs",
-                                                   "stable",
-                                                   "residual",
-                                                   "arclength",
-                                                   "corrector_iterations"};
+std::vector<std::string> PointColumns(const ReturnMap& map) {
+  std::vector<std::string> columns = {"value",
+                                      "speed",
+                                      "period",
+                                      "step_length",
+                                      "specific_resistance",
+                                      "alpha",
+                                      "monitor_min",
+                                      "impact_energy_loss",
+                                      "input_work",
+                                      "max_multiplier_abs",
+                                      "stable",
+                                      "residual",
+                                      "arclength",
+                                      "corrector_iterations"};
+  for (auto& c : columns) {
+    if (c == "monitor_min") c = std::string(map.monitor().name) + "_min";
+  }
   return columns;
 }
 
 // A gaitcont.BranchEvent: the event's JSON (`je`, to_json(BranchEvent)) with its figures
 // flattened, and the arrays of `e`.
-py::object EventObject(const OrderedJson& je, const BranchEvent& e) {
+py::object EventObject(const OrderedJson& je, const BranchEvent& e, const ReturnMap& map) {
   py::dict d = ToPythonDict(je);
   // The figures as attributes of the event (the keys of their JSON form); None for each when
   // the event carries no gait.
   const py::object figures = Pop(d, "figures");
-  const OrderedJson figure_keys = GaitFigures{};
+  const OrderedJson figure_keys = WithMonitorNames(GaitFigures{}, map);
   for (const auto& item : figure_keys.items()) {
     const py::str key(item.key());
     d[key] = figures.is_none() ? py::object(py::none()) : py::object(figures[key]);
@@ -82,7 +85,7 @@ py::object BranchObject(const OrderedJson& jb, const BranchSummary& b, const Ret
                           f.step_length,
                           f.specific_resistance,
                           f.alpha,
-                          f.thetaH_dot_min,
+                          f.monitor_min,
                           f.impact_energy_loss,
                           f.input_work,
                           p.max_multiplier_abs,
@@ -118,14 +121,14 @@ py::object BranchObject(const OrderedJson& jb, const BranchSummary& b, const Ret
   d["start_converged"] = py::object(start_solve["converged"]);
   d["start_message"] = py::object(start_solve["message"]);
   // The points' list becomes a table and arrays; the events become objects.
-  d["points"] = MakeTable("Table", PointColumns(), table);
+  d["points"] = MakeTable("Table", PointColumns(map), table);
   d["z"] = Array2(n, dim, z);
   d["multipliers"] = mu_array;
   d["multipliers_abs"] = Array2(n, dim, abs);
   py::list events;
   const OrderedJson& je = jb.at("events");
   for (std::size_t i = 0; i < b.events.size(); ++i) {
-    events.append(EventObject(je.at(i), b.events[i]));
+    events.append(EventObject(je.at(i), b.events[i], map));
   }
   d["events"] = events;
   // Beyond the JSON.
@@ -163,12 +166,12 @@ std::vector<BranchEventType> StopAt(const py::object& stop_at) {
   }
   std::vector<BranchEventType> out;
   for (const auto& item : items) {
-    const BranchEventType t = BranchEventTypeFromString(item);
-    if (!IsBifurcation(t)) {
+    try {
+      out.push_back(BifurcationTypeFromString(item));
+    } catch (const std::invalid_argument&) {
       throw std::invalid_argument(fmt::format(
           "stop_at: '{}' is not allowed: one of fold, period_doubling, neimark_sacker", item));
     }
-    out.push_back(t);
   }
   return out;
 }
@@ -287,7 +290,7 @@ py::object RunContinuation(const ContinueArgs& a, bool single) {
       [&] { return RunBranches(map, jobs, a.threads); });
   // `gaitcont continue --json`: the branches one by one, and the run's model, parameters and
   // section (less the version and the options echoed, but for the continued parameter).
-  OrderedJson j = BranchesView{map, branches, o};
+  OrderedJson j = WithMonitorNames(BranchesView{map, branches, o}, map);
   const OrderedJson jbranches = std::move(j.at("branches"));
   j.erase("branches");
   if (single) return BranchObject(jbranches.at(0), branches.front(), map);

@@ -31,7 +31,7 @@ py::object GaitObject(const ReturnMap& map, const GaitResult& g, const std::stri
                       const std::string& floquet, py::object trajectory) {
   const GaitRunInfo info{solver, floquet};
   // The fields of `gaitcont gait --json`, less the version (the module's __version__).
-  py::dict d = ToPythonDict(GaitView{map, g, info});
+  py::dict d = ToPythonDict(WithMonitorNames(GaitView{map, g, info}, map));
   Pop(d, "version");
   const bool ok = g.converged;
   // The JSON writes these only for a gait; here they are always there, None without one.

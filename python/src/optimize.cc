@@ -76,21 +76,34 @@ void BindOptimize(py::module_& m) {
       [](const py::object& params, const py::object& model, const py::object& set, double rtol,
          double atol, const std::string& integrator, double max_time, const py::object& vars,
          const py::object& bounds, const std::string& algorithm, double margin,
-         double min_thetaH_dot, int max_evaluations, int max_local_evaluations, double xtol,
+         const py::object& min_monitor, const std::string& objective, double target_speed,
+         double speed_tolerance, int max_evaluations, int max_local_evaluations, double xtol,
          unsigned long seed, double max_seconds, bool polish, double initial_step,
          double polish_initial_step, int cache_size, bool cold_retry) {
         Params p = ResolveParams(params, model, set);
         ReturnMap& map = *p.map;
         ApplyIntegrator(&map, rtol, atol, integrator, max_time);
         GaitOptimizationOptions o;
-        const std::vector<std::string> names = Names(vars);
+        const std::vector<std::string> names =
+            vars.is_none() ? std::vector<std::string>{} : Names(vars);
         CheckParameterNames(map, names, "vars");
-        o.variables = ResolveVariables(names, Bounds(bounds), "bounds");
+        if (names.empty() && map.design_variables().empty()) {
+          throw std::invalid_argument(fmt::format(
+              "vars: model {} proposes no design variables: name them", map.model_name()));
+        }
+        o.variables = ResolveVariables(map, names, Bounds(bounds), "bounds");
         CheckVariables(map, o.variables, "bounds");
         o.optimizer.algorithm = OptimizationAlgorithmFromString(algorithm);
         o.optimizer.polish = polish;
         o.margin = margin;
-        o.min_thetaH_dot = min_thetaH_dot;
+        if (!min_monitor.is_none()) o.min_monitor = min_monitor.cast<double>();
+        o.objective = GaitObjectiveFromString(objective);
+        o.target_speed = target_speed;
+        o.speed_tolerance = speed_tolerance;
+        if (o.objective != GaitObjective::kSpecificResistance && !std::isnan(target_speed)) {
+          throw std::invalid_argument(
+              "target_speed: allowed only with objective='specific_resistance'");
+        }
         o.optimizer.max_global_evaluations = max_evaluations;
         o.optimizer.max_local_evaluations = max_local_evaluations;
         o.optimizer.xtol = xtol;
@@ -115,7 +128,7 @@ void BindOptimize(py::module_& m) {
 
         // The fields of `gaitcont optimize --json`, less the version (the module's
         // __version__) and the integrator (the keyword arguments).
-        py::dict d = ToPythonDict(GaitOptimizationView{map, s});
+        py::dict d = ToPythonDict(WithMonitorNames(GaitOptimizationView{map, s}, map));
         Pop(d, "version");
         Pop(d, "integrator");
         const bool ok = s.feasible_found && s.gait.converged;
@@ -157,9 +170,10 @@ void BindOptimize(py::module_& m) {
       py::arg("params") = py::none(), py::kw_only(), py::arg("model") = py::none(),
       py::arg("set") = py::none(), py::arg("rtol") = io.rtol, py::arg("atol") = io.atol,
       py::arg("integrator") = std::string(ToString(io.method)), py::arg("max_time") = io.max_time,
-      py::arg("vars") = "psi,R", py::arg("bounds") = py::none(),
+      py::arg("vars") = py::none(), py::arg("bounds") = py::none(),
       py::arg("algorithm") = std::string(ToString(oo.algorithm)), py::arg("margin") = go.margin,
-      py::arg("min_thetaH_dot") = go.min_thetaH_dot,
+      py::arg("min_monitor") = py::none(), py::arg("objective") = "speed",
+      py::arg("target_speed") = go.target_speed, py::arg("speed_tolerance") = go.speed_tolerance,
       py::arg("max_evaluations") = oo.max_global_evaluations,
       py::arg("max_local_evaluations") = oo.max_local_evaluations, py::arg("xtol") = oo.xtol,
       py::arg("seed") = oo.seed, py::arg("max_seconds") = oo.max_seconds,
@@ -167,21 +181,25 @@ void BindOptimize(py::module_& m) {
       py::arg("polish_initial_step") = oo.polish_initial_step,
       py::arg("cache_size") = go.cache_size, py::arg("cold_retry") = go.cold_retry,
       R"doc(
-Maximises the walking speed of the period-1 gait over named parameters (default psi in
-[-0.3, 0.3] rad, R in [0, 0.5] m), stable with a margin and away from the controller
-singularity, as `gaitcont optimize` (same numbers as its --json to the last digit).
+Optimises the period-1 gait over named parameters (default: the model's design variables;
+torso_biped: psi in [-0.3, 0.3] rad, R in [0, 0.5] m), stable with a margin and with the
+model's monitor above its threshold, as `gaitcont optimize` (same numbers as its --json to the
+last digit).
 
 params, model, set, rtol, atol, integrator, max_time: as for gaitcont.gait. vars: names
-("psi,R" or a list); bounds: {"psi": (-0.3, 0.3)} or "psi=-0.3:0.3,R=0:0.5" (other names need
-bounds); algorithm: 'cobyla' | 'direct-l' | 'mlsl' | 'isres'; margin, min_thetaH_dot (rad/s;
--inf drops it), max_evaluations (global phase), max_local_evaluations, xtol, seed,
+("psi,R" or a list; None: the model's); bounds: {"psi": (-0.3, 0.3)} or
+"psi=-0.3:0.3,R=0:0.5" (other names need bounds); algorithm: 'cobyla' | 'direct-l' | 'mlsl' |
+'isres'; margin; min_monitor (the least stance minimum of the model's monitor; None: its
+threshold, torso_biped 0.05 rad/s; -inf drops it); objective: 'speed' | 'stability_margin' |
+'specific_resistance' (with target_speed in m/s, within speed_tolerance); max_evaluations (global phase), max_local_evaluations, xtol, seed,
 max_seconds, polish (False: --no-polish), initial_step, polish_initial_step, cache_size,
 cold_retry: GaitOptimizationOptions / OptimizerOptions.
 
 Returns a gaitcont.Optimization with the keys of the command line's JSON: vars, bounds
-({name: (lower, upper)}), algorithm, seed, margin, min_thetaH_dot, usable, termination,
+({name: (lower, upper)}), algorithm, seed, margin, min_<monitor> (torso_biped:
+min_thetaH_dot), usable, termination,
 message, optimum ({name: value} or None), x (optimum as an array (nvars,)), speed,
-max_multiplier_abs, stable, multipliers (complex (dim,)), multipliers_abs, thetaH_dot_min,
+max_multiplier_abs, stable, multipliers (complex (dim,)), multipliers_abs, <monitor>_min,
 period, step_length, specific_resistance, fixed_point (dim,), start, start_clamped,
 start_converged, start_feasible, start_speed, start_max_multiplier_abs, gain, evaluations,
 feasible_evaluations, undefined_evaluations, gait_solves, warm_starts, warm_start_failures,

@@ -320,13 +320,36 @@ p.replace(**overrides) returns a modified copy; p.to_dict() gives {name: value}.
           for (const auto& p : info.parameters) params.append(p.name);
           for (const auto& c : info.choices) params.append(c.name);
           d["parameters"] = params;
+          py::dict monitor;
+          monitor["name"] = std::string(info.monitor.name);
+          monitor["symbol"] = std::string(info.monitor.symbol);
+          monitor["unit"] = std::string(info.monitor.unit);
+          monitor["threshold"] = info.monitor.threshold;
+          monitor["description"] = std::string(info.monitor.description);
+          d["monitor"] = monitor;
+          py::list failures;
+          for (const auto& f : info.failures) {
+            py::dict fd;
+            fd["name"] = std::string(f.name());
+            fd["physical"] = f.physical();
+            fd["description"] = std::string(f.description());
+            failures.append(fd);
+          }
+          d["failures"] = failures;
+          py::dict design;
+          for (const auto& v : info.design_variables) {
+            design[py::str(std::string(v.name))] = py::make_tuple(v.lower, v.upper);
+          }
+          d["design_variables"] = design;
           d["origin"] = info.origin;
           out.append(d);
         }
         return out;
       },
       "The models of the registry: one dict each (name, description, section, section_names, "
-      "parameters, origin: 'built-in' or the plugin's path).");
+      "parameters, monitor {name, symbol, unit, threshold, description}, failures [{name, "
+      "physical, description}], design_variables {name: (lower, upper)}, origin: 'built-in' "
+      "or the plugin's path).");
 
   m.def(
       "load_plugin", [](const std::string& path) { return LoadPlugin(path); }, py::arg("path"),

@@ -14,12 +14,15 @@ namespace gaitcont::python {
 namespace {
 
 // Columns of Walk.steps, as the keys of `gaitcont simulate --json`'s step records.
-const std::vector<std::string>& StepColumns() {
-  static const std::vector<std::string> columns = {
+std::vector<std::string> StepColumns(const ReturnMap& map) {
+  std::vector<std::string> columns = {
       "period",         "step_length",         "contact_step_length",  "speed",
       "input_work",     "specific_resistance", "energy_before_impact", "energy_after_impact",
-      "alpha",          "impact_energy_loss",  "invariant_drift",      "thetaH_dot_min",
+      "alpha",          "impact_energy_loss",  "invariant_drift",      "monitor_min",
       "rhs_evaluations"};
+  for (auto& c : columns) {
+    if (c == "monitor_min") c = std::string(map.monitor().name) + "_min";
+  }
   return columns;
 }
 
@@ -81,14 +84,14 @@ void BindSimulate(py::module_& m) {
         }
         // The fields of `gaitcont simulate --json`, less the version (the module's
         // __version__); its list of step records becomes the arrays and the table below.
-        py::dict d = ToPythonDict(WalkView{map, z0, w});
+        py::dict d = ToPythonDict(WithMonitorNames(WalkView{map, z0, w}, map));
         Pop(d, "version");
         d["initial"] = Array(z0);
         d["outcomes"] = outcomes;
         d["messages"] = messages;
         d["z_before"] = Array2(n, dim, before);
         d["z_after"] = Array2(n, dim, after);
-        d["steps"] = MakeTable("Table", StepColumns(), table);
+        d["steps"] = MakeTable("Table", StepColumns(map), table);
         if (trajectory) {
           std::vector<std::string> columns{"t"};
           for (const auto& c : map.trajectory_columns()) columns.push_back(c);

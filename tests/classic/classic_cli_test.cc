@@ -1,6 +1,7 @@
 // The command line over the registry: `gaitcont models` lists the models with their
 // parameters and units, and `gaitcont gait --model NAME` finds the classic models' gaits
 // (compared with data/benchmarks and the rimless wheel's closed form).
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -23,6 +24,7 @@ using ::gaitcont::testing::Doubles;
 using ::gaitcont::testing::ReadFile;
 using ::gaitcont::testing::RunCli;
 using ::gaitcont::testing::TempDir;
+using ::testing::HasSubstr;
 
 // The CLI's default integration tolerance rtol = 1e-11 and Newton's residual 1e-12: the
 // 1e-9 asked for the published simplest-walker fixed point holds with two decades of margin.
@@ -57,6 +59,17 @@ TEST(ClassicCli, ModelsListsTheModelsWithParametersAndUnits) {
   EXPECT_NE(Block(r.out, "rimless_wheel").find("    l        m"), std::string::npos);
   EXPECT_NE(Block(r.out, "simplest_walker").find("    gamma    rad"), std::string::npos);
   EXPECT_EQ(Block(r.out, "simplest_walker").find("    m "), std::string::npos);
+  // What each model declares of itself: its monitor, its failure kinds, its design variables.
+  const std::string torso = Block(r.out, "torso_biped");
+  EXPECT_THAT(torso, HasSubstr("monitor: thetaH_dot (thetadot_H, rad/s)"));
+  EXPECT_THAT(torso, HasSubstr("a usable gait keeps its minimum >= 0.05"));
+  EXPECT_THAT(torso, HasSubstr("failures: fall (physical"));
+  EXPECT_THAT(torso, HasSubstr("singularity (physical"));
+  EXPECT_THAT(torso, HasSubstr("design variables: psi in [-0.3, 0.3], R in [0, 0.5]"));
+  const std::string wheel = Block(r.out, "rimless_wheel");
+  EXPECT_THAT(wheel, HasSubstr("failures: rolls_back (physical"));
+  EXPECT_THAT(wheel, HasSubstr("design variables: alpha in [0.2, 0.45]"));
+  EXPECT_THAT(Block(r.out, "simplest_walker"), HasSubstr("design variables: none proposed"));
 }
 
 TEST(ClassicCli, SimplestWalkerGaitIsBhounsules) {

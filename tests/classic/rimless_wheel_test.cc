@@ -289,10 +289,14 @@ TEST(RimlessWheel, TooSlowToVaultIsAReportedFailure) {
   const Map map = MakeMap({});
   const double w1 = ClosedForm{map.model().params()}.Omega1();
   const StepRecord slow = Step(map, 0.999 * w1);
-  EXPECT_EQ(slow.outcome, StepOutcome::kFall);
+  // The wheel's own failure kind (it does not fall, it rolls back), physical: it ends a branch.
+  EXPECT_EQ(slow.outcome, StepOutcome(RimlessWheel::kRollsBack));
+  EXPECT_EQ(slow.outcome.name(), "rolls_back");
+  EXPECT_TRUE(slow.outcome.physical());
+  EXPECT_FALSE(slow.outcome == StepOutcome::kFall);
   EXPECT_THAT(slow.message, ::testing::HasSubstr("rear spoke"));
   EXPECT_TRUE(Step(map, 1.001 * w1).ok());
-  EXPECT_EQ(Step(map, -0.1).outcome, StepOutcome::kFall);
+  EXPECT_EQ(Step(map, -0.1).outcome.name(), "rolls_back");
 }
 
 TEST(RimlessWheel, NoRollingGaitIsAReportedOutcome) {

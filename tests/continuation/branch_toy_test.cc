@@ -242,25 +242,42 @@ TEST(PhysicalEndTest, FallIsLocatedByBisection) {
   EXPECT_EQ(b.termination, BranchTermination::kPhysicalEnd) << b.FullReport();
   ASSERT_FALSE(b.events.empty());
   const BranchEvent& end = b.events.back();
-  EXPECT_EQ(end.type, BranchEventType::kFall);
+  EXPECT_EQ(end.type, BranchEventType::kPhysicalEnd);
   EXPECT_EQ(end.outcome, StepOutcome::kFall);
+  EXPECT_EQ(EventName(end), "fall");
   EXPECT_LE(end.parameter, 1.0);                        // the last parameter with a gait ...
   EXPECT_NEAR(end.parameter, 1.0, kLocationTolerance);  // ... next to the boundary
   EXPECT_LE(end.bracket, 1e-10);
   EXPECT_EQ(b.points.back().parameter, end.parameter);
 }
 
+// A failure kind the library does not know, as a model or a plugin defines its own.
+constexpr OutcomeKind kToyScuff{"scuff", true, "the toy's swing foot scuffed the floor"};
+constexpr OutcomeKind kToyGlitch{"toy_glitch", false, "a numerical failure of the toy's own"};
+
 TEST(PhysicalEndTest, EachOutcomeNamesItsEvent) {
-  const std::pair<StepOutcome, BranchEventType> cases[] = {
-      {StepOutcome::kControllerSingularity, BranchEventType::kSingularity},
-      {StepOutcome::kNoHeelStrike, BranchEventType::kNoHeelStrike},
+  const std::pair<StepOutcome, std::string_view> cases[] = {
+      {StepOutcome::kControllerSingularity, "singularity"},
+      {StepOutcome::kNoHeelStrike, "no_heel_strike"},
+      {StepOutcome(kToyScuff), "scuff"},  // a model's own kind, unknown to the library
   };
-  for (const auto& [outcome, type] : cases) {
+  for (const auto& [outcome, name] : cases) {
     const auto map = FallingMap(0.0, outcome);
     const BranchSummary b = ContinueBranch(map, Options(0.0, 2.0, Vec({0.0})));
     ASSERT_FALSE(b.events.empty());
-    EXPECT_EQ(b.events.back().type, type) << ToString(outcome);
+    EXPECT_EQ(b.termination, BranchTermination::kPhysicalEnd) << name;
+    EXPECT_EQ(b.events.back().type, BranchEventType::kPhysicalEnd) << name;
+    EXPECT_EQ(EventName(b.events.back()), name);
+    EXPECT_EQ(b.events.back().outcome, outcome);
     EXPECT_NEAR(b.events.back().parameter, 1.0, kLocationTolerance);
+    EXPECT_THAT(b.BriefReport(), HasSubstr(fmt::format("/ {};", name)));
+  }
+  // A model's own numerical kind ends the branch as a numerical failure.
+  {
+    const auto map = FallingMap(0.0, StepOutcome(kToyGlitch));
+    const BranchSummary b = ContinueBranch(map, Options(0.0, 2.0, Vec({0.0})));
+    EXPECT_EQ(b.termination, BranchTermination::kStepFailed) << b.FullReport();
+    EXPECT_EQ(b.events.back().outcome.name(), "toy_glitch");
   }
   // A numerical failure is located too, but is not a physical end.
   const auto map = FallingMap(0.0, StepOutcome::kNonFinite);
@@ -278,7 +295,7 @@ TEST(PhysicalEndTest, AnIntegratorOutOfStepsIsAStallNamedNoHeelStrike) {
   const BranchSummary b = ContinueBranch(stalled, Options(0.0, 2.0, Vec({0.0})));
   EXPECT_EQ(b.termination, BranchTermination::kPhysicalEnd) << b.FullReport();
   ASSERT_FALSE(b.events.empty());
-  EXPECT_EQ(b.events.back().type, BranchEventType::kNoHeelStrike) << b.FullReport();
+  EXPECT_EQ(EventName(b.events.back()), "no_heel_strike") << b.FullReport();
   EXPECT_EQ(b.events.back().outcome, StepOutcome::kNoHeelStrike);
   EXPECT_THAT(b.events.back().message, HasSubstr("the gait stalls"));
   EXPECT_NEAR(b.events.back().parameter, 1.0, kLocationTolerance);

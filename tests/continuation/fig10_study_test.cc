@@ -190,9 +190,9 @@ TEST_F(Fig10Test, WhatEndsTheStableRanges) {
     const StableRange smt = StableRangeOf(mt);
     EXPECT_EQ(smt.upper_end.rfind("no_heel_strike", 0), 0u) << smt.upper_end;
     const BranchEvent& stall = mt.events.back();
-    EXPECT_EQ(stall.type, BranchEventType::kNoHeelStrike);
+    EXPECT_EQ(EventName(stall), "no_heel_strike");
     EXPECT_GT(stall.figures.period, 0.9 * Fig10Options{}.max_step_time);
-    EXPECT_LT(stall.figures.thetaH_dot_min, 0.2 * mt.points.front().figures.thetaH_dot_min);
+    EXPECT_LT(stall.figures.monitor_min, 0.2 * mt.points.front().figures.monitor_min);
     const StableRange psi = StableRangeOf(study().branch(kPsi, r));
     EXPECT_EQ(psi.upper_end.rfind("fold", 0), 0u) << psi.upper_end;
     EXPECT_EQ(psi.lower_end.rfind("no_heel_strike", 0), 0u) << psi.lower_end;

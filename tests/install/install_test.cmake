@@ -50,6 +50,9 @@ run("models" out ${gaitcont} --plugin ${plugin} models)
 expect("models" "${out}" "compass_gait\n  compass-gait biped")
 expect("models" "${out}" "\n    m_H +kg +default 10 ")
 expect("models" "${out}" "\n    phi +rad ")
+# What the model declares of itself, unknown to the library: its monitor and failure kind.
+expect("models" "${out}" "monitor: stance_rate \\(-theta1dot, rad/s\\)")
+expect("models" "${out}" "failures: leg_down \\(physical")
 
 set(number "[-+]?[0-9]+\\.[0-9]+(e[-+]?[0-9]+)?")
 run("gait" out ${gaitcont} --plugin ${plugin} gait --model compass_gait)
@@ -76,6 +79,10 @@ foreach(row IN LISTS rows)
 endforeach()
 list(LENGTH rows points)
 message(STATUS "continue: ${points} points, multipliers finite")
+# The branch's monitor column is named for the model's monitor.
+if(NOT header MATCHES ",stance_rate_min,")
+  message(FATAL_ERROR "continue: no stance_rate_min column in\n${header}")
+endif()
 
 if(PYTHON_DIR)
   set(script "import math, sys, gaitcont

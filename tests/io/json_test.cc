@@ -53,7 +53,7 @@ TEST(JsonTest, NonFiniteNumbersAreNull) {
   GaitFigures f;
   f.period = 1.25;
   f.speed = kNaN;
-  f.thetaH_dot_min = -kInf;
+  f.monitor_min = -kInf;
   const OrderedJson jf = f;
   EXPECT_EQ(Keys(jf), (std::vector<std::string>{"period", "step_length", "speed",
                                                 "specific_resistance", "alpha", "monitor_min"}));
@@ -81,7 +81,7 @@ TEST(JsonTest, GaitHasTheReportsKeysAndNumbers) {
   const GaitResult g = SolveGait(*map, o);
   ASSERT_TRUE(g.converged) << g.fixed_point.FullReport();
   const GaitRunInfo info{"newton", "both"};
-  const OrderedJson j = GaitView{*map, g, info};
+  const OrderedJson j = WithMonitorNames(GaitView{*map, g, info}, *map);
   EXPECT_EQ(GaitReportJson(*map, g, info), JsonText(j));
   EXPECT_EQ(Keys(j), (std::vector<std::string>{"model",
                                                "params",
@@ -99,6 +99,7 @@ TEST(JsonTest, GaitHasTheReportsKeysAndNumbers) {
                                                "multipliers",
                                                "max_multiplier_abs",
                                                "stable",
+                                               "monitor",
                                                "solver",
                                                "floquet",
                                                "version",
@@ -119,7 +120,10 @@ TEST(JsonTest, GaitHasTheReportsKeysAndNumbers) {
   ASSERT_EQ(j["fixed_point"].size(), 3u);
   for (int i = 0; i < 3; ++i) EXPECT_EQ(j["fixed_point"][i].get<double>(), g.fixed_point.z[i]);
   EXPECT_EQ(j["speed"].get<double>(), g.figures.speed);
-  EXPECT_EQ(j["thetaH_dot_min"].get<double>(), g.figures.thetaH_dot_min);
+  EXPECT_EQ(j["thetaH_dot_min"].get<double>(), g.figures.monitor_min);  // the model's name
+  EXPECT_EQ(j["monitor"]["name"], "thetaH_dot");
+  EXPECT_EQ(j["monitor"]["unit"], "rad/s");
+  EXPECT_EQ(j["monitor"]["threshold"].get<double>(), 0.05);
   EXPECT_EQ(j["multipliers"], OrderedJson(*g.floquet()));
   EXPECT_EQ(j["multipliers_exact"], OrderedJson(*g.floquet_exact));
   EXPECT_EQ(j["stable"].get<bool>(), g.stable());
@@ -150,7 +154,7 @@ TEST(JsonTest, FailedGaitHasNoNumberThatCouldBeReadAsAGait) {
   a.message = "the walker fell";
   a.map_evaluations = 7;
   g.attempts.push_back(a);
-  const OrderedJson j = GaitView{*map, g, GaitRunInfo{"newton", "exact"}};
+  const OrderedJson j = WithMonitorNames(GaitView{*map, g, GaitRunInfo{"newton", "exact"}}, *map);
   EXPECT_FALSE(j["converged"].get<bool>());
   for (const char* key : {"fixed_point", "residual", "period", "speed", "step_length",
                           "max_multiplier_abs", "stable", "found_by"}) {
@@ -186,7 +190,7 @@ TEST(JsonTest, WalkWritesAFailedStepWithoutItsFigures) {
   w.steps = {ok, fell};
   w.total_time = kNaN;
   const SectionVector z0 = ok.z_start;
-  const OrderedJson j = WalkView{*map, z0, w};
+  const OrderedJson j = WithMonitorNames(WalkView{*map, z0, w}, *map);
   EXPECT_EQ(WalkReportJson(*map, z0, w), JsonText(j));
   EXPECT_EQ(Keys(j), (std::vector<std::string>{"model", "version", "params", "section", "initial",
                                                "completed", "total_time", "steps"}));
@@ -216,7 +220,7 @@ TEST(JsonTest, BranchWithAFold) {
   ASSERT_TRUE(b.IsSolutionUsable()) << b.FullReport();
   b.settings = {{"c", kNaN}};  // an unset value is null, not NaN
   const std::vector<BranchSummary> branches{b};
-  const OrderedJson j = BranchesView{map, branches, o};
+  const OrderedJson j = WithMonitorNames(BranchesView{map, branches, o}, map);
   EXPECT_EQ(BranchesJson(branches, map, o), JsonText(j));
   EXPECT_EQ(Keys(j), (std::vector<std::string>{"gaitcont", "model", "parameters", "section",
                                                "options", "branches"}));
@@ -261,13 +265,14 @@ TEST(JsonTest, OptimizationWithoutAFeasiblePoint) {
   s.model = "torso_biped";
   s.variables = {{"psi", -0.1, 0.1}};
   s.start = {0.0};
-  s.min_thetaH_dot = -kInf;  // the constraint dropped
+  s.monitor = "thetaH_dot";
+  s.min_monitor = -kInf;  // the constraint dropped
   s.message = "no stable gait";
   OptimizerPhase phase;
   phase.name = "cobyla";
   phase.seconds = 1.5;  // not written: the same input gives the same bytes
   s.optimizer.phases.push_back(phase);
-  const OrderedJson j = GaitOptimizationView{*map, s};
+  const OrderedJson j = WithMonitorNames(GaitOptimizationView{*map, s}, *map);
   EXPECT_EQ(GaitOptimizationReportJson(*map, s), JsonText(j));
   const std::vector<std::string> keys = Keys(j);
   ASSERT_GE(keys.size(), 4u);

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -61,7 +62,7 @@ Check Classify(const GaitResult& g, double margin, double epsilon) {
   c.converged = g.converged;
   if (!g.converged || !g.floquet_fd || !g.floquet_fd->ok) return c;
   c.speed = g.figures.speed;
-  c.feasible = g.floquet_fd->max_abs <= 1.0 - margin && g.figures.thetaH_dot_min >= epsilon &&
+  c.feasible = g.floquet_fd->max_abs <= 1.0 - margin && g.figures.monitor_min >= epsilon &&
                g.figures.speed > 0.0;
   return c;
 }
@@ -91,13 +92,13 @@ TEST(GaitOptimizerTest, DefaultOptimumIsFeasibleByAnIndependentSolve) {
   // Independent path to the optimum: from the Table I gait (found by walking), along the
   // straight line in (psi, R) in small steps, each solved by Ceres from the previous gait.
   auto map = TableOne();
-  Check c = SolveIndependently(*map, std::nullopt, s.margin, s.min_thetaH_dot);
+  Check c = SolveIndependently(*map, std::nullopt, s.margin, s.min_monitor);
   ASSERT_TRUE(c.converged);
   constexpr int kSteps = 40;
   for (int k = 1; k <= kSteps; ++k) {
     const double t = static_cast<double>(k) / kSteps;
     map->SetParameters({{"psi", t * psi}, {"R", 0.3 + t * (R - 0.3)}}, {});
-    c = SolveIndependently(*map, c.gait.fixed_point.z, s.margin, s.min_thetaH_dot);
+    c = SolveIndependently(*map, c.gait.fixed_point.z, s.margin, s.min_monitor);
     ASSERT_TRUE(c.converged) << "lost the gait at t = " << t << ": " << c.gait.fixed_point.message;
   }
   std::cout << fmt::format(
@@ -106,13 +107,13 @@ TEST(GaitOptimizerTest, DefaultOptimumIsFeasibleByAnIndependentSolve) {
       (c.gait.fixed_point.z - s.gait.fixed_point.z).lpNorm<Eigen::Infinity>(),
       std::abs(c.gait.floquet_fd->max_abs - s.gait.max_multiplier_abs()));
   EXPECT_TRUE(c.feasible) << "max |mu| (fd) " << c.gait.floquet_fd->max_abs << ", min thetadot_H "
-                          << c.gait.figures.thetaH_dot_min;
+                          << c.gait.figures.monitor_min;
   EXPECT_NEAR(c.speed, s.speed, kSpeedAgreement);
   EXPECT_LE((c.gait.fixed_point.z - s.gait.fixed_point.z).lpNorm<Eigen::Infinity>(),
             kFixedPointAgreement);
   EXPECT_NEAR(c.gait.floquet_fd->max_abs, s.gait.max_multiplier_abs(), kMultiplierAgreement);
   EXPECT_LE(s.gait.max_multiplier_abs(), 1.0 - s.margin);
-  EXPECT_GE(s.gait.figures.thetaH_dot_min, s.min_thetaH_dot);
+  EXPECT_GE(s.gait.figures.monitor_min, s.min_monitor);
   EXPECT_TRUE(s.gait.stable());
   // The search trades no efficiency: the specific resistance stays tan(phi) ([UVPDW],
   // Sec. V-A), to the 1e-9 that tests/poincare/gait_test.cc holds it to at Table I.
@@ -123,7 +124,7 @@ TEST(GaitOptimizerTest, TheStartIsTableOneAndTheOptimumIsFaster) {
   const GaitOptimizationSummary& s = DefaultRun();
   ASSERT_TRUE(s.IsSolutionUsable());
   auto map = TableOne();
-  const Check t1 = SolveIndependently(*map, std::nullopt, s.margin, s.min_thetaH_dot);
+  const Check t1 = SolveIndependently(*map, std::nullopt, s.margin, s.min_monitor);
   ASSERT_TRUE(t1.feasible);
   EXPECT_EQ(s.start, (std::vector<double>{0.0, 0.3}));
   EXPECT_FALSE(s.start_clamped);
@@ -160,8 +161,7 @@ TEST(GaitOptimizerTest, AtLeastAsFastAsEveryFeasiblePointOfACoarseGrid) {
     std::vector<std::optional<SectionVector>> cold(kPsi);
     for (int j = 0; j < kPsi; ++j) {
       map->SetParameters({{"psi", -0.3 + 0.05 * j}, {"R", R}}, {});
-      const Check c =
-          SolveIndependently(*map, std::nullopt, s.margin, s.min_thetaH_dot, kGridSolver);
+      const Check c = SolveIndependently(*map, std::nullopt, s.margin, s.min_monitor, kGridSolver);
       record(i, j, c);
       if (c.converged) cold[j] = c.gait.fixed_point.z;
     }
@@ -171,7 +171,7 @@ TEST(GaitOptimizerTest, AtLeastAsFastAsEveryFeasiblePointOfACoarseGrid) {
         SectionVector z = *cold[j0];
         for (int j = j0 + dir; j >= 0 && j < kPsi; j += dir) {
           map->SetParameters({{"psi", -0.3 + 0.05 * j}, {"R", R}}, {});
-          const Check c = SolveIndependently(*map, z, s.margin, s.min_thetaH_dot, kGridSolver);
+          const Check c = SolveIndependently(*map, z, s.margin, s.min_monitor, kGridSolver);
           if (!c.converged) break;
           record(i, j, c);
           z = c.gait.fixed_point.z;
@@ -323,7 +323,49 @@ TEST(GaitOptimizerTest, BadOptionsThrowNamingTheField) {
                "'gravity' is not a numeric parameter");
   expect_throw(with([](auto& o) { o.cache_size = 0; }), "cache_size");
   expect_throw(with([](auto& o) { o.optimizer.xtol = -1.0; }), "optimizer.xtol");
-  expect_throw(with([](auto& o) { o.min_thetaH_dot = std::nan(""); }), "min_thetaH_dot");
+  expect_throw(with([](auto& o) { o.min_monitor = std::nan(""); }), "min_monitor");
+}
+
+TEST(GaitOptimizerTest, EveryDefaultComesFromTheModel) {
+  // The seed walker: its design variables psi, R and its monitor's threshold 0.05 rad/s.
+  const GaitOptimizationSummary& seed = DefaultRun();
+  ASSERT_EQ(seed.variables.size(), 2u);
+  EXPECT_EQ(seed.variables[0].name, "psi");
+  EXPECT_EQ(seed.variables[1].name, "R");
+  EXPECT_EQ(seed.monitor, "thetaH_dot");
+  EXPECT_EQ(seed.min_monitor, 0.05);
+  EXPECT_THAT(seed.FullReport(), HasSubstr("min thetadot_H >= 0.05 rad/s"));
+
+  // The rimless wheel: its spoke angle, no monitor threshold. Each stable rolling gait is a
+  // feasible point; the optimum is at least as fast as every one of a grid in alpha.
+  auto wheel = MakeReturnMap("rimless_wheel");
+  GaitOptimizationOptions o;
+  o.optimizer.max_global_evaluations = 60;
+  const GaitOptimizationSummary s = OptimizeGait(*wheel, o);
+  ASSERT_EQ(s.variables.size(), 1u);
+  EXPECT_EQ(s.variables[0].name, "alpha");
+  EXPECT_EQ(s.monitor, "theta_dot");
+  EXPECT_EQ(s.min_monitor, -std::numeric_limits<double>::infinity());
+  ASSERT_TRUE(s.IsSolutionUsable()) << s.FullReport();
+  int feasible = 0;
+  for (int k = 0; k <= 10; ++k) {
+    auto at = wheel->Clone();
+    at->SetParameter("alpha", 0.2 + 0.025 * k);
+    const Check c = SolveIndependently(*at, std::nullopt, o.margin, -1e300);
+    if (!c.feasible) continue;
+    ++feasible;
+    EXPECT_GE(s.speed, c.speed - kSpeedAgreement) << "alpha = " << 0.2 + 0.025 * k;
+  }
+  EXPECT_GT(feasible, 2);
+
+  // A model that proposes no design variables: the user must name them.
+  auto walker = MakeReturnMap("simplest_walker");
+  try {
+    (void)OptimizeGait(*walker, GaitOptimizationOptions{});
+    ADD_FAILURE() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("simplest_walker proposes no design variables"));
+  }
 }
 
 TEST(GaitOptimizerTest, AStartOutsideTheBoundsIsClampedAndReported) {

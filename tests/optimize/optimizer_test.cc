@@ -418,14 +418,28 @@ TEST(OptimizationVariablesTest, ParsesNamesAndBounds) {
 }
 
 TEST(OptimizationVariablesTest, ResolvesDefaultsAndRefusesWhatIsMissing) {
-  const auto v = ResolveVariables({"R", "psi"}, ParseBounds("psi=-0.1:0.2", "--bounds"));
+  const auto map = MakeReturnMap("torso_biped");
+  const auto v = ResolveVariables(*map, {"R", "psi"}, ParseBounds("psi=-0.1:0.2", "--bounds"));
   ASSERT_EQ(v.size(), 2u);
-  EXPECT_EQ(v[0].name, "R");                                           // in the order of the names
-  EXPECT_EQ(v[0].upper, 0.5);                                          // the default
-  EXPECT_EQ(v[1].lower, -0.1);                                         // given
-  EXPECT_THROW(ResolveVariables({"l_T"}, {}), std::invalid_argument);  // no default for l_T
+  EXPECT_EQ(v[0].name, "R");    // in the order of the names
+  EXPECT_EQ(v[0].upper, 0.5);   // the default
+  EXPECT_EQ(v[1].lower, -0.1);  // given
+  EXPECT_THROW(ResolveVariables(*map, {"l_T"}, {}), std::invalid_argument);  // no default
+  // No names: the model's design variables, in its order.
+  const auto d = ResolveVariables(*map, {}, {});
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_EQ(d[0].name, "psi");
+  EXPECT_EQ(d[1].name, "R");
+  // A model that proposes none: every name needs its bounds.
+  const auto wheel = MakeReturnMap("simplest_walker");
   try {
-    (void)ResolveVariables({"psi"}, ParseBounds("R=0:0.4", "--bounds"), "--bounds");
+    (void)ResolveVariables(*wheel, {"gamma"}, {}, "--bounds");
+    ADD_FAILURE();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("simplest_walker proposes bounds for none"));
+  }
+  try {
+    (void)ResolveVariables(*map, {"psi"}, ParseBounds("R=0:0.4", "--bounds"), "--bounds");
     ADD_FAILURE();
   } catch (const std::invalid_argument& e) {
     EXPECT_THAT(e.what(), HasSubstr("'R' is not among the optimised variables"));
@@ -434,7 +448,7 @@ TEST(OptimizationVariablesTest, ResolvesDefaultsAndRefusesWhatIsMissing) {
 
 TEST(OptimizationVariablesTest, BoundsMustBeAdmissibleForTheModel) {
   auto map = MakeReturnMap("torso_biped");
-  EXPECT_NO_THROW(CheckVariables(*map, GaitOptimizationOptions::DefaultVariables()));
+  EXPECT_NO_THROW(CheckVariables(*map, DesignVariablesOf(*map)));
   auto expect_refused = [&](std::vector<OptimizationVariable> vars, const std::string& word) {
     try {
       CheckVariables(*map, vars, "--bounds");

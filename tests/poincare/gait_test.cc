@@ -50,7 +50,7 @@ TEST(GaitTest, NewtonFindsTableOneGaitWithTinyResidual) {
   // The section: just after heel strike the new stance leg is behind the vertical.
   EXPECT_LT(g.fixed_point.z[0], 0.0);
   EXPECT_GT(g.figures.speed, 0.0);
-  EXPECT_GT(g.figures.thetaH_dot_min, 0.0);  // the UVPDW law stays regular (paper, Fig. 8b)
+  EXPECT_GT(g.figures.monitor_min, 0.0);  // the UVPDW law stays regular (paper, Fig. 8b)
 }
 
 TEST(GaitTest, NewtonAndCeresAgree) {

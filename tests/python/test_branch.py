@@ -8,7 +8,7 @@ from conftest import json_of, same
 
 FIGURES = {"period": "period", "step_length": "step_length", "speed": "speed",
            "specific_resistance": "specific_resistance", "alpha": "alpha",
-           "monitor_min": "monitor_min"}
+           "thetaH_dot_min": "thetaH_dot_min"}
 
 # A short branch in psi from Table I up to a little beyond the fold near 0.083 rad (where
 # the stable gait meets an unstable one), with large steps: a few seconds.

@@ -44,6 +44,23 @@ def test_other_models():
     assert p.model == "rimless_wheel"
 
 
+def test_models_declare_their_monitor_failures_and_design_variables():
+    models = {m["name"]: m for m in gaitcont.models()}
+    torso = models["torso_biped"]
+    assert torso["monitor"]["name"] == "thetaH_dot" and torso["monitor"]["unit"] == "rad/s"
+    assert torso["monitor"]["threshold"] == 0.05
+    assert [f["name"] for f in torso["failures"]] == ["fall", "singularity"]
+    assert all(f["physical"] for f in torso["failures"])
+    assert torso["design_variables"] == {"psi": (-0.3, 0.3), "R": (0.0, 0.5)}
+    wheel = models["rimless_wheel"]
+    assert [f["name"] for f in wheel["failures"]] == ["rolls_back"]
+    assert wheel["monitor"]["threshold"] == float("-inf")
+    assert models["simplest_walker"]["design_variables"] == {}
+    # The gait's figures are named for the model's monitor.
+    g = gaitcont.gait(model="rimless_wheel")
+    assert g.theta_dot_min > 0 and not hasattr(g, "thetaH_dot_min")
+
+
 @pytest.mark.parametrize("kwargs, field", [
     ({"bogus": 1.0}, "bogus"),             # unknown parameter
     ({"m": -1.0}, "m"),                    # out of range

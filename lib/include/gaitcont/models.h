@@ -23,6 +23,9 @@ struct ModelInfo {
   std::vector<std::string> section_names;
   std::vector<ParameterInfo> parameters;
   std::vector<ChoiceInfo> choices;
+  MonitorInfo monitor;                           // the monitor's name, unit and threshold
+  std::vector<StepOutcome> failures;             // the outcomes of its failure functions
+  std::vector<DesignVariable> design_variables;  // what the optimiser varies by default
   std::string origin = "built-in";  // "built-in", or the path of the plugin that added it
 };
 

@@ -27,7 +27,7 @@
 // older plugin cannot follow. A plugin is loaded only when its string equals the host's: the
 // same plugin interface, the same gaitcont major.minor, the same C++ ABI (a std::string or a
 // std::function crosses the boundary).
-#define GAITCONT_PLUGIN_INTERFACE 2
+#define GAITCONT_PLUGIN_INTERFACE 3
 #define GAITCONT_PLUGIN_STRINGIFY_(x) #x
 #define GAITCONT_PLUGIN_STRINGIFY(x) GAITCONT_PLUGIN_STRINGIFY_(x)
 #define GAITCONT_PLUGIN_ABI \
@@ -52,9 +52,18 @@ namespace gaitcont {
 // Choices().
 template <HybridModel M>
 ModelInfo InfoOf(std::string description) {
-  return {M::kName,          std::move(description), M::SectionDescription(),
-          M::SectionNames(), M::Params::Info(),      M::Params::Choices(),
-          "built-in"};
+  ModelInfo info;
+  info.name = M::kName;
+  info.description = std::move(description);
+  info.section = M::SectionDescription();
+  info.section_names = M::SectionNames();
+  info.parameters = M::Params::Info();
+  info.choices = M::Params::Choices();
+  info.monitor = MonitorOf<M>();
+  const M model{typename M::Params{}};
+  for (int k = 0; k < M::kNumFailures; ++k) info.failures.push_back(model.FailureOutcome(k));
+  info.design_variables = DesignVariablesOf<M>();
+  return info;
 }
 
 // Adds M by its kName; its return map is ModelReturnMap<M> at default Params. Throws

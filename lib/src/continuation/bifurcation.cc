@@ -19,29 +19,21 @@ std::string_view ToString(BranchEventType type) {
       return "period_doubling";
     case BranchEventType::kNeimarkSacker:
       return "neimark_sacker";
-    case BranchEventType::kSingularity:
-      return "singularity";
-    case BranchEventType::kFall:
-      return "fall";
-    case BranchEventType::kNoHeelStrike:
-      return "no_heel_strike";
+    case BranchEventType::kPhysicalEnd:
+      return "physical_end";
     case BranchEventType::kEnd:
       return "end";
   }
   return "unknown";
 }
 
-BranchEventType BranchEventTypeFromString(std::string_view name) {
-  for (BranchEventType t :
-       {BranchEventType::kFold, BranchEventType::kPeriodDoubling, BranchEventType::kNeimarkSacker,
-        BranchEventType::kSingularity, BranchEventType::kFall, BranchEventType::kNoHeelStrike,
-        BranchEventType::kEnd}) {
+BranchEventType BifurcationTypeFromString(std::string_view name) {
+  for (BranchEventType t : {BranchEventType::kFold, BranchEventType::kPeriodDoubling,
+                            BranchEventType::kNeimarkSacker}) {
     if (ToString(t) == name) return t;
   }
-  throw std::invalid_argument(fmt::format(
-      "event '{}' is not allowed: one of fold, period_doubling, neimark_sacker, singularity, "
-      "fall, no_heel_strike, end",
-      name));
+  throw std::invalid_argument(
+      fmt::format("event '{}' is not allowed: one of fold, period_doubling, neimark_sacker", name));
 }
 
 bool IsBifurcation(BranchEventType type) {
@@ -50,21 +42,10 @@ bool IsBifurcation(BranchEventType type) {
 }
 
 BranchEventType EventTypeOfFailure(StepOutcome outcome) {
-  switch (outcome) {
-    case StepOutcome::kControllerSingularity:
-      return BranchEventType::kSingularity;
-    case StepOutcome::kFall:
-      return BranchEventType::kFall;
-    case StepOutcome::kNoHeelStrike:
-      return BranchEventType::kNoHeelStrike;
-    default:
-      return BranchEventType::kEnd;
-  }
+  return IsPhysicalFailure(outcome) ? BranchEventType::kPhysicalEnd : BranchEventType::kEnd;
 }
 
-bool IsPhysicalFailure(StepOutcome outcome) {
-  return EventTypeOfFailure(outcome) != BranchEventType::kEnd;
-}
+bool IsPhysicalFailure(StepOutcome outcome) { return IsFailure(outcome) && outcome.physical(); }
 
 double PeriodDoublingTest(const SectionMatrix& DP) {
   const int n = static_cast<int>(DP.rows());

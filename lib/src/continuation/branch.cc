@@ -14,6 +14,10 @@
 
 namespace gaitcont {
 
+std::string_view EventName(const BranchEvent& e) {
+  return e.type == BranchEventType::kPhysicalEnd ? e.outcome.name() : ToString(e.type);
+}
+
 std::string_view ToString(BranchTermination t) {
   switch (t) {
     case BranchTermination::kReachedTo:
@@ -99,7 +103,7 @@ std::string BranchSummary::EndName(BranchTermination t, bool backward) const {
     if (e.termination != BranchTermination::kPhysicalEnd) continue;
     if (end == nullptr || !backward) end = &e;
   }
-  return end == nullptr ? std::string(ToString(t)) : std::string(ToString(end->type));
+  return end == nullptr ? std::string(ToString(t)) : std::string(EventName(*end));
 }
 
 std::string BranchSummary::FullReport() const {
@@ -119,7 +123,7 @@ std::string BranchSummary::FullReport() const {
                      start_solve.BriefReport());
   out += fmt::format("  points        {} ({} rejected steps)\n", points.size(), rejected_steps);
   for (const auto& e : events) {
-    out += fmt::format("  {:<15} {} = {:.12g} (bracket {:.1e}){}{}\n", ToString(e.type), parameter,
+    out += fmt::format("  {:<15} {} = {:.12g} (bracket {:.1e}){}{}\n", EventName(e), parameter,
                        e.parameter, e.bracket,
                        IsBifurcation(e.type) ? fmt::format(", critical multiplier {:+.6f} {:+.6f}i",
                                                            e.critical.re, e.critical.im)

@@ -58,7 +58,7 @@ std::string CsvRow(int index, const BranchSummary& b, const Row& r, int n) {
       out += fmt::format(",{},{}", have ? Num((*r.multipliers)[i].re) : std::string(),
                          have ? Num((*r.multipliers)[i].im) : std::string());
     }
-    out += fmt::format(",{}", Num(f.thetaH_dot_min));
+    out += fmt::format(",{}", Num(f.monitor_min));
   } else {
     out += ",,,,,,";
     for (int i = 0; i < 3 * n + 1; ++i) out += ",";
@@ -84,7 +84,7 @@ Row PointRow(const BranchPoint& p) {
 
 Row EventRow(const BranchEvent& e, int n) {
   Row r;
-  r.event = std::string(ToString(e.type));
+  r.event = std::string(EventName(e));
   r.value = e.parameter;
   r.has_gait = e.z.size() == n && !e.multipliers.empty();
   r.figures = &e.figures;
@@ -111,7 +111,8 @@ std::string BranchesCsv(const std::vector<BranchSummary>& branches, const Return
       "specific_resistance,max_multiplier_abs,stable";
   for (const auto& name : names) out += fmt::format(",{}", name);
   for (int i = 1; i <= n; ++i) out += fmt::format(",mu{}_re,mu{}_im", i, i);
-  out += ",monitor_min,residual,arclength,bracket,termination,message\n";
+  out +=
+      fmt::format(",{}_min,residual,arclength,bracket,termination,message\n", map.monitor().name);
   for (std::size_t k = 0; k < branches.size(); ++k) {
     const BranchSummary& b = branches[k];
     const int index = static_cast<int>(k);
@@ -154,7 +155,7 @@ namespace {
 
 // What a special point is, in the table's last column.
 std::string TableNote(const BranchEvent& e) {
-  if (e.termination == BranchTermination::kPhysicalEnd) return std::string(ToString(e.type));
+  if (e.termination == BranchTermination::kPhysicalEnd) return std::string(EventName(e));
   if (e.termination != BranchTermination::kNotRun) {
     std::string note(ToString(e.termination));
     if (e.termination == BranchTermination::kTurningPoint) note += " (natural continuation ends)";

@@ -173,8 +173,9 @@ void Continuer::EndPhysical(Leg* leg, const Point& last, double bracket, const F
   e.outcome = failure.outcome;
   e.termination = type == BranchEventType::kEnd ? BranchTermination::kStepFailed
                                                 : BranchTermination::kPhysicalEnd;
-  e.message = fmt::format("{}; the last gait has period {:.6g} and monitor minimum {:.3g}",
-                          failure.message, e.figures.period, e.figures.thetaH_dot_min);
+  e.message =
+      fmt::format("{}; the last gait has period {:.6g} and {} minimum {:.3g}", failure.message,
+                  e.figures.period, map_->monitor().symbol, e.figures.monitor_min);
   leg->termination = e.termination;
   leg->message = fmt::format("the step fails beyond {} = {} (bracket {:.1e}): {}", o_.parameter,
                              FormatDouble(e.parameter), e.bracket, e.message);

@@ -30,13 +30,12 @@ std::string UnitOfColumn(const std::string& name) {
                                                                {"step_length", "m"},
                                                                {"duration", "s"},
                                                                {"specific_resistance", "-"},
-                                                               {"max_multiplier_abs", "-"},
-                                                               {"monitor_min", "rad/s"},
-                                                               {"thetaH_dot_min", "rad/s"}};
+                                                               {"max_multiplier_abs", "-"}};
   for (const auto& [n, u] : kKnown) {
     if (name == n) return u;
   }
   for (const ModelInfo& m : ListModels()) {
+    if (name == std::string(m.monitor.name) + "_min") return std::string(m.monitor.unit);
     for (const auto& p : m.parameters) {
       if (p.name == name) return p.unit;
     }

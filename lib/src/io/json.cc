@@ -35,6 +35,33 @@ OrderedJson JsonParams(const ReturnMap& map) {
 
 std::string JsonText(const OrderedJson& j) { return j.dump(2) + "\n"; }
 
+OrderedJson JsonMonitor(const ReturnMap& map) {
+  const MonitorInfo m = map.monitor();
+  return {{"name", std::string(m.name)},
+          {"symbol", std::string(m.symbol)},
+          {"unit", std::string(m.unit)},
+          {"threshold", JsonNumber(m.threshold)},
+          {"description", std::string(m.description)}};
+}
+
+OrderedJson WithMonitorNames(const OrderedJson& j, const ReturnMap& map) {
+  const std::string name(map.monitor().name);
+  if (j.is_array()) {
+    OrderedJson out = OrderedJson::array();
+    for (const auto& item : j) out.push_back(WithMonitorNames(item, map));
+    return out;
+  }
+  if (!j.is_object()) return j;
+  OrderedJson out = OrderedJson::object();
+  for (const auto& [key, value] : j.items()) {
+    std::string k = key;
+    if (k == "monitor_min") k = name + "_min";
+    if (k == "min_monitor") k = "min_" + name;
+    out[k] = WithMonitorNames(value, map);
+  }
+  return out;
+}
+
 void to_json(OrderedJson& j, const Multiplier& m) {
   j = {{"re", JsonNumber(m.re)}, {"im", JsonNumber(m.im)}, {"abs", JsonNumber(m.abs)}};
 }
@@ -47,7 +74,7 @@ void to_json(OrderedJson& j, const FloquetResult& f) {
 void to_json(OrderedJson& j, const GaitFigures& f) {
   j = {{"period", JsonNumber(f.period)}, {"step_length", JsonNumber(f.step_length)},
        {"speed", JsonNumber(f.speed)},   {"specific_resistance", JsonNumber(f.specific_resistance)},
-       {"alpha", JsonNumber(f.alpha)},   {"monitor_min", JsonNumber(f.thetaH_dot_min)}};
+       {"alpha", JsonNumber(f.alpha)},   {"monitor_min", JsonNumber(f.monitor_min)}};
 }
 
 void to_json(OrderedJson& j, const FixedPointSummary& s) {
@@ -113,12 +140,13 @@ void to_json(OrderedJson& j, const GaitView& v) {
   j["speed"] = if_ok(fig.speed);
   j["specific_resistance"] = if_ok(fig.specific_resistance);
   j["alpha"] = if_ok(fig.alpha);
-  j["thetaH_dot_min"] = if_ok(fig.thetaH_dot_min);
+  j["monitor_min"] = if_ok(fig.monitor_min);
   j["impact_energy_loss"] = if_ok(fig.impact_energy_loss);
   j["multipliers"] = f != nullptr ? OrderedJson(*f) : OrderedJson::array();
   j["max_multiplier_abs"] = f != nullptr ? JsonNumber(f->max_abs) : OrderedJson(nullptr);
   // No gait, or no multipliers: stability is unknown, not "unstable".
   j["stable"] = f != nullptr ? OrderedJson(g.stable()) : OrderedJson(nullptr);
+  j["monitor"] = JsonMonitor(map);
   j["solver"] = v.info.solver;
   j["floquet"] = v.info.floquet;
   // Beyond the documented keys:
@@ -163,7 +191,7 @@ void to_json(OrderedJson& j, const StepRecord& r) {
     j["alpha"] = JsonNumber(r.figures.alpha);
   }
   j["invariant_drift"] = JsonNumber(r.invariant_drift);
-  j["thetaH_dot_min"] = JsonNumber(r.min_monitor);
+  j["monitor_min"] = JsonNumber(r.min_monitor);
   j["rhs_evaluations"] = r.rhs_evaluations;
 }
 
@@ -182,11 +210,11 @@ void to_json(OrderedJson& j, const WalkView& v) {
 }
 
 std::string GaitReportJson(const ReturnMap& map, const GaitResult& gait, const GaitRunInfo& info) {
-  return JsonText(GaitView{map, gait, info});
+  return JsonText(WithMonitorNames(GaitView{map, gait, info}, map));
 }
 
 std::string WalkReportJson(const ReturnMap& map, const SectionVector& z0, const WalkResult& walk) {
-  return JsonText(WalkView{map, z0, walk});
+  return JsonText(WithMonitorNames(WalkView{map, z0, walk}, map));
 }
 
 }  // namespace gaitcont

@@ -21,7 +21,7 @@ void to_json(OrderedJson& j, const BranchPoint& p) {
 }
 
 void to_json(OrderedJson& j, const BranchEvent& e) {
-  j = {{"event", std::string(ToString(e.type))},
+  j = {{"event", std::string(EventName(e))},
        {"value", JsonNumber(e.parameter)},
        {"bracket", JsonNumber(e.bracket)},
        {"located", e.located},
@@ -95,7 +95,7 @@ void to_json(OrderedJson& j, const BranchesView& v) {
 
 std::string BranchesJson(const std::vector<BranchSummary>& branches, const ReturnMap& map,
                          const ContinuationOptions& options) {
-  return JsonText(BranchesView{map, branches, options});
+  return JsonText(WithMonitorNames(BranchesView{map, branches, options}, map));
 }
 
 }  // namespace gaitcont

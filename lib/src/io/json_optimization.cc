@@ -57,7 +57,7 @@ void to_json(OrderedJson& j, const GaitOptimizationSummary& s) {
   j["algorithm"] = std::string(ToString(s.optimizer.algorithm));
   j["seed"] = s.seed;
   j["margin"] = JsonNumber(s.margin);
-  j["min_thetaH_dot"] = JsonNumber(s.min_thetaH_dot);
+  j["min_monitor"] = JsonNumber(s.min_monitor);
   j["usable"] = s.IsSolutionUsable();
   j["termination"] = std::string(ToString(s.termination));
   j["message"] = s.message;
@@ -73,7 +73,7 @@ void to_json(OrderedJson& j, const GaitOptimizationSummary& s) {
   j["max_multiplier_abs"] = have ? JsonNumber(s.gait.max_multiplier_abs()) : OrderedJson(nullptr);
   j["stable"] = ok && s.gait.stable();
   j["multipliers"] = have ? OrderedJson(*s.gait.floquet()) : OrderedJson::array();
-  j["thetaH_dot_min"] = if_ok(s.gait.figures.thetaH_dot_min);
+  j["monitor_min"] = if_ok(s.gait.figures.monitor_min);
   j["period"] = if_ok(s.gait.figures.period);
   j["step_length"] = if_ok(s.gait.figures.step_length);
   j["specific_resistance"] = if_ok(s.gait.figures.specific_resistance);
@@ -128,7 +128,7 @@ void to_json(OrderedJson& j, const GaitOptimizationView& v) {
 }
 
 std::string GaitOptimizationReportJson(const ReturnMap& map, const GaitOptimizationSummary& s) {
-  return JsonText(GaitOptimizationView{map, s});
+  return JsonText(WithMonitorNames(GaitOptimizationView{map, s}, map));
 }
 
 }  // namespace gaitcont

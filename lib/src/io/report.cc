@@ -69,7 +69,9 @@ std::string GaitReportText(const ReturnMap& map, const GaitResult& g, const Gait
   out += fmt::format("  speed v               = {:.12f}\n", f.speed);
   out += fmt::format("  specific resistance   = {:.12f}\n", f.specific_resistance);
   out += fmt::format("  alpha (half leg angle)= {:.12f}\n", f.alpha);
-  out += fmt::format("  min thetadot_H        = {:.12f}\n", f.thetaH_dot_min);
+  const MonitorInfo monitor = map.monitor();
+  out += fmt::format("  {:<21} = {:.12f}{}\n", fmt::format("min {}", monitor.symbol), f.monitor_min,
+                     monitor.unit.empty() ? std::string() : fmt::format(" {}", monitor.unit));
   out += fmt::format("  impact energy loss    = {:.12f}\n", f.impact_energy_loss);
   out += fmt::format("  invariant drift       = {:.2e}\n\n", f.invariant_drift);
   if (g.floquet_exact)

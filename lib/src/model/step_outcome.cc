@@ -1,25 +1,9 @@
 #include "gaitcont/model/step_outcome.h"
 
+#include <ostream>
+
 namespace gaitcont {
 
-std::string_view ToString(StepOutcome outcome) {
-  switch (outcome) {
-    case StepOutcome::kHeelStrike:
-      return "heel_strike";
-    case StepOutcome::kControllerSingularity:
-      return "singularity";
-    case StepOutcome::kFall:
-      return "fall";
-    case StepOutcome::kNoHeelStrike:
-      return "no_heel_strike";
-    case StepOutcome::kNonFinite:
-      return "non_finite";
-    case StepOutcome::kIntegratorFailure:
-      return "integrator_failure";
-    case StepOutcome::kInterrupted:
-      return "interrupted";
-  }
-  return "unknown";
-}
+std::ostream& operator<<(std::ostream& os, StepOutcome outcome) { return os << outcome.name(); }
 
 }  // namespace gaitcont

@@ -77,11 +77,13 @@ class GaitEvaluator {
         options_(options),
         summary_(summary),
         cache_(options.cache_size),
-        use_monitor_(std::isfinite(options.min_thetaH_dot)) {}
+        min_monitor_(options.min_monitor.value_or(map.monitor().threshold)),
+        use_monitor_(std::isfinite(min_monitor_)),
+        monitor_(map.monitor().name) {}
 
   std::vector<std::string> ConstraintNames() const {
     std::vector<std::string> names = {"stability_margin"};
-    if (use_monitor_) names.push_back("min_thetaH_dot");
+    if (use_monitor_) names.push_back(fmt::format("min_{}", monitor_));
     if (options_.objective == GaitObjective::kSpecificResistance) names.push_back("target_speed");
     return names;
   }
@@ -210,7 +212,7 @@ class GaitEvaluator {
       e.note = fmt::format("no forward gait: speed = {}", FormatDouble(fig.speed));
       return e;
     }
-    if (!std::isfinite(f->max_abs) || (use_monitor_ && !std::isfinite(fig.thetaH_dot_min))) {
+    if (!std::isfinite(f->max_abs) || (use_monitor_ && !std::isfinite(fig.monitor_min))) {
       e.note = "non-finite multipliers or monitor";
       return e;
     }
@@ -224,7 +226,7 @@ class GaitEvaluator {
     e.defined = true;
     e.objective = ObjectiveOf(options_.objective, g);
     e.constraints.push_back(f->max_abs - (1.0 - options_.margin));
-    if (use_monitor_) e.constraints.push_back(options_.min_thetaH_dot - fig.thetaH_dot_min);
+    if (use_monitor_) e.constraints.push_back(min_monitor_ - fig.monitor_min);
     if (sr) {
       e.constraints.push_back(std::abs(fig.speed - options_.target_speed) -
                               options_.speed_tolerance);
@@ -246,7 +248,9 @@ class GaitEvaluator {
   const GaitOptimizationOptions& options_;
   GaitOptimizationSummary* summary_;
   FixedPointCache cache_;
+  double min_monitor_;  // the bound on the monitor's stance minimum (-inf: none)
   bool use_monitor_;
+  std::string monitor_;
   std::vector<double> start_x_;
   std::optional<Solved> start_;
   std::optional<Solved> best_;
@@ -313,16 +317,29 @@ void CheckVariables(const ReturnMap& map, const std::vector<OptimizationVariable
   }
 }
 
-std::vector<OptimizationVariable> ResolveVariables(const std::vector<std::string>& names,
+std::vector<OptimizationVariable> DesignVariablesOf(const ReturnMap& map) {
+  std::vector<OptimizationVariable> out;
+  for (const DesignVariable& v : map.design_variables()) {
+    out.push_back({std::string(v.name), v.lower, v.upper});
+  }
+  return out;
+}
+
+std::vector<OptimizationVariable> ResolveVariables(const ReturnMap& map,
+                                                   const std::vector<std::string>& names_given,
                                                    const std::vector<OptimizationVariable>& bounds,
                                                    std::string_view bounds_field) {
+  const auto defaults = DesignVariablesOf(map);
+  std::vector<std::string> names = names_given;
+  if (names.empty()) {
+    for (const auto& d : defaults) names.push_back(d.name);
+  }
   for (const auto& b : bounds) {
     if (std::find(names.begin(), names.end(), b.name) == names.end()) {
       throw std::invalid_argument(fmt::format("{}: '{}' is not among the optimised variables ({})",
                                               bounds_field, b.name, fmt::join(names, ", ")));
     }
   }
-  const auto defaults = GaitOptimizationOptions::DefaultVariables();
   std::vector<OptimizationVariable> vars;
   for (const auto& name : names) {
     auto given = std::find_if(bounds.begin(), bounds.end(),
@@ -334,18 +351,34 @@ std::vector<OptimizationVariable> ResolveVariables(const std::vector<std::string
     auto def = std::find_if(defaults.begin(), defaults.end(),
                             [&](const OptimizationVariable& b) { return b.name == name; });
     if (def == defaults.end()) {
-      throw std::invalid_argument(fmt::format(
-          "{}: no bounds for '{}': give them as {}=LOWER:UPPER (defaults exist only for psi and R)",
-          bounds_field, name, name));
+      std::vector<std::string> known;
+      for (const auto& d : defaults) known.push_back(d.name);
+      throw std::invalid_argument(
+          fmt::format("{}: no bounds for '{}': give them as {}=LOWER:UPPER ({} proposes bounds {})",
+                      bounds_field, name, name, map.model_name(),
+                      known.empty() ? "for none of its parameters"
+                                    : "only for " + fmt::format("{}", fmt::join(known, ", "))));
     }
     vars.push_back(*def);
   }
   return vars;
 }
 
-GaitOptimizationSummary OptimizeGait(const ReturnMap& map, const GaitOptimizationOptions& options) {
+GaitOptimizationSummary OptimizeGait(const ReturnMap& map,
+                                     const GaitOptimizationOptions& options_given) {
   std::string why;
-  if (!options.IsValid(&why)) throw std::invalid_argument(why);
+  if (!options_given.IsValid(&why)) throw std::invalid_argument(why);
+  // The model's defaults for what the options leave unset.
+  GaitOptimizationOptions options = options_given;
+  if (options.variables.empty()) {
+    options.variables = DesignVariablesOf(map);
+    if (options.variables.empty()) {
+      throw std::invalid_argument(fmt::format(
+          "variables: none given, and {} proposes no design variables: name them with bounds",
+          map.model_name()));
+    }
+  }
+  if (!options.min_monitor) options.min_monitor = map.monitor().threshold;
   CheckVariables(map, options.variables);
   const Clock::time_point t0 = Clock::now();
 
@@ -361,7 +394,10 @@ GaitOptimizationSummary OptimizeGait(const ReturnMap& map, const GaitOptimizatio
     s.units.push_back(info != nullptr && info->unit != "-" ? info->unit : "");
   }
   s.margin = options.margin;
-  s.min_thetaH_dot = options.min_thetaH_dot;
+  s.monitor = std::string(map.monitor().name);
+  s.monitor_symbol = std::string(map.monitor().symbol);
+  s.monitor_unit = std::string(map.monitor().unit);
+  s.min_monitor = *options.min_monitor;
   s.seed = options.optimizer.seed;
   for (const auto& v : options.variables) {
     if (v.name == "phi") {
@@ -433,11 +469,11 @@ GaitOptimizationSummary OptimizeGait(const ReturnMap& map, const GaitOptimizatio
                            FormatDouble(s.speed_tolerance));
         break;
     }
-    s.message = fmt::format(
-        "{} {} at {} (max |multiplier| {:.6f} <= {:.6f}, min thetadot_H {:.6f} >= {}); {}",
-        ObjectiveTitle(options.objective), what, PointText(s.variables, s.optimum),
-        s.gait.max_multiplier_abs(), 1.0 - s.margin, s.gait.figures.thetaH_dot_min,
-        FormatDouble(s.min_thetaH_dot), s.optimizer.message);
+    s.message =
+        fmt::format("{} {} at {} (max |multiplier| {:.6f} <= {:.6f}, min {} {:.6f} >= {}); {}",
+                    ObjectiveTitle(options.objective), what, PointText(s.variables, s.optimum),
+                    s.gait.max_multiplier_abs(), 1.0 - s.margin, map.monitor().symbol,
+                    s.gait.figures.monitor_min, FormatDouble(s.min_monitor), s.optimizer.message);
     for (const auto& b : s.OnBounds()) {
       s.notes.push_back(b + ": the optimum may lie beyond it; widen --bounds if the model allows");
     }

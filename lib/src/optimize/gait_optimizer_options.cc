@@ -1,5 +1,5 @@
 // The options of the gait optimiser (optimize/gait_optimizer.h): the objectives' names, the
-// default variables and gait solver, and the check of the options.
+// default gait solver, and the check of the options.
 #include <fmt/format.h>
 
 #include <cmath>
@@ -32,10 +32,6 @@ GaitObjective GaitObjectiveFromString(std::string_view name) {
       "objective '{}' is not allowed: one of speed, stability_margin, specific_resistance", name));
 }
 
-std::vector<OptimizationVariable> GaitOptimizationOptions::DefaultVariables() {
-  return {{"psi", -0.3, 0.3}, {"R", 0.0, 0.5}};
-}
-
 FixedPointOptions GaitOptimizationOptions::DefaultGaitSolver() {
   FixedPointOptions o;
   o.solver = FixedPointSolverType::kNewton;
@@ -48,7 +44,6 @@ bool GaitOptimizationOptions::IsValid(std::string* why) const {
     if (why) *why = std::move(m);
     return false;
   };
-  if (variables.empty()) return fail("variables: at least one variable is required");
   if (objective == GaitObjective::kSpecificResistance &&
       !(std::isfinite(target_speed) && target_speed > 0.0))
     return fail(fmt::format(
@@ -62,10 +57,11 @@ bool GaitOptimizationOptions::IsValid(std::string* why) const {
   if (!(margin >= 0.0 && margin < 1.0))
     return fail(
         fmt::format("margin = {} is out of range: allowed 0 <= margin < 1", FormatDouble(margin)));
-  if (std::isnan(min_thetaH_dot) || min_thetaH_dot == std::numeric_limits<double>::infinity())
+  if (min_monitor &&
+      (std::isnan(*min_monitor) || *min_monitor == std::numeric_limits<double>::infinity()))
     return fail(fmt::format(
-        "min_thetaH_dot = {} is out of range: allowed a finite number (or -inf: no constraint)",
-        FormatDouble(min_thetaH_dot)));
+        "min_monitor = {} is out of range: allowed a finite number (or -inf: no constraint)",
+        FormatDouble(*min_monitor)));
   if (cache_size < 1 || cache_size > 100000)
     return fail(fmt::format("cache_size = {} is out of range: allowed 1..100000", cache_size));
   std::string inner;

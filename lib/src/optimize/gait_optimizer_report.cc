@@ -90,6 +90,7 @@ std::string GaitOptimizationSummary::FullReport() const {
   auto unit_of = [this](std::size_t i) {
     return i < units.size() && !units[i].empty() ? " " + units[i] : std::string();
   };
+  const std::string monitor_unit_text = monitor_unit.empty() ? "" : " " + monitor_unit;
   out += "Variables and bounds\n";
   for (std::size_t i = 0; i < variables.size(); ++i) {
     const auto& v = variables[i];
@@ -111,8 +112,9 @@ std::string GaitOptimizationSummary::FullReport() const {
   }
   out += fmt::format("Constraints\n  a period-1 gait exists, max |multiplier| <= 1 - margin = {}",
                      FormatDouble(1.0 - margin));
-  if (std::isfinite(min_thetaH_dot)) {
-    out += fmt::format(", min thetadot_H >= {} rad/s", FormatDouble(min_thetaH_dot));
+  if (std::isfinite(min_monitor)) {
+    out += fmt::format(", min {} >= {}{}", monitor_symbol, FormatDouble(min_monitor),
+                       monitor_unit_text);
   }
   out += "\n";
   for (const auto& n : notes) out += "Note: " + n + "\n";
@@ -120,9 +122,9 @@ std::string GaitOptimizationSummary::FullReport() const {
   out += "\nStart\n";
   out += fmt::format("  {}\n", PointText(variables, start));
   if (start_gait.converged) {
-    out += fmt::format("  speed {:.9f} m/s, max |multiplier| {:.6f}, min thetadot_H {:.6f}{}\n",
-                       start_gait.figures.speed, start_gait.max_multiplier_abs(),
-                       start_gait.figures.thetaH_dot_min, start_feasible ? "" : " (infeasible)");
+    out += fmt::format("  speed {:.9f} m/s, max |multiplier| {:.6f}, min {} {:.6f}{}\n",
+                       start_gait.figures.speed, start_gait.max_multiplier_abs(), monitor_symbol,
+                       start_gait.figures.monitor_min, start_feasible ? "" : " (infeasible)");
   } else {
     out += "  no gait: " + start_gait.fixed_point.message + "\n";
   }
@@ -150,7 +152,8 @@ std::string GaitOptimizationSummary::FullReport() const {
     out += fmt::format("  period T              = {:.9f} s\n", f.period);
     out += fmt::format("  step length dX_g      = {:.9f} m\n", f.step_length);
     out += fmt::format("  specific resistance   = {:.9f}\n", f.specific_resistance);
-    out += fmt::format("  min thetadot_H        = {:.9f} rad/s\n", f.thetaH_dot_min);
+    out += fmt::format("  {:<21} = {:.9f}{}\n", "min " + monitor_symbol, f.monitor_min,
+                       monitor_unit_text);
     out += fmt::format("  max |multiplier|      = {:.9f}\n", gait.max_multiplier_abs());
     out += fmt::format("  stability margin      = {:.9f} (1 - max |multiplier|)\n",
                        1.0 - gait.max_multiplier_abs());

@@ -33,7 +33,7 @@ GaitFigures FiguresOf(const StepRecord& r) {
   f.speed = r.speed();
   f.specific_resistance = r.specific_resistance();
   f.alpha = r.figures.alpha;
-  f.thetaH_dot_min = r.min_monitor;
+  f.monitor_min = r.min_monitor;
   f.impact_energy_loss = r.impact_energy_loss();
   f.input_work = r.input_work;
   f.invariant_drift = r.invariant_drift;

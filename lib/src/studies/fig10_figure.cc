@@ -141,7 +141,23 @@ PanelScript BuildPanel(const Fig10PanelData& panel, const std::string& dat_path)
     }
   }
   clauses.push_back("NaN with lines lw 2 dt 2 lc rgb '#777777' title 'unstable (dashed)'");
-  for (const auto& e : kEventStyles) {
+  // The events drawn: the known kinds in their styles, then any other a model names (its own
+  // failure kinds), each in a style of its own.
+  std::vector<EventStyle> styles(kEventStyles.begin(), kEventStyles.end());
+  std::vector<std::string> other_kinds;
+  for (const auto& c : panel.curves) {
+    for (const auto& p : c.points) {
+      if (p.event.empty() || p.event == "end") continue;
+      const bool known = std::any_of(styles.begin(), styles.end(),
+                                     [&](const EventStyle& st) { return p.event == st.kind; });
+      if (!known && std::find(other_kinds.begin(), other_kinds.end(), p.event) == other_kinds.end())
+        other_kinds.push_back(p.event);
+    }
+  }
+  for (std::size_t i = 0; i < other_kinds.size(); ++i) {
+    styles.push_back({other_kinds[i].c_str(), other_kinds[i].c_str(), 10 + static_cast<int>(i)});
+  }
+  for (const auto& e : styles) {
     std::string block;
     for (const auto& c : panel.curves) {
       for (const auto& p : c.points) {

@@ -89,7 +89,7 @@ std::string Describe(const BranchEvent& e) {
     case BranchTermination::kStopEvent:
       return fmt::format("stop at {:.6g}", e.parameter);
     default:
-      return fmt::format("{} at {:.6g}", ToString(e.type), e.parameter);
+      return fmt::format("{} at {:.6g}", EventName(e), e.parameter);
   }
 }
 

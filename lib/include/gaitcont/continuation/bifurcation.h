@@ -12,8 +12,9 @@
 //                     |mu|^2 - 1); a sign change caused by two real multipliers with
 //                     mu_i mu_j = 1 (a neutral saddle) is not a Neimark-Sacker point and is
 //                     discarded after location.
-// A branch can also end for a physical reason: the walker's step fails (controller
-// singularity, fall, no heel strike) along the branch, located by bisection.
+// A branch can also end for a physical reason: the walker's step fails with a physical
+// outcome (model/step_outcome.h: a fall, a controller singularity, no heel strike, or a
+// model's own kind) along the branch, located by bisection.
 #pragma once
 
 #include <string_view>
@@ -28,22 +29,24 @@ enum class BranchEventType {
   kFold,            // the branch turns in the parameter; a multiplier passes +1
   kPeriodDoubling,  // a real multiplier passes -1
   kNeimarkSacker,   // a complex pair crosses the unit circle
-  kSingularity,     // the branch ends: the step meets the controller singularity
-  kFall,            // the branch ends: the walker falls
-  kNoHeelStrike,    // the branch ends: no heel strike within the time limit
+  kPhysicalEnd,     // the branch ends: the step fails with a physical outcome, which names
+                    // the event ("singularity", "fall", "no_heel_strike", a model's own)
   kEnd,             // the branch ends for another reason (interval bound, step too small...)
 };
-// "fold", "period_doubling", "neimark_sacker", "singularity", "fall", "no_heel_strike", "end".
+// "fold", "period_doubling", "neimark_sacker", "physical_end", "end". An event's name in
+// reports is EventName (continuation/branch.h): for a physical end, its outcome's name.
 std::string_view ToString(BranchEventType type);
-// Inverse of ToString; throws std::invalid_argument naming the allowed values.
-BranchEventType BranchEventTypeFromString(std::string_view name);
+// The bifurcations by name ("fold", "period_doubling", "neimark_sacker"), e.g. for a
+// continuation's stop list; throws std::invalid_argument naming the allowed values.
+BranchEventType BifurcationTypeFromString(std::string_view name);
 
 // True for fold, period doubling and Neimark-Sacker (located by a test function).
 bool IsBifurcation(BranchEventType type);
-// The event type that ends a branch whose step fails with `outcome`; kEnd for the numerical
-// outcomes (non-finite state, integrator failure) and for a heel strike.
+// The event type that ends a branch whose step fails with `outcome`: kPhysicalEnd for a
+// physical outcome, kEnd for the numerical ones (non-finite state, integrator failure,
+// interrupted) and for a heel strike.
 BranchEventType EventTypeOfFailure(StepOutcome outcome);
-// True when `outcome` is a physical end of a branch: singularity, fall, no heel strike.
+// True when `outcome` is a physical end of a branch (its kind says so).
 bool IsPhysicalFailure(StepOutcome outcome);
 
 // The test functions, on DP and its multipliers.

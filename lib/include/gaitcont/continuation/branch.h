@@ -180,6 +180,11 @@ struct BranchEvent {
   std::string message;
 };
 
+// An event's name in tables, CSV and JSON: "fold", "period_doubling", "neimark_sacker",
+// "end", or for a physical end its outcome's name ("singularity", "fall", "no_heel_strike",
+// a model's own kind).
+std::string_view EventName(const BranchEvent& e);
+
 struct [[nodiscard]] BranchSummary {
   std::string label;
   std::string parameter;

@@ -45,6 +45,12 @@ OrderedJson JsonArray(const std::vector<double>& v);
 OrderedJson JsonParams(const ReturnMap& map);
 // `j` as written to a file: two-space indentation and a final newline.
 std::string JsonText(const OrderedJson& j);
+// The map's monitor: {name, symbol, unit, threshold, description}.
+OrderedJson JsonMonitor(const ReturnMap& map);
+// `j` with its monitor keys named for the map's monitor, at any depth: the building blocks
+// write "monitor_min" (the stance minimum) and "min_monitor" (the optimiser's bound), the
+// files say "<name>_min" and "min_<name>" (the seed walker: thetaH_dot_min, min_thetaH_dot).
+OrderedJson WithMonitorNames(const OrderedJson& j, const ReturnMap& map);
 
 // ---- One form per result type -------------------------------------------------------------
 
@@ -53,7 +59,7 @@ void to_json(OrderedJson& j, const Multiplier& m);
 // The multipliers, largest modulus first (an empty array when none were computed).
 void to_json(OrderedJson& j, const FloquetResult& f);
 // {period, step_length, speed, specific_resistance, alpha, monitor_min}: the figures of a
-// branch point (the minimum of the model's monitor is `thetaH_dot_min` in the gait's report).
+// branch point (a file names monitor_min for the model's monitor: WithMonitorNames).
 void to_json(OrderedJson& j, const GaitFigures& f);
 // {converged, message}: how a solve ended (a branch's start_solve).
 void to_json(OrderedJson& j, const FixedPointSummary& s);
@@ -67,7 +73,7 @@ void to_json(OrderedJson& j, const GaitResult& g);
 void to_json(OrderedJson& j, const IntegratorOptions& o);
 // One step of a walk: {outcome, [message], z_before, z_after, period, [step_length,
 // contact_step_length, speed, input_work, specific_resistance, energy_before_impact,
-// energy_after_impact, alpha], invariant_drift, thetaH_dot_min, rhs_evaluations}; the
+// energy_after_impact, alpha], invariant_drift, monitor_min, rhs_evaluations}; the
 // bracketed keys are present for a completed step only, the message for a failed one.
 void to_json(OrderedJson& j, const StepRecord& r);
 // {completed, total_time, steps}.
@@ -86,7 +92,7 @@ void to_json(OrderedJson& j, const BranchEvent& e);
 // jacobian_evaluations, rejected_steps} (no timings).
 void to_json(OrderedJson& j, const BranchSummary& b);
 // The optimisation without the map's parameters: {model, vars, bounds, algorithm, seed,
-// margin, min_thetaH_dot, usable, termination, message, optimum, speed, ..., phases, notes}
+// margin, min_<monitor>, usable, termination, message, optimum, speed, ..., phases, notes}
 // (GaitOptimizationView for the whole report).
 void to_json(OrderedJson& j, const GaitOptimizationSummary& s);
 

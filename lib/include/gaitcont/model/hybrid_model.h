@@ -13,10 +13,13 @@
 //   GuardArmed(x)       ... and only where this holds at the crossing;
 //   Reset<T>(x_minus)   the impact map, relabelling included, templated on the scalar;
 //   FailureValues(x)    F functions, each positive while the step may go on; the first to
-//                       reach 0 ends the step with FailureOutcome(k) and FailureText(k);
+//                       reach 0 ends the step with FailureOutcome(k) (a StepOutcome: one of
+//                       the core's kinds or the model's own, model/step_outcome.h) and the
+//                       message FailureText(k);
 //   Integrands(x)       Q quadratures accumulated over the stance (e.g. input work);
 //   Invariant(x)        a quantity the stance conserves (its drift is reported);
-//   Monitor(x)          a quantity whose minimum over the stance is reported;
+//   Monitor(x)          a quantity whose minimum over the stance is reported (named by
+//                       kMonitor, below);
 //   ProgressCoordinate(x)            forward position of the walker (CoM x) in the stance frame;
 //   Embed(z), EmbedJacobian()        section coordinates -> state (affine);
 //   Project(x), ProjectJacobian()    state -> section coordinates (linear);
@@ -24,7 +27,12 @@
 //   TrajectoryColumns(), TrajectoryRow(x, x_offset)  the sampled trajectory's columns;
 //   DefaultStart()      a section state from which the default gait is reached by walking;
 //   Figures(x_start, x_minus, x_plus)  the step's figures (StepFigures).
-// Optional hooks (used when present):
+// Optional members (used when present):
+//   kMonitor            static constexpr MonitorInfo: the monitor's name, symbol, unit and
+//                       the threshold a usable gait keeps (model/monitor_info.h); without
+//                       it the monitor is "monitor", with no threshold;
+//   DesignVariables()   static std::vector<DesignVariable>: the parameters (and bounds)
+//                       the optimiser varies when the user names none;
 //   FlowWithIntegrands(x, &q)  the flow and the integrands from one evaluation;
 //   TrajectoryPanels()         how figures group the trajectory columns;
 //   Draw(x, x_offset)          the walker's shapes for animations;
@@ -51,6 +59,8 @@
 #include <vector>
 
 #include "gaitcont/internal/eigen.h"
+#include "gaitcont/model/design_variable.h"
+#include "gaitcont/model/monitor_info.h"
 #include "gaitcont/model/step_outcome.h"
 #include "gaitcont/model/step_record.h"
 
@@ -83,6 +93,26 @@ std::string PhaseName(const M&, int phase) {
     return std::string(M::PhaseName(phase));
   } else {
     return std::to_string(phase);
+  }
+}
+
+// M::kMonitor, or the unnamed monitor when M does not say.
+template <class M>
+constexpr MonitorInfo MonitorOf() {
+  if constexpr (requires { M::kMonitor; }) {
+    return M::kMonitor;
+  } else {
+    return MonitorInfo{};
+  }
+}
+
+// M::DesignVariables(), or none when M does not say.
+template <class M>
+std::vector<DesignVariable> DesignVariablesOf() {
+  if constexpr (requires { M::DesignVariables(); }) {
+    return M::DesignVariables();
+  } else {
+    return {};
   }
 }
 
@@ -214,6 +244,21 @@ concept HasStepFigures = requires(const M& m, const typename M::State& x) {
 template <class M>
 concept HasPhases = NumPhases<M>()
 >= 1;
+// The optional members, when present, have the right types.
+template <class M>
+concept HasMonitorInfo = !requires {
+  M::kMonitor;
+}
+|| requires {
+  { M::kMonitor } -> std::convertible_to<MonitorInfo>;
+};
+template <class M>
+concept HasDesignVariables = !requires {
+  M::DesignVariables();
+}
+|| requires {
+  { M::DesignVariables() } -> std::convertible_to<std::vector<DesignVariable>>;
+};
 
 }  // namespace model_requirements
 
@@ -223,7 +268,8 @@ concept HybridModel = model_requirements::HasDimensions<M> && model_requirements
     model_requirements::HasNames<M> && model_requirements::HasPhases<M> &&
     model_requirements::HasFlowAndReset<M> && model_requirements::HasGuard<M> &&
     model_requirements::HasFailures<M> && model_requirements::HasStanceQuantities<M> &&
-    model_requirements::HasSection<M> && model_requirements::HasStepFigures<M>;
+    model_requirements::HasSection<M> && model_requirements::HasStepFigures<M> &&
+    model_requirements::HasMonitorInfo<M> && model_requirements::HasDesignVariables<M>;
 
 // Checks M against HybridModel one requirement at a time, each failure naming what is missing
 // and what it must be; `static_assert(CheckModel<M>())` where a model is used (the return map
@@ -268,6 +314,11 @@ consteval bool CheckModel() {
     static_assert(r::HasStepFigures<M>,
                   "a model needs double ProgressCoordinate(x) and StepFigures Figures(x_start, "
                   "x_minus, x_plus)");
+    static_assert(r::HasMonitorInfo<M>,
+                  "M::kMonitor, when given, must be a static constexpr gaitcont::MonitorInfo");
+    static_assert(r::HasDesignVariables<M>,
+                  "M::DesignVariables(), when given, must be static and return "
+                  "std::vector<gaitcont::DesignVariable>");
   }
   return HybridModel<M>;
 }

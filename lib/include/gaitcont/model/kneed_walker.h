@@ -296,6 +296,10 @@ class KneedWalker {
   }
 
   // The monitor: -q1', the stance leg's forward rate (0 when the walker stalls).
+  static constexpr MonitorInfo kMonitor{.name = "stance_rate",
+                                        .symbol = "-q1'",
+                                        .unit = "rad/s",
+                                        .description = "the stance leg's forward rate -q1'"};
   double Monitor(const State& x) const { return -x[3]; }
   // The centre of mass's distance down the slope from the stance foot:
   // -sum_j G_j sin(q_j + gamma) / m_total.

@@ -145,7 +145,10 @@ class RimlessWheel {
   // rolls back onto its rear spoke at theta = -alpha (a backward step): it was too slow to
   // vault over the stance spoke. A start with thetadot <= 0 has failed at once.
   std::array<double, kNumFailures> FailureValues(const State& x) const { return {x[1]}; }
-  StepOutcome FailureOutcome(int) const { return StepOutcome::kFall; }
+  // The wheel's own way of failing: it does not fall, it stops and rolls back.
+  static constexpr OutcomeKind kRollsBack{
+      "rolls_back", true, "the wheel stopped before the next spoke touched and rolls back"};
+  StepOutcome FailureOutcome(int) const { return StepOutcome(kRollsBack); }
   const char* FailureText(int) const {
     return "the wheel stopped (thetadot = 0) before the next spoke touched and rolls back onto "
            "its rear spoke: too slow to vault over the stance spoke";
@@ -160,6 +163,13 @@ class RimlessWheel {
            p_.g * p_.l * std::cos(x[0] + p_.gamma);
   }
   // The monitored quantity (minimum over the stance reported): thetadot, the rolling rate.
+  static constexpr MonitorInfo kMonitor{.name = "theta_dot",
+                                        .symbol = "thetadot",
+                                        .unit = "rad/s",
+                                        .description = "the wheel's rolling rate"};
+  // The half spoke angle pi/n at the default slope: fewer spokes roll faster, and lose more
+  // energy at each collision.
+  static std::vector<DesignVariable> DesignVariables() { return {{"alpha", 0.2, 0.45}}; }
   double Monitor(const State& x) const { return x[1]; }
   double MonitorRate(const State&, const State& dx) const { return dx[1]; }
   // The hub's position along the slope in the stance frame (contact point at 0).

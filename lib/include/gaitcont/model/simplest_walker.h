@@ -168,6 +168,10 @@ class SimplestWalker {
   double Invariant(const State& x) const { return 0.5 * x[1] * x[1] + std::cos(x[0] - p_.gamma); }
   // The monitored quantity (minimum over the stance reported): -thetadot, the forward rate of
   // the stance leg; it reaches 0 when the walker stalls and falls back.
+  static constexpr MonitorInfo kMonitor{.name = "stance_rate",
+                                        .symbol = "-thetadot",
+                                        .unit = "rad/tau",
+                                        .description = "the stance leg's forward rate -thetadot"};
   double Monitor(const State& x) const { return -x[1]; }
   double MonitorRate(const State&, const State& dx) const { return -dx[1]; }
   // The hip's position down the slope from the stance foot (forward = decreasing theta).

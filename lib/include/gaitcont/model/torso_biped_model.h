@@ -98,6 +98,12 @@ class TorsoBiped {
     return torso_biped::Impact<T>(p_, x_minus);
   }
 
+  // The torso parameters of the paper's design question: the torso's mechanism angle and the
+  // foot radius, at fixed tan(phi).
+  static std::vector<DesignVariable> DesignVariables() {
+    return {{"psi", -0.3, 0.3}, {"R", 0.0, 0.5}};
+  }
+
   // Failure functions, each positive while the step may go on.
   //  0: fall: the hip height above the stance foot-circle centre, (l-R) cos theta1, reaches 0
   //     (equivalently |theta1| reaches pi/2);
@@ -133,7 +139,16 @@ class TorsoBiped {
     if (p_.control == Control::kPassive) return E;
     return E - p_.total_mass() * p_.g * std::tan(p_.phi) * ProgressCoordinate(x);
   }
-  // The monitored quantity whose minimum over the stance is reported: thetadot_H.
+  // The monitored quantity whose minimum over the stance is reported: thetadot_H. The UVPDW
+  // torque grows as 1 / thetadot_H (Eq. 42); a usable gait keeps it at or above 0.05 rad/s,
+  // about half the Table I value (0.108 rad/s).
+  static constexpr MonitorInfo kMonitor{.name = "thetaH_dot",
+                                        .symbol = "thetadot_H",
+                                        .unit = "rad/s",
+                                        .threshold = 0.05,
+                                        .description =
+                                            "hip angular rate thetadot_1 - thetadot_2, "
+                                            "where the UVPDW law divides"};
   double Monitor(const State& x) const { return x[2] - x[3]; }
   double MonitorRate(const State&, const State& dx) const { return dx[2] - dx[3]; }
   // X_g in the stance frame (Eq. 33).

@@ -34,6 +34,7 @@
 #pragma once
 
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -67,15 +68,17 @@ struct GaitOptimizationOptions {
   double target_speed = std::numeric_limits<double>::quiet_NaN();
   double speed_tolerance = 0.01;
   // The optimised parameters (numeric parameters of the map, each once) with bounds inside
-  // each parameter's admissible range. Default: psi in [-0.3, 0.3] rad, R in [0, 0.5] m.
-  std::vector<OptimizationVariable> variables = DefaultVariables();
+  // each parameter's admissible range. Empty: the model's design variables
+  // (ReturnMap::design_variables(); the seed walker: psi in [-0.3, 0.3] rad, R in [0, 0.5] m).
+  std::vector<OptimizationVariable> variables;
   // Stable with a margin: max |multiplier| <= 1 - margin. 0 <= margin < 1. A larger margin
   // asks for faster decay of perturbations (by a factor of at least 1 - margin per step).
   double margin = 0.05;
-  // epsilon (rad/s): the minimum over the stance of the model's monitor (seed walker:
-  // thetadot_H) must be at least this. The UVPDW torque grows as 1 / thetadot_H (Eq. 42);
-  // 0.05 rad/s is about half the Table I value (0.108 rad/s). -infinity drops the constraint.
-  double min_thetaH_dot = 0.05;
+  // epsilon: the minimum over the stance of the model's monitor (ReturnMap::monitor(); the
+  // seed walker: thetadot_H in rad/s) must be at least this. Unset: the monitor's threshold
+  // (the seed walker: 0.05 rad/s, about half the Table I value, since the UVPDW torque grows
+  // as 1 / thetadot_H, Eq. 42). -infinity drops the constraint.
+  std::optional<double> min_monitor;
   // Algorithm, evaluation budget, tolerances, seed, progress (optimize/optimizer.h).
   OptimizerOptions optimizer;
   // Fixed points kept for warm starts. More cost a linear search per evaluation (negligible
@@ -88,7 +91,6 @@ struct GaitOptimizationOptions {
   // residual_tolerance is how exactly a gait is located (1e-12 by default).
   FixedPointOptions gait_solver = DefaultGaitSolver();
 
-  static std::vector<OptimizationVariable> DefaultVariables();
   // Newton with the central-difference Jacobian. The exact one costs fewer map evaluations,
   // but the line search then evaluates it at every trial point, and near the controller
   // singularity (thetadot_H -> 0) one step with its variational equations takes up to ~25 ms:
@@ -106,7 +108,8 @@ struct [[nodiscard]] GaitOptimizationSummary {
   std::vector<OptimizationVariable> variables;
   std::vector<std::string> units;  // of the variables, as the model states them
   double margin = 0.0;
-  double min_thetaH_dot = 0.0;
+  std::string monitor, monitor_symbol, monitor_unit;  // the model's (ReturnMap::monitor())
+  double min_monitor = 0.0;        // the bound applied to its stance minimum (-inf: none)
   unsigned long seed = 0;          // of the stochastic algorithms (options.optimizer.seed)
   std::vector<std::string> notes;  // e.g. "phi is optimised: tan(phi) is not fixed"
 
@@ -165,10 +168,15 @@ void CheckVariables(const ReturnMap& map, const std::vector<OptimizationVariable
 void CheckParameterNames(const ReturnMap& map, const std::vector<std::string>& names,
                          std::string_view field);
 
-// The variables of `names` in that order, bounds from `bounds` (which may name only variables
-// of `names`) or else from DefaultVariables(); a name with neither is an error naming
-// `bounds_field`.
-std::vector<OptimizationVariable> ResolveVariables(const std::vector<std::string>& names,
+// The model's design variables (ReturnMap::design_variables()) as optimisation variables;
+// empty when the model proposes none.
+std::vector<OptimizationVariable> DesignVariablesOf(const ReturnMap& map);
+
+// The variables of `names` in that order (none: the model's design variables), bounds from
+// `bounds` (which may name only variables of `names`) or else from the model's design
+// variables; a name with neither is an error naming `bounds_field`.
+std::vector<OptimizationVariable> ResolveVariables(const ReturnMap& map,
+                                                   const std::vector<std::string>& names,
                                                    const std::vector<OptimizationVariable>& bounds,
                                                    std::string_view bounds_field = "bounds");
 

@@ -24,10 +24,10 @@ struct GaitFigures {
   double speed = 0.0;                // v = Delta X_g / T (Eq. 24)
   double specific_resistance = 0.0;  // p / (M g v) (Eq. 23)
   double alpha = 0.0;                // half inter-leg angle at heel strike
-  double thetaH_dot_min = 0.0;       // min thetadot_H over the stance (the model's monitor)
-  double impact_energy_loss = 0.0;   // E- - E+
-  double input_work = 0.0;           // work of the hip torque per step
-  double invariant_drift = 0.0;      // relative drift of the stance invariant (Eq. 41)
+  double monitor_min = 0.0;  // min over the stance of the model's monitor (ReturnMap::monitor())
+  double impact_energy_loss = 0.0;  // E- - E+
+  double input_work = 0.0;          // work of the hip torque per step
+  double invariant_drift = 0.0;     // relative drift of the stance invariant (Eq. 41)
 };
 
 // How a gait was looked for: one strategy of the gait finder (continuation/gait_finder.h).

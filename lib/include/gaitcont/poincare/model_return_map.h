@@ -165,6 +165,13 @@ class ModelReturnMap final : public ReturnMap {
     }
   }
 
+  MonitorInfo monitor() const override { return MonitorOf<M>(); }
+  std::vector<StepOutcome> failure_outcomes() const override {
+    std::vector<StepOutcome> out;
+    for (int k = 0; k < M::kNumFailures; ++k) out.push_back(model_.FailureOutcome(k));
+    return out;
+  }
+  std::vector<DesignVariable> design_variables() const override { return DesignVariablesOf<M>(); }
   std::vector<ParameterInfo> parameter_info() const override { return Params::Info(); }
   std::vector<ChoiceInfo> choice_info() const override { return Params::Choices(); }
   double GetParameter(std::string_view name) const override { return model_.params().Get(name); }

@@ -16,7 +16,9 @@
 #include <utility>
 #include <vector>
 
+#include "gaitcont/model/design_variable.h"
 #include "gaitcont/model/drawing.h"
+#include "gaitcont/model/monitor_info.h"
 #include "gaitcont/model/parameter.h"
 #include "gaitcont/model/step_record.h"
 #include "gaitcont/poincare/reference_gait.h"
@@ -108,6 +110,14 @@ class ReturnMap {
                              const std::vector<std::pair<std::string, std::string>>& choices) = 0;
   virtual std::string GetChoice(std::string_view name) const = 0;
   virtual void SetChoice(std::string_view name, std::string_view value) = 0;
+
+  // The model's monitor (its name, unit and threshold), whose stance minimum every gait
+  // reports (StepRecord::min_monitor, GaitFigures::monitor_min).
+  virtual MonitorInfo monitor() const { return {}; }
+  // The outcomes the model's failure functions end a step with, in their order.
+  virtual std::vector<StepOutcome> failure_outcomes() const { return {}; }
+  // The parameters the optimiser varies when none are named (empty: the model proposes none).
+  virtual std::vector<DesignVariable> design_variables() const { return {}; }
 
   // The model's reference gaits: parameter sets whose gait is found from the reference's
   // start, from which the gait finder follows the fixed point to other parameters. Every

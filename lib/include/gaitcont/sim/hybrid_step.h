@@ -181,22 +181,17 @@ void FillRecord(const M& model, const typename M::State& x0, const typename M::S
     return;
   }
   rec->x_plus = x_end;
-  switch (end.outcome) {
-    case StepOutcome::kNoHeelStrike:
-      rec->message = fmt::format("no heel strike within the time limit of {} s", end.t);
-      break;
-    case StepOutcome::kNonFinite:
-      rec->message = fmt::format("the state became non-finite at t = {:.6g}", end.t);
-      break;
-    case StepOutcome::kIntegratorFailure:
-      rec->message =
-          fmt::format("the integrator gave up at t = {:.6g} after {} steps", end.t, end.steps);
-      break;
-    case StepOutcome::kInterrupted:
-      rec->message = fmt::format("interrupted at t = {:.6g}", end.t);
-      break;
-    default:
-      rec->message = fmt::format("{} at t = {:.6g}", model.FailureText(end.failure_index), end.t);
+  if (end.outcome == StepOutcome::kNoHeelStrike) {
+    rec->message = fmt::format("no heel strike within the time limit of {} s", end.t);
+  } else if (end.outcome == StepOutcome::kNonFinite) {
+    rec->message = fmt::format("the state became non-finite at t = {:.6g}", end.t);
+  } else if (end.outcome == StepOutcome::kIntegratorFailure) {
+    rec->message =
+        fmt::format("the integrator gave up at t = {:.6g} after {} steps", end.t, end.steps);
+  } else if (end.outcome == StepOutcome::kInterrupted) {
+    rec->message = fmt::format("interrupted at t = {:.6g}", end.t);
+  } else {
+    rec->message = fmt::format("{} at t = {:.6g}", model.FailureText(end.failure_index), end.t);
   }
 }
 
