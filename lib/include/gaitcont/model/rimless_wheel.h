@@ -171,7 +171,6 @@ class RimlessWheel {
   // energy at each collision.
   static std::vector<DesignVariable> DesignVariables() { return {{"alpha", 0.2, 0.45}}; }
   double Monitor(const State& x) const { return x[1]; }
-  double MonitorRate(const State&, const State& dx) const { return dx[1]; }
   // The hub's position along the slope in the stance frame (contact point at 0).
   double ProgressCoordinate(const State& x) const { return p_.l * std::sin(x[0]); }
 

@@ -173,7 +173,6 @@ class SimplestWalker {
                                         .unit = "rad/tau",
                                         .description = "the stance leg's forward rate -thetadot"};
   double Monitor(const State& x) const { return -x[1]; }
-  double MonitorRate(const State&, const State& dx) const { return -dx[1]; }
   // The hip's position down the slope from the stance foot (forward = decreasing theta).
   double ProgressCoordinate(const State& x) const { return -std::sin(x[0]); }
 

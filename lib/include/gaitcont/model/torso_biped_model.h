@@ -150,7 +150,6 @@ class TorsoBiped {
                                             "hip angular rate thetadot_1 - thetadot_2, "
                                             "where the UVPDW law divides"};
   double Monitor(const State& x) const { return x[2] - x[3]; }
-  double MonitorRate(const State&, const State& dx) const { return dx[2] - dx[3]; }
   // X_g in the stance frame (Eq. 33).
   double ProgressCoordinate(const State& x) const {
     return torso_biped::CenterOfMass<double>(p_, x[0], x[1])[0];
