@@ -84,6 +84,45 @@ TEST(GaitTest, NewtonWithExactJacobianAgreesAndConvergesQuadratically) {
   }
 }
 
+TEST(GaitTest, BroydenFromANeighboursJacobianFindsTheSameGaitWithFewerMaps) {
+  // The neighbour: Table I's gait and its exact DP. The target: psi 0.01 rad away, started
+  // from the neighbour's fixed point, as the optimiser's warm starts are.
+  auto map = TableOne();
+  const GaitResult near = Solve(*map);
+  ASSERT_TRUE(near.converged && near.floquet_exact && near.floquet_exact->ok);
+  map->SetParameter("psi", map->GetParameter("psi") + 0.01);
+  FixedPointOptions plain;
+  plain.initial_guess = near.fixed_point.z;
+  const FixedPointSummary newton = FindFixedPoint(*map, plain);
+  FixedPointOptions broyden = plain;
+  broyden.initial_jacobian = near.floquet_exact->jacobian;
+  const FixedPointSummary b = FindFixedPoint(*map, broyden);
+  ASSERT_TRUE(newton.IsSolutionUsable()) << newton.FullReport();
+  ASSERT_TRUE(b.IsSolutionUsable()) << b.FullReport();
+  EXPECT_LE(b.residual, kResidualTolerance);
+  EXPECT_LE((b.z - newton.z).lpNorm<Eigen::Infinity>(), kSolverAgreement);
+  EXPECT_GT(b.broyden_iterations, 0) << b.FullReport();
+  EXPECT_LT(b.map_evaluations, newton.map_evaluations) << b.FullReport() << newton.FullReport();
+  // A useless initial Jacobian (DP = 0: plain iteration of P) still finds the gait: the
+  // iterations that do not halve the residual hand over to Newton.
+  FixedPointOptions poor = plain;
+  poor.initial_jacobian = SectionMatrix::Zero(3, 3);
+  const FixedPointSummary p = FindFixedPoint(*map, poor);
+  ASSERT_TRUE(p.IsSolutionUsable()) << p.FullReport();
+  EXPECT_LE((p.z - newton.z).lpNorm<Eigen::Infinity>(), kSolverAgreement);
+  // A Jacobian of the wrong size or with a NaN is refused by name.
+  FixedPointOptions bad = plain;
+  bad.initial_jacobian = SectionMatrix::Zero(2, 2);
+  EXPECT_THROW((void)FindFixedPoint(*map, bad), std::invalid_argument);
+  bad.initial_jacobian = SectionMatrix::Constant(3, 3, std::nan(""));
+  try {
+    (void)FindFixedPoint(*map, bad);
+    ADD_FAILURE() << "a NaN Jacobian was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("initial_jacobian"), std::string::npos) << e.what();
+  }
+}
+
 TEST(GaitTest, FiniteDifferenceAndExactMultipliersAgree) {
   auto map = TableOne();
   const GaitResult g = Solve(*map);

@@ -16,16 +16,18 @@ FixedPointCache::FixedPointCache(int capacity) : capacity_(capacity) {
   stamps_.reserve(static_cast<std::size_t>(capacity));
 }
 
-void FixedPointCache::Insert(const std::vector<double>& point, const SectionVector& z) {
+void FixedPointCache::Insert(const std::vector<double>& point, const SectionVector& z,
+                             const SectionMatrix& jacobian) {
   for (std::size_t i = 0; i < entries_.size(); ++i) {
     if (entries_[i].point == point) {
       entries_[i].z = z;
+      entries_[i].jacobian = jacobian;
       stamps_[i] = next_stamp_++;
       return;
     }
   }
   if (static_cast<int>(entries_.size()) < capacity_) {
-    entries_.push_back({point, z});
+    entries_.push_back({point, z, jacobian});
     stamps_.push_back(next_stamp_++);
     return;
   }
@@ -33,7 +35,7 @@ void FixedPointCache::Insert(const std::vector<double>& point, const SectionVect
   for (std::size_t i = 1; i < stamps_.size(); ++i) {
     if (stamps_[i] < stamps_[oldest]) oldest = i;
   }
-  entries_[oldest] = {point, z};
+  entries_[oldest] = {point, z, jacobian};
   stamps_[oldest] = next_stamp_++;
 }
 

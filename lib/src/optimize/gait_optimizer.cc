@@ -111,7 +111,7 @@ class GaitEvaluator {
     const std::vector<double> u = Scaled(x);
     std::optional<Candidate> best;
     if (const FixedPointCache::Entry* near = cache_.Nearest(u)) {
-      Candidate warm = SolveFrom(near->z);
+      Candidate warm = SolveFrom(near->z, near->jacobian);
       ++summary_->warm_starts;
       if (!warm.gait.converged) ++summary_->warm_start_failures;
       best = std::move(warm);
@@ -121,7 +121,13 @@ class GaitEvaluator {
       ++summary_->cold_starts;
       if (!best || Better(cold, *best)) best = std::move(cold);
     }
-    if (best->gait.converged) cache_.Insert(u, best->gait.fixed_point.z);
+    if (best->gait.converged) {
+      // With the gait's exact DP: the next warm start nearby begins with Broyden iterations
+      // from it (fixed_point.h), a map evaluation each instead of a Jacobian's seven.
+      const FloquetResult* f = best->gait.floquet();
+      cache_.Insert(u, best->gait.fixed_point.z,
+                    f != nullptr && f->ok ? f->jacobian : SectionMatrix());
+    }
     out.evaluation = std::move(best->evaluation);
     out.gait = std::move(best->gait);
     return out;
@@ -167,10 +173,14 @@ class GaitEvaluator {
     return u;
   }
 
-  Candidate SolveFrom(const std::optional<SectionVector>& guess) {
+  Candidate SolveFrom(const std::optional<SectionVector>& guess,
+                      const SectionMatrix& jacobian = SectionMatrix()) {
     GaitOptions go;
     go.fixed_point = options_.gait_solver;
     go.fixed_point.initial_guess = guess;
+    if (guess && jacobian.size() > 0 && jacobian.allFinite()) {
+      go.fixed_point.initial_jacobian = jacobian;
+    }
     go.floquet_fd = false;
     go.floquet_exact = true;
     Candidate c;
@@ -315,53 +325,6 @@ void CheckVariables(const ReturnMap& map, const std::vector<OptimizationVariable
       }
     }
   }
-}
-
-std::vector<OptimizationVariable> DesignVariablesOf(const ReturnMap& map) {
-  std::vector<OptimizationVariable> out;
-  for (const DesignVariable& v : map.design_variables()) {
-    out.push_back({std::string(v.name), v.lower, v.upper});
-  }
-  return out;
-}
-
-std::vector<OptimizationVariable> ResolveVariables(const ReturnMap& map,
-                                                   const std::vector<std::string>& names_given,
-                                                   const std::vector<OptimizationVariable>& bounds,
-                                                   std::string_view bounds_field) {
-  const auto defaults = DesignVariablesOf(map);
-  std::vector<std::string> names = names_given;
-  if (names.empty()) {
-    for (const auto& d : defaults) names.push_back(d.name);
-  }
-  for (const auto& b : bounds) {
-    if (std::find(names.begin(), names.end(), b.name) == names.end()) {
-      throw std::invalid_argument(fmt::format("{}: '{}' is not among the optimised variables ({})",
-                                              bounds_field, b.name, fmt::join(names, ", ")));
-    }
-  }
-  std::vector<OptimizationVariable> vars;
-  for (const auto& name : names) {
-    auto given = std::find_if(bounds.begin(), bounds.end(),
-                              [&](const OptimizationVariable& b) { return b.name == name; });
-    if (given != bounds.end()) {
-      vars.push_back(*given);
-      continue;
-    }
-    auto def = std::find_if(defaults.begin(), defaults.end(),
-                            [&](const OptimizationVariable& b) { return b.name == name; });
-    if (def == defaults.end()) {
-      std::vector<std::string> known;
-      for (const auto& d : defaults) known.push_back(d.name);
-      throw std::invalid_argument(
-          fmt::format("{}: no bounds for '{}': give them as {}=LOWER:UPPER ({} proposes bounds {})",
-                      bounds_field, name, name, map.model_name(),
-                      known.empty() ? "for none of its parameters"
-                                    : "only for " + fmt::format("{}", fmt::join(known, ", "))));
-    }
-    vars.push_back(*def);
-  }
-  return vars;
 }
 
 GaitOptimizationSummary OptimizeGait(const ReturnMap& map,

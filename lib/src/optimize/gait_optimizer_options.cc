@@ -1,7 +1,9 @@
 // The options of the gait optimiser (optimize/gait_optimizer.h): the objectives' names, the
-// default gait solver, and the check of the options.
+// default gait solver, the check of the options, and the variables from the model's.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -68,6 +70,53 @@ bool GaitOptimizationOptions::IsValid(std::string* why) const {
   if (!optimizer.IsValid(&inner)) return fail("optimizer." + inner);
   if (!gait_solver.IsValid(&inner)) return fail("gait_solver." + inner);
   return true;
+}
+
+std::vector<OptimizationVariable> DesignVariablesOf(const ReturnMap& map) {
+  std::vector<OptimizationVariable> out;
+  for (const DesignVariable& v : map.design_variables()) {
+    out.push_back({std::string(v.name), v.lower, v.upper});
+  }
+  return out;
+}
+
+std::vector<OptimizationVariable> ResolveVariables(const ReturnMap& map,
+                                                   const std::vector<std::string>& names_given,
+                                                   const std::vector<OptimizationVariable>& bounds,
+                                                   std::string_view bounds_field) {
+  const auto defaults = DesignVariablesOf(map);
+  std::vector<std::string> names = names_given;
+  if (names.empty()) {
+    for (const auto& d : defaults) names.push_back(d.name);
+  }
+  for (const auto& b : bounds) {
+    if (std::find(names.begin(), names.end(), b.name) == names.end()) {
+      throw std::invalid_argument(fmt::format("{}: '{}' is not among the optimised variables ({})",
+                                              bounds_field, b.name, fmt::join(names, ", ")));
+    }
+  }
+  std::vector<OptimizationVariable> vars;
+  for (const auto& name : names) {
+    auto given = std::find_if(bounds.begin(), bounds.end(),
+                              [&](const OptimizationVariable& b) { return b.name == name; });
+    if (given != bounds.end()) {
+      vars.push_back(*given);
+      continue;
+    }
+    auto def = std::find_if(defaults.begin(), defaults.end(),
+                            [&](const OptimizationVariable& b) { return b.name == name; });
+    if (def == defaults.end()) {
+      std::vector<std::string> known;
+      for (const auto& d : defaults) known.push_back(d.name);
+      throw std::invalid_argument(
+          fmt::format("{}: no bounds for '{}': give them as {}=LOWER:UPPER ({} proposes bounds {})",
+                      bounds_field, name, name, map.model_name(),
+                      known.empty() ? "for none of its parameters"
+                                    : "only for " + fmt::format("{}", fmt::join(known, ", "))));
+    }
+    vars.push_back(*def);
+  }
+  return vars;
 }
 
 }  // namespace gaitcont

@@ -64,6 +64,8 @@ bool FixedPointOptions::IsValid(std::string* why) const {
                             fd_relative_step));
   if (initial_guess && !initial_guess->allFinite()) return fail("initial_guess must be finite");
   if (warmup_start && !warmup_start->allFinite()) return fail("warmup_start must be finite");
+  if (initial_jacobian && !initial_jacobian->allFinite())
+    return fail("initial_jacobian must be finite");
   return true;
 }
 
@@ -142,7 +144,39 @@ void Newton(const ReturnMap& map, const FixedPointOptions& o, FixedPointSummary*
   double res = Residual(r);
   s->residual = res;
   s->residual_history.push_back(res);
-  for (int it = 0; it < o.max_iterations; ++it) {
+  auto record_iteration = [&] {
+    ++s->iterations;
+    s->residual_history.push_back(res);
+    s->z = z;
+    s->record = r;
+    s->residual = res;
+  };
+  // Broyden from a nearby Jacobian: J = DP0 - I, updated by the secant condition
+  // J dz = F(z + dz) - F(z) ("good" Broyden), one map per iteration while each halves the
+  // residual; the first that does not leaves z where it was for Newton below.
+  if (o.initial_jacobian && o.jacobian == JacobianMethod::kFiniteDifference) {
+    SectionMatrix J = *o.initial_jacobian - SectionMatrix::Identity(n, n);
+    while (res > o.residual_tolerance && s->iterations < o.max_iterations) {
+      const Eigen::FullPivLU<SectionMatrix> lu(J);
+      if (!lu.isInvertible() || lu.rcond() < 1e-14) break;
+      const SectionVector F = r.z_next - z;
+      const SectionVector dz = lu.solve(-F);
+      const SectionVector zt = z + dz;
+      const StepRecord rt = map.Evaluate(zt);
+      ++s->map_evaluations;
+      if (!rt.ok()) break;
+      const double rest = Residual(rt);
+      if (!(rest <= 0.5 * res) && rest > o.residual_tolerance) break;
+      const SectionVector Ft = rt.z_next - zt;
+      J += ((Ft - F) - J * dz) * dz.transpose() / dz.squaredNorm();
+      z = zt;
+      r = rt;
+      res = rest;
+      ++s->broyden_iterations;
+      record_iteration();
+    }
+  }
+  while (s->iterations < o.max_iterations) {
     if (res <= o.residual_tolerance) break;
     if (o.jacobian == JacobianMethod::kFiniteDifference &&
         !FiniteDifferenceJacobian(map, z, h, &DP, &s->map_evaluations)) {
@@ -183,11 +217,7 @@ void Newton(const ReturnMap& map, const FixedPointOptions& o, FixedPointSummary*
         break;
       }
     }
-    ++s->iterations;
-    s->residual_history.push_back(res);
-    s->z = z;
-    s->record = r;
-    s->residual = res;
+    record_iteration();
     if (!accepted) {
       s->termination = FixedPointTermination::kNoProgress;
       s->message = fmt::format(
@@ -215,6 +245,12 @@ FixedPointSummary FindFixedPoint(const ReturnMap& map, const FixedPointOptions& 
     throw std::invalid_argument(fmt::format("initial guess has {} entries; model {} needs {}",
                                             options.initial_guess->size(), map.model_name(),
                                             map.dim()));
+  }
+  if (options.initial_jacobian && (options.initial_jacobian->rows() != map.dim() ||
+                                   options.initial_jacobian->cols() != map.dim())) {
+    throw std::invalid_argument(fmt::format(
+        "initial Jacobian is {} x {}; model {} needs {} x {}", options.initial_jacobian->rows(),
+        options.initial_jacobian->cols(), map.model_name(), map.dim(), map.dim()));
   }
   if (options.warmup_start && options.warmup_start->size() != map.dim()) {
     throw std::invalid_argument(fmt::format("warm-up start has {} entries; model {} needs {}",
@@ -257,12 +293,15 @@ std::string FixedPointSummary::FullReport() const {
       "Fixed-point solver summary\n"
       "  solver            {} (Jacobian: {})\n"
       "  termination       {}: {}\n"
-      "  iterations        {}\n"
+      "  iterations        {}{}\n"
       "  warm-up steps     {}\n"
       "  map evaluations   {}\n"
       "  time              {:.3f} ms\n"
       "  residual history ",
       ToString(solver), ToString(jacobian), ToString(termination), message, iterations,
+      broyden_iterations > 0
+          ? fmt::format(" ({} Broyden, from a nearby Jacobian)", broyden_iterations)
+          : std::string(),
       warmup_steps, map_evaluations, seconds * 1e3);
   for (double r : residual_history) out += fmt::format(" {:.2e}", r);
   out += "\n";

@@ -17,14 +17,17 @@ class FixedPointCache {
   struct Entry {
     std::vector<double> point;  // where the fixed point was solved
     SectionVector z;            // the fixed point there
+    SectionMatrix jacobian;     // DP(z) there (0 x 0 when not known)
   };
 
   // Keeps at most `capacity` entries (>= 1), replacing the oldest when full; throws
   // std::invalid_argument for capacity < 1.
   explicit FixedPointCache(int capacity);
 
-  // Stores z solved at `point`. A point equal to a stored one replaces that entry's z.
-  void Insert(const std::vector<double>& point, const SectionVector& z);
+  // Stores z solved at `point`, with DP(z) when known (else a 0 x 0 matrix). A point equal to
+  // a stored one replaces that entry's z and Jacobian.
+  void Insert(const std::vector<double>& point, const SectionVector& z,
+              const SectionMatrix& jacobian = SectionMatrix());
 
   // The entry nearest to `point` (of the same dimension), nullptr when empty. Among equally
   // near entries the most recently inserted wins, so that the answer does not depend on

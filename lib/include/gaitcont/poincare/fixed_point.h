@@ -43,6 +43,12 @@ struct FixedPointOptions {
   // Central-difference step, relative to max(1, |z_i|); 0 chooses 0.05 cbrt(rtol) of the
   // integrator (DefaultFiniteDifferenceStep explains why).
   double fd_relative_step = 0.0;
+  // For kNewton with kFiniteDifference: DP at a nearby point (a neighbouring gait's exact
+  // Jacobian, e.g. in an optimisation or a scan). The solve then begins with Broyden
+  // iterations on J = DP - I from it, one map evaluation each instead of a finite-difference
+  // Jacobian's 2n + 1, and hands over to Newton at the first iteration that does not halve
+  // the residual. The fixed point is the same: convergence is judged by the residual alone.
+  std::optional<SectionMatrix> initial_jacobian;
 
   bool IsValid(std::string* why) const;
 };
@@ -66,8 +72,9 @@ struct [[nodiscard]] FixedPointSummary {
   SectionVector z;        // the best point found
   double residual = 0.0;  // ||P(z) - z||_inf at z
   int iterations = 0;
-  int warmup_steps = 0;      // steps walked before the solve
-  long map_evaluations = 0;  // evaluations of P (with or without Jacobian), warm-up included
+  int broyden_iterations = 0;  // of `iterations`, those on the updated initial_jacobian
+  int warmup_steps = 0;        // steps walked before the solve
+  long map_evaluations = 0;    // evaluations of P (with or without Jacobian), warm-up included
   std::vector<double> residual_history;  // ||P - z||_inf at each iterate, start included
   double seconds = 0.0;
   StepRecord record;  // the step from z (valid when a map evaluation succeeded there)
