@@ -53,6 +53,31 @@ void BM_GaitMap61x51(benchmark::State& state) {
 }
 BENCHMARK(BM_GaitMap61x51)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
+// The same map with steps integrated on into a singular failure's zero (no anticipation,
+// sim/failure_approach.h): what ending them early buys.
+void BM_GaitMap61x51NoAnticipation(benchmark::State& state) {
+  auto map = SeedMap();
+  IntegratorOptions io = map->integrator();
+  io.anticipate_failures = false;
+  map->set_integrator(io);
+  ScanOptions o;
+  o.grid = ParseGrid("psi=-0.2:0.1:61,R=0:0.5:51");
+  o.threads = static_cast<int>(state.range(0));
+  long ok = 0;
+  for (auto _ : state) {
+    const ScanResult r = RunScan(*map, o);
+    ok = CountOk(r.csv);
+    benchmark::DoNotOptimize(r.csv.data());
+  }
+  Report(state, o.grid.size(), ok, o.threads);
+}
+BENCHMARK(BM_GaitMap61x51NoAnticipation)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
+
 // The same map without warm starts: what continuation along the lines buys.
 void BM_GaitMap61x51Cold(benchmark::State& state) {
   auto map = SeedMap();

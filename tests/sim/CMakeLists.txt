@@ -1,4 +1,5 @@
 gaitcont_add_test(dop853_test dop853_test.cc)
+gaitcont_add_test(failure_approach_test failure_approach_test.cc)
 gaitcont_add_test(hybrid_step_test hybrid_step_test.cc)
 gaitcont_add_test(multi_phase_test multi_phase_test.cc)
 if(TARGET gaitcont_cli)

@@ -121,15 +121,18 @@ TEST(HybridStep, LocatedEventSatisfiesTheGuard) {
 // --- Failures ----------------------------------------------------------------------------------
 
 // Too slow under UVPDW: thetadot_H is driven to 0, where Eq. (42) is singular. The step size
-// collapses there; the step reports the singularity (not an integrator failure, no throw,
-// no NaN) at a time that both steppers agree on. Measured: both stop within ~1e-11 s.
+// collapses there; without the anticipation of the zero, the step reports the singularity
+// (not an integrator failure, no throw, no NaN) at a time that both steppers agree on.
+// Measured: both stop within ~1e-11 s.
 TEST(HybridStep, TooSlowUnderUvpdwReportsTheSingularity) {
   const TorsoBiped model(WithControl(Control::kUvpdw));
   const Section z(-0.2, 0.1, -0.1);  // thetadot_H = 0.2 at the start, and falling
   std::vector<double> times;
   for (const IntegrationMethod m : {IntegrationMethod::kDop853, IntegrationMethod::kDopri5}) {
     StepRecord r;
-    ASSERT_NO_THROW(r = SimulateStep(model, model.Embed(z), Options(1e-11, m))) << ToString(m);
+    IntegratorOptions o = Options(1e-11, m);
+    o.anticipate_failures = false;
+    ASSERT_NO_THROW(r = SimulateStep(model, model.Embed(z), o)) << ToString(m);
     EXPECT_EQ(r.outcome, StepOutcome::kControllerSingularity) << ToString(m) << ": " << r.message;
     EXPECT_GT(r.duration, 0.0);
     EXPECT_LT(r.duration, IntegratorOptions{}.max_time);
@@ -146,12 +149,15 @@ TEST(HybridStep, TooSlowUnderUvpdwReportsTheSingularity) {
 // A start whose thetadot_H crosses 0 inside an integrator step: the zero is located on the
 // dense output (found by scanning slow starts: thetadot1 = -thetadot2 = 0.5 crosses rather
 // than collapses); the located time converges with the tolerance.
+// Without the anticipation, which ends this step earlier.
 TEST(HybridStep, SingularityIsLocated) {
   const TorsoBiped model(WithControl(Control::kUvpdw));
   const Section z(-0.2, 0.5, -0.5);
   std::vector<double> times;
   for (const double rtol : {1e-11, 1e-13}) {
-    const StepRecord r = SimulateStep(model, model.Embed(z), Options(rtol));
+    IntegratorOptions o = Options(rtol);
+    o.anticipate_failures = false;
+    const StepRecord r = SimulateStep(model, model.Embed(z), o);
     ASSERT_EQ(r.outcome, StepOutcome::kControllerSingularity) << r.message;
     EXPECT_LT(std::abs(r.x_minus[2] - r.x_minus[3]), 1e-6);
     EXPECT_TRUE(AllFinite(r.x_minus));
@@ -159,6 +165,58 @@ TEST(HybridStep, SingularityIsLocated) {
   }
   EXPECT_NEAR(times[0], times[1], 1e-9);
   EXPECT_GT(times[0], 0.5);
+}
+
+// The same start with the anticipation of the zero (the default, sim/failure_approach.h): the
+// collapse is recognised while thetadot_H is still ~2e-3, a few microseconds before the
+// zero, with the same outcome and the value in the message. Measured (DOP853, DOPRI5):
+// 1397 and 1513 right-hand sides, against 2259 and 3002 to the step-size underflow.
+TEST(HybridStep, AnticipatesTheSingularityOfACollapsingStep) {
+  const TorsoBiped model(WithControl(Control::kUvpdw));
+  const Section z(-0.2, 0.1, -0.1);
+  for (const IntegrationMethod m : {IntegrationMethod::kDop853, IntegrationMethod::kDopri5}) {
+    IntegratorOptions located = Options(1e-11, m);
+    located.anticipate_failures = false;
+    const StepRecord full = SimulateStep(model, model.Embed(z), located);
+    const StepRecord r = SimulateStep(model, model.Embed(z), Options(1e-11, m));
+    ASSERT_EQ(r.outcome, StepOutcome::kControllerSingularity) << ToString(m) << ": " << r.message;
+    const double thH_dot = r.x_minus[2] - r.x_minus[3];
+    EXPECT_GT(thH_dot, 0.0) << ToString(m);
+    EXPECT_LT(thH_dot, 1e-2) << ToString(m);
+    EXPECT_NEAR(r.duration, full.duration, 1e-5) << ToString(m);
+    EXPECT_LT(r.rhs_evaluations, 0.7 * full.rhs_evaluations) << ToString(m);
+    EXPECT_NE(r.message.find("thetadot_H"), std::string::npos) << r.message;
+    EXPECT_NE(r.message.find(fmt::format("{:.6g}", r.duration)), std::string::npos) << r.message;
+    EXPECT_NE(r.message.find(fmt::format("anticipated: the failure function at {:.3g}", thH_dot)),
+              std::string::npos)
+        << r.message;
+  }
+}
+
+// A step that crawls stiffly into the singularity (psi = -0.2, R = 0.1: thetadot_H falls
+// linearly in time to 0 at t = 1.207 with the step size shrinking with it) ends with the
+// singularity after a few thousand right-hand sides rather than ~56,000 (~86,000 with the
+// variational equations). Measured: 6544 (12629 with the variational equations).
+TEST(HybridStep, AnticipatesTheSingularityOfAStiffCrawl) {
+  TorsoBipedParams p = WithControl(Control::kUvpdw);
+  p.psi = -0.2;
+  p.R = 0.1;
+  const TorsoBiped model(p);
+  const State x0 = model.Embed(Section(-0.4, 1.3, -0.4));
+  IntegratorOptions located = Options(1e-11);
+  located.anticipate_failures = false;
+  const StepRecord full = SimulateStep(model, x0, located);
+  ASSERT_EQ(full.outcome, StepOutcome::kControllerSingularity) << full.message;
+  EXPECT_GT(full.rhs_evaluations, 40000);
+  const StepRecord r = SimulateStep(model, x0, Options(1e-11));
+  ASSERT_EQ(r.outcome, StepOutcome::kControllerSingularity) << r.message;
+  EXPECT_LT(r.rhs_evaluations, 8000);
+  EXPECT_LT(r.duration, full.duration);
+  EXPECT_GT(r.duration, full.duration - 0.2);
+  Eigen::Matrix4d jacobian;
+  const StepRecord rj = SimulateStepWithJacobian(model, x0, Options(1e-11), &jacobian);
+  ASSERT_EQ(rj.outcome, StepOutcome::kControllerSingularity) << rj.message;
+  EXPECT_LT(rj.rhs_evaluations, 15000);
 }
 
 // A start on the singularity (thetadot_H = 0, where the flow is 0/0) fails at t = 0.

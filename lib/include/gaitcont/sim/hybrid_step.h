@@ -197,6 +197,12 @@ void FillRecord(const M& model, const typename M::State& x0, const typename M::S
       break;
     default:
       rec->message = fmt::format("{} at t = {:.6g}", model.FailureText(end.failure_index), end.t);
+      if (end.anticipated) {
+        rec->message += fmt::format(
+            " (anticipated: the failure function at {:.3g} and heading for 0 while the step "
+            "size collapsed)",
+            end.failure_value);
+      }
   }
 }
 
@@ -252,6 +258,8 @@ PhasedEnd RunPhases(const M& model, const typename System<PhaseModel<M>>::S& s0,
     const StanceEnd e = RunStanceWithMethod(phase, sys, s, o, extras, refine_step, at, s_end);
     total.outcome = e.outcome;
     total.failure_index = e.failure_index;
+    total.anticipated = e.anticipated;
+    total.failure_value = e.failure_value;
     total.t += e.t;
     total.steps += e.steps;
     total.rhs += e.rhs;

@@ -25,6 +25,10 @@ struct IntegratorOptions {
   // landed on it with one exact step of the stepper (not the interpolant).
   double event_time_tolerance = 1e-14;
   IntegrationMethod method = IntegrationMethod::kDop853;
+  // End a step early, with the failure's outcome, when the trend of a failure function's
+  // values over the accepted steps anticipates its zero while the integrator crawls towards
+  // it (sim/failure_approach.h); false integrates on until the zero or the step-size underflow.
+  bool anticipate_failures = true;
 
   // Returns false and a reason naming the field when an option is out of range.
   bool IsValid(std::string* why) const;

@@ -4,7 +4,10 @@
 //
 // Each integrator step is checked in the order of its named parts: the stepper's own
 // failure, an interrupt, non-finite states, then the first event inside the step (located on
-// the dense output), on which the loop lands with one exact step.
+// the dense output), on which the loop lands with one exact step; after a step without an
+// event, the time limit, then a failure whose zero is anticipated (sim/failure_approach.h:
+// the stiff or collapsing approach to a singular failure ends there, with that failure's
+// outcome, instead of after tens of thousands of right-hand sides).
 #pragma once
 
 #include <algorithm>
@@ -18,6 +21,7 @@
 
 #include "gaitcont/common/interrupt.h"
 #include "gaitcont/model/step_outcome.h"
+#include "gaitcont/sim/failure_approach.h"
 #include "gaitcont/sim/integrator_options.h"
 #include "gaitcont/sim/step_extras.h"
 
@@ -47,6 +51,9 @@ struct StanceEnd {
   double invariant_drift = 0.0;
   double min_monitor = std::numeric_limits<double>::infinity();
   long min_monitor_step = 0;
+  // For a failure ended early (its zero anticipated, not reached): the failure's value there.
+  bool anticipated = false;
+  double failure_value = 0.0;
 };
 
 // What ends the stance inside one integrator step.
@@ -109,6 +116,7 @@ class StanceLoop {
   // failed before the first step.
   bool FailedAtStart(const State& x0) {
     const std::array<double, F> fv = model_.FailureValues(x0);
+    for (int k = 0; k < F; ++k) approach_[k].Start(fv[k]);
     for (int k = 0; k < F; ++k) {
       if (fv[k] <= 0.0) {
         end_.outcome = model_.FailureOutcome(k);
@@ -142,7 +150,8 @@ class StanceLoop {
     }
     const double t0 = stepper_.t_prev(), t1 = stepper_.t();
     const State x = StateOf(s);
-    const StepEvent event = FirstEventIn(t0, t1, x);
+    const std::array<double, F> fv = model_.FailureValues(x);
+    const StepEvent event = FirstEventIn(t0, t1, x, fv);
     const long step_index = end_.steps;
     // Monitor minimum: at the step's end, or on the dense output in the refined steps.
     if (refine_step_ && (step_index == *refine_step_ || step_index == *refine_step_ + 1)) {
@@ -160,6 +169,22 @@ class StanceLoop {
     }
     if (t1 >= options_.max_time) {
       EndAtTimeLimit(t0, t1, s, s_end);
+      return true;
+    }
+    return options_.anticipate_failures && EndOnAnticipatedFailure(t1, fv, step_index, s, s_end);
+  }
+
+  // A failure whose zero the trend of its values anticipates ends the step where it stands.
+  bool EndOnAnticipatedFailure(double t1, const std::array<double, F>& fv, long step_index,
+                               const S& s, S* s_end) {
+    for (int k = 0; k < F; ++k) {
+      if (!approach_[k].Update(t1, fv[k], step_index)) continue;
+      end_.outcome = model_.FailureOutcome(k);
+      end_.failure_index = k;
+      end_.anticipated = true;
+      end_.failure_value = fv[k];
+      end_.t = t1;
+      *s_end = s;
       return true;
     }
     return false;
@@ -205,9 +230,8 @@ class StanceLoop {
   }
 
   // The first root in the step among the failures and the guard, x the state at t1.
-  StepEvent FirstEventIn(double t0, double t1, const State& x) {
+  StepEvent FirstEventIn(double t0, double t1, const State& x, const std::array<double, F>& fv) {
     StepEvent e;
-    const std::array<double, F> fv = model_.FailureValues(x);
     for (int k = 0; k < F; ++k) {
       if (fv[k] > 0.0) continue;
       const std::array<double, F> fv0 = model_.FailureValues(StateOf(stepper_.x_prev()));
@@ -317,6 +341,7 @@ class StanceLoop {
   double inv0_ = 0.0;
   double inv_scale_ = 1.0;
   double g_prev_ = 0.0;
+  std::array<FailureApproach, F> approach_{};
   S s_tmp_;
 };
 
