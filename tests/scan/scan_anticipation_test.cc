@@ -1,7 +1,9 @@
 // Steps ended early at an anticipated singular failure (sim/failure_approach.h) lose no gait:
-// the 61 x 51 (psi, R) design map of the benchmarks, scanned with and without the
-// anticipation, has the same gait at every cell that had one, and the anticipation spends
-// fewer right-hand sides on the cells without one.
+// the (psi, R) design map of the benchmarks, scanned with and without the anticipation, has
+// the same gait at every cell that had one. The fast suite scans every other line and cell
+// of the 61 x 51 map (31 x 26, ~5 s for both scans); scan_anticipation_full_test (label
+// slow) the whole map (~15-30 s; on 2026-12-18: 2059 gaits, bit-identical, no other cell's
+// status changed).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "gaitcont/io/specs.h"
 #include "gaitcont/models.h"
 #include "gaitcont/scan/scan.h"
 
@@ -45,6 +48,16 @@ int Col(const std::vector<std::string>& header, const std::string& name) {
   return 0;
 }
 
+#ifdef GAITCONT_FULL_MAP
+constexpr const char* kGrid = "psi=-0.2:0.1:61,R=0:0.5:51";
+constexpr std::size_t kCells = 61 * 51;
+constexpr long kMinGaits = 2000;
+#else
+constexpr const char* kGrid = "psi=-0.2:0.1:31,R=0:0.5:26";
+constexpr std::size_t kCells = 31 * 26;
+constexpr long kMinGaits = 500;
+#endif
+
 std::string Scan(bool anticipate) {
   auto map = MakeReturnMap("torso_biped");  // Table I
   IntegratorOptions io = map->integrator();
@@ -52,7 +65,7 @@ std::string Scan(bool anticipate) {
   io.anticipate_failures = anticipate;
   map->set_integrator(io);
   ScanOptions o;
-  o.grid = ParseGrid("psi=-0.2:0.1:61,R=0:0.5:51");
+  o.grid = ParseGrid(kGrid);
   o.threads = 1;
   const ScanResult r = RunScan(*map, o);
   EXPECT_TRUE(r.IsSolutionUsable());
@@ -63,7 +76,7 @@ TEST(ScanAnticipationTest, KeepsEveryGaitOfThePsiRDesignMap) {
   const auto before = Rows(Scan(false));
   const auto after = Rows(Scan(true));
   ASSERT_EQ(before.size(), after.size());
-  ASSERT_EQ(before.size(), 61u * 51u + 1u);
+  ASSERT_EQ(before.size(), kCells + 1);
   const auto& header = before[0];
   ASSERT_EQ(header, after[0]);
   const int status = Col(header, "status");
@@ -86,7 +99,7 @@ TEST(ScanAnticipationTest, KeepsEveryGaitOfThePsiRDesignMap) {
           << "cell " << b[0] << ", " << header[c];
     }
   }
-  EXPECT_GT(gaits, 1000);
+  EXPECT_GT(gaits, kMinGaits);
   std::cout << gaits << " gaits kept, " << found << " cells newly with a gait\n";
   for (const auto& [change, n] : relabelled) std::cout << "  " << n << " cells " << change << '\n';
 }
