@@ -6,13 +6,13 @@
 // with the failure's own outcome.
 //
 // Model-agnostic: it sees only the failure values at the ends of accepted steps. In the small
-// regime (the value below kSmall of its largest over the stance) it records the steps at
-// which the running minimum halves, and it anticipates the zero on kHalvings successive
-// halvings that show one of two approaches:
-//  - a stiff crawl: each halving takes at least kCrawlSteps accepted steps (the step size has
-//    collapsed against the failure's own time scale) and the rate of fall does not slow down
-//    (each halving's mean slope at least kSteadyRatio of the previous one): the value heads
-//    for 0 linearly in time (the step size shrinking with it) or faster;
+// regime (the value below kSmall of its largest over the stance) it records where it entered
+// that regime and the steps at which the running minimum halves from there, and it
+// anticipates the zero on kHalvings successive halvings that show one of two approaches:
+//  - a stiff crawl: each halving after the first takes at least kCrawlSteps accepted steps
+//    (the step size has collapsed against the failure's own time scale) and the rate of fall
+//    does not slow down (each halving's mean slope at least kSteadyRatio of the previous
+//    one): the value heads for 0 linearly in time (the step size shrinking with it) or faster;
 //  - a collapse: the rate of fall grows by at least kCollapseRatio per halving (a linear
 //    approach keeps it, a decay towards a positive value or towards 0 asymptotically halves
 //    it, the square-root approach of a 1/f vector field doubles it).
