@@ -185,6 +185,14 @@ void FillRecord(const M& model, const typename M::State& x0, const typename M::S
     rec->message = fmt::format("no heel strike within the time limit of {} s", end.t);
   } else if (end.outcome == StepOutcome::kNonFinite) {
     rec->message = fmt::format("the state became non-finite at t = {:.6g}", end.t);
+  } else if (end.outcome == StepOutcome::kIntegratorFailure &&
+             end.steps > internal::kMaxIntegrationSteps) {
+    // The whole step budget spent before the heel strike: the gait stalls, as a walker that
+    // creeps towards a standstill does; a physical end, named as the time limit's.
+    rec->outcome = StepOutcome::kNoHeelStrike;
+    rec->message =
+        fmt::format("no heel strike within {} integrator steps (t = {:.6g} s): the gait stalls",
+                    internal::kMaxIntegrationSteps, end.t);
   } else if (end.outcome == StepOutcome::kIntegratorFailure) {
     rec->message =
         fmt::format("the integrator gave up at t = {:.6g} after {} steps", end.t, end.steps);
@@ -192,6 +200,12 @@ void FillRecord(const M& model, const typename M::State& x0, const typename M::S
     rec->message = fmt::format("interrupted at t = {:.6g}", end.t);
   } else {
     rec->message = fmt::format("{} at t = {:.6g}", model.FailureText(end.failure_index), end.t);
+    if (end.anticipated) {
+      rec->message += fmt::format(
+          " (anticipated: the failure function at {:.3g} and heading for 0 while the step "
+          "size collapsed)",
+          end.failure_value);
+    }
   }
 }
 
@@ -247,6 +261,8 @@ PhasedEnd RunPhases(const M& model, const typename System<PhaseModel<M>>::S& s0,
     const StanceEnd e = RunStanceWithMethod(phase, sys, s, o, extras, refine_step, at, s_end);
     total.outcome = e.outcome;
     total.failure_index = e.failure_index;
+    total.anticipated = e.anticipated;
+    total.failure_value = e.failure_value;
     total.t += e.t;
     total.steps += e.steps;
     total.rhs += e.rhs;
