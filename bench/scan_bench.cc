@@ -38,27 +38,12 @@ long CountOk(const std::string& csv) {
   return ok;
 }
 
-void BM_GaitMap61x51(benchmark::State& state) {
-  auto map = SeedMap();
-  ScanOptions o;
-  o.grid = ParseGrid("psi=-0.2:0.1:61,R=0:0.5:51");
-  o.threads = static_cast<int>(state.range(0));
-  long ok = 0;
-  for (auto _ : state) {
-    const ScanResult r = RunScan(*map, o);
-    ok = CountOk(r.csv);
-    benchmark::DoNotOptimize(r.csv.data());
-  }
-  Report(state, o.grid.size(), ok, o.threads);
-}
-BENCHMARK(BM_GaitMap61x51)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
-
-// The same map with steps integrated on into a singular failure's zero (no anticipation,
-// sim/failure_approach.h): what ending them early buys.
-void BM_GaitMap61x51NoAnticipation(benchmark::State& state) {
+// The 61 x 51 (psi, R) map of the seed walker on state.range(0) threads, with or without the
+// anticipation of singular failures (sim/failure_approach.h).
+void GaitMap61x51(benchmark::State& state, bool anticipate) {
   auto map = SeedMap();
   IntegratorOptions io = map->integrator();
-  io.anticipate_failures = false;
+  io.anticipate_failures = anticipate;
   map->set_integrator(io);
   ScanOptions o;
   o.grid = ParseGrid("psi=-0.2:0.1:61,R=0:0.5:51");
@@ -71,6 +56,13 @@ void BM_GaitMap61x51NoAnticipation(benchmark::State& state) {
   }
   Report(state, o.grid.size(), ok, o.threads);
 }
+
+void BM_GaitMap61x51(benchmark::State& state) { GaitMap61x51(state, true); }
+BENCHMARK(BM_GaitMap61x51)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+
+// The same map with steps integrated on into a singular failure's zero: what ending them
+// early buys.
+void BM_GaitMap61x51NoAnticipation(benchmark::State& state) { GaitMap61x51(state, false); }
 BENCHMARK(BM_GaitMap61x51NoAnticipation)
     ->Arg(1)
     ->Arg(2)

@@ -17,6 +17,8 @@
 #include "gaitcont/models.h"
 #include "gaitcont/scan/scan.h"
 
+#include "scan/csv_rows.h"
+
 namespace gaitcont {
 namespace {
 
@@ -25,28 +27,8 @@ namespace {
 // to a few times the residual tolerance.
 constexpr double kSameGait = 1e-9;
 
-std::vector<std::vector<std::string>> Rows(const std::string& csv) {
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream in(csv);
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream ls(line);
-    std::string cell;
-    while (std::getline(ls, cell, ',')) cells.push_back(cell);
-    if (!line.empty() && line.back() == ',') cells.emplace_back();
-    rows.push_back(cells);
-  }
-  return rows;
-}
-
-int Col(const std::vector<std::string>& header, const std::string& name) {
-  for (std::size_t i = 0; i < header.size(); ++i) {
-    if (header[i] == name) return static_cast<int>(i);
-  }
-  ADD_FAILURE() << "no column " << name;
-  return 0;
-}
+using ::gaitcont::testing::Col;
+using ::gaitcont::testing::Rows;
 
 #ifdef GAITCONT_FULL_MAP
 constexpr const char* kGrid = "psi=-0.2:0.1:61,R=0:0.5:51";

@@ -14,28 +14,13 @@
 #include "gaitcont/scan/scan.h"
 #include "gaitcont/studies/fig10_study.h"
 
+#include "scan/csv_rows.h"
+
 namespace gaitcont {
 namespace {
 
-std::vector<std::vector<std::string>> Rows(const std::string& csv) {
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream in(csv);
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream ls(line);
-    std::string cell;
-    while (std::getline(ls, cell, ',')) cells.push_back(cell);
-    if (!line.empty() && line.back() == ',') cells.emplace_back();
-    rows.push_back(cells);
-  }
-  return rows;
-}
-
-int Col(const std::vector<std::string>& h, const std::string& name) {
-  const auto it = std::find(h.begin(), h.end(), name);
-  return it == h.end() ? -1 : static_cast<int>(it - h.begin());
-}
+using ::gaitcont::testing::Col;
+using ::gaitcont::testing::Rows;
 
 // The speed of a branch (points sorted by parameter, one gait per parameter: the study stops
 // at folds) at psi, by linear interpolation between its neighbouring points.

@@ -21,6 +21,8 @@
 #include "gaitcont/io/specs.h"
 #include "gaitcont/models.h"
 
+#include "scan/csv_rows.h"
+
 namespace gaitcont {
 namespace {
 
@@ -36,34 +38,8 @@ constexpr double kSameGait = 1e-10;
 // A small map around Table I (psi = 0, R = 0.3): 3 lines of 4 points.
 Grid SmallGrid() { return ParseGrid("psi=-0.04:0.04:3,R=0.25:0.4:4"); }
 
-std::vector<std::vector<std::string>> Rows(const std::string& csv) {
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream in(csv);
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::string cell;
-    for (char c : line) {
-      if (c == ',') {
-        cells.push_back(cell);
-        cell.clear();
-      } else {
-        cell += c;
-      }
-    }
-    cells.push_back(cell);
-    rows.push_back(cells);
-  }
-  return rows;
-}
-
-int Col(const std::vector<std::string>& header, const std::string& name) {
-  for (std::size_t i = 0; i < header.size(); ++i) {
-    if (header[i] == name) return static_cast<int>(i);
-  }
-  ADD_FAILURE() << "no column " << name;
-  return 0;
-}
+using ::gaitcont::testing::Col;
+using ::gaitcont::testing::Rows;
 
 std::unique_ptr<ReturnMap> SeedMap() {
   auto map = MakeReturnMap("torso_biped");
