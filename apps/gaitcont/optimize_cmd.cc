@@ -85,16 +85,12 @@ Command AddOptimizeCommand(CLI::App& app) {
             const std::vector<std::string> names =
                 a.vars.empty() ? std::vector<std::string>{} : ParseNameList(a.vars, "--vars");
             CheckParameterNames(*map, names, "--vars");
-            if (names.empty() && map->design_variables().empty()) {
-              throw std::invalid_argument(fmt::format(
-                  "--vars: model {} proposes no design variables: name them", map->model_name()));
-            }
             options.min_monitor = a.min_monitor;
             options.variables =
                 ResolveVariables(*map, names,
                                  a.bounds.empty() ? std::vector<OptimizationVariable>{}
                                                   : ParseBounds(a.bounds, "--bounds"),
-                                 "--bounds");
+                                 "--vars", "--bounds");
             CheckVariables(*map, options.variables, "--bounds");
             options.optimizer.algorithm = WithFlag(
                 "--algorithm", [&] { return OptimizationAlgorithmFromString(a.algorithm); });

@@ -87,11 +87,7 @@ void BindOptimize(py::module_& m) {
         const std::vector<std::string> names =
             vars.is_none() ? std::vector<std::string>{} : Names(vars);
         CheckParameterNames(map, names, "vars");
-        if (names.empty() && map.design_variables().empty()) {
-          throw std::invalid_argument(fmt::format(
-              "vars: model {} proposes no design variables: name them", map.model_name()));
-        }
-        o.variables = ResolveVariables(map, names, Bounds(bounds), "bounds");
+        o.variables = ResolveVariables(map, names, Bounds(bounds), "vars", "bounds");
         CheckVariables(map, o.variables, "bounds");
         o.optimizer.algorithm = OptimizationAlgorithmFromString(algorithm);
         o.optimizer.polish = polish;

@@ -17,7 +17,6 @@
 
 #include "continuation/toy_maps.h"
 #include "gaitcont/continuation/bifurcation_curve.h"
-#include "gaitcont/sim/stance_loop.h"
 
 namespace gaitcont {
 namespace {
@@ -94,9 +93,9 @@ TEST(BifurcationCurveTest, FoldCurveOfTheHenonMapIsItsClosedForm) {
   }
 }
 
-TEST(BifurcationCurveTest, AnIntegratorOutOfStepsEndsTheCurveAsNoHeelStrike) {
-  // The fold curve of the Henon map where the "walker" stalls for b > 0.4: the step there
-  // uses the integrator's whole step budget, the curve ends as a stall, no_heel_strike.
+TEST(BifurcationCurveTest, AStallEndsTheCurveAsNoHeelStrike) {
+  // The fold curve of the Henon map where the "walker" stalls for b > 0.4: the curve ends
+  // physically, named by the step's outcome.
   const double b0 = 0.3, a0 = -(1 - b0) * (1 - b0) / 4;
   ToyMap map(
       2,
@@ -110,9 +109,8 @@ TEST(BifurcationCurveTest, AnIntegratorOutOfStepsEndsTheCurveAsNoHeelStrike) {
       },
       ToyParams{a0, b0},
       [](const SectionVector&, const ToyParams& q) {
-        return q.c > 0.4 ? StepOutcome::kIntegratorFailure : StepOutcome::kHeelStrike;
+        return q.c > 0.4 ? StepOutcome::kNoHeelStrike : StepOutcome::kHeelStrike;
       });
-  map.set_failure_steps(internal::kMaxIntegrationSteps + 1);
   CurveStart s{a0, Vec({2 / (1 - b0), b0 * 2 / (1 - b0)})};
   const CurveSummary c = ContinueBifurcationCurve(map, s, Options(CurveKind::kFold, 0.0, 0.6));
   ASSERT_TRUE(c.IsSolutionUsable()) << c.FullReport();
@@ -121,7 +119,8 @@ TEST(BifurcationCurveTest, AnIntegratorOutOfStepsEndsTheCurveAsNoHeelStrike) {
       c.forward.termination == CurveTermination::kPhysicalEnd ? c.forward : c.backward;
   EXPECT_EQ(e.termination, CurveTermination::kPhysicalEnd) << c.FullReport();
   EXPECT_EQ(e.outcome, StepOutcome::kNoHeelStrike) << c.FullReport();
-  EXPECT_NE(e.message.find("the gait stalls"), std::string::npos) << c.FullReport();
+  EXPECT_NE(e.message.find("outside the toy map's viable region"), std::string::npos)
+      << c.FullReport();
   for (const CurvePoint& p : c.points) EXPECT_LE(p.p2, 0.4);
 }
 

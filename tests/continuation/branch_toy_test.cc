@@ -288,24 +288,29 @@ TEST(PhysicalEndTest, EachOutcomeNamesItsEvent) {
   EXPECT_NEAR(b.points.back().parameter, 1.0, kLocationTolerance);
 }
 
-TEST(PhysicalEndTest, AnIntegratorOutOfStepsIsAStallNamedNoHeelStrike) {
-  // The integrator's whole step budget used before the heel strike: the gait stalls.
-  auto stalled = FallingMap(0.0, StepOutcome::kIntegratorFailure);
-  stalled.set_failure_steps(internal::kMaxIntegrationSteps + 1);
+TEST(PhysicalEndTest, AStallIsAPhysicalEndAndAnIntegratorFailureIsNot) {
+  // A stall (no heel strike: the gait slows down without bound) ends the branch physically,
+  // named by its outcome; the step record names it so where it is made, also when the
+  // integrator's step budget ran out (HybridStep.AStepOutOfIntegratorStepsIsAStall).
+  const auto stalled = FallingMap(0.0, StepOutcome::kNoHeelStrike);
   const BranchSummary b = ContinueBranch(stalled, Options(0.0, 2.0, Vec({0.0})));
   EXPECT_EQ(b.termination, BranchTermination::kPhysicalEnd) << b.FullReport();
   ASSERT_FALSE(b.events.empty());
   EXPECT_EQ(EventName(b.events.back()), "no_heel_strike") << b.FullReport();
   EXPECT_EQ(b.events.back().outcome, StepOutcome::kNoHeelStrike);
-  EXPECT_THAT(b.events.back().message, HasSubstr("the gait stalls"));
+  EXPECT_THAT(b.events.back().message, HasSubstr("outside the toy map's viable region"));
   EXPECT_NEAR(b.events.back().parameter, 1.0, kLocationTolerance);
   EXPECT_THAT(b.BriefReport(), HasSubstr("ends: not_run / no_heel_strike"));
-  // Any other integrator failure stays a numerical end.
-  auto failed = FallingMap(0.0, StepOutcome::kIntegratorFailure);
-  failed.set_failure_steps(10);
-  const BranchSummary f = ContinueBranch(failed, Options(0.0, 2.0, Vec({0.0})));
-  EXPECT_EQ(f.termination, BranchTermination::kStepFailed) << f.FullReport();
-  EXPECT_EQ(f.events.back().type, BranchEventType::kEnd);
+  // An integrator failure is a numerical end, whatever its step count: the continuation
+  // does not rename outcomes.
+  for (const long steps : {10L, internal::kMaxIntegrationSteps + 1}) {
+    auto failed = FallingMap(0.0, StepOutcome::kIntegratorFailure);
+    failed.set_failure_steps(steps);
+    const BranchSummary f = ContinueBranch(failed, Options(0.0, 2.0, Vec({0.0})));
+    EXPECT_EQ(f.termination, BranchTermination::kStepFailed) << f.FullReport();
+    EXPECT_EQ(f.events.back().type, BranchEventType::kEnd);
+    EXPECT_EQ(f.events.back().outcome, StepOutcome::kIntegratorFailure);
+  }
 }
 
 TEST(DegenerateGaitTest, AGaitStandingStillEndsTheBranch) {

@@ -433,13 +433,22 @@ TEST(OptimizationVariablesTest, ResolvesDefaultsAndRefusesWhatIsMissing) {
   // A model that proposes none: every name needs its bounds.
   const auto wheel = MakeReturnMap("simplest_walker");
   try {
-    (void)ResolveVariables(*wheel, {"gamma"}, {}, "--bounds");
+    (void)ResolveVariables(*wheel, {"gamma"}, {}, "--vars", "--bounds");
     ADD_FAILURE();
   } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("--bounds: no bounds for 'gamma'"));
     EXPECT_THAT(e.what(), HasSubstr("simplest_walker proposes bounds for none"));
   }
+  // ... and no names at all is refused naming the names' field.
   try {
-    (void)ResolveVariables(*map, {"psi"}, ParseBounds("R=0:0.4", "--bounds"), "--bounds");
+    (void)ResolveVariables(*wheel, {}, {}, "--vars", "--bounds");
+    ADD_FAILURE();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(),
+                HasSubstr("--vars: none given, and simplest_walker proposes no design variables"));
+  }
+  try {
+    (void)ResolveVariables(*map, {"psi"}, ParseBounds("R=0:0.4", "--bounds"), "--vars", "--bounds");
     ADD_FAILURE();
   } catch (const std::invalid_argument& e) {
     EXPECT_THAT(e.what(), HasSubstr("'R' is not among the optimised variables"));

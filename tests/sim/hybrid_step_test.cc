@@ -283,6 +283,32 @@ TEST(HybridStep, TimeLimitEndsTheStepAtTheLimit) {
   }
 }
 
+// A step that spends the integrator's whole step budget before the heel strike is the same
+// stall as one that reaches the time limit: the record names it no_heel_strike where it is
+// made, for every caller (scan, simulate, continuation). Any other integrator failure stays
+// numerical. (Spending the budget for real takes 200,000 steps; the record is made from the
+// stance's end as the loop leaves it.)
+TEST(HybridStep, AStepOutOfIntegratorStepsIsAStall) {
+  const TorsoBiped model{TorsoBipedParams{}};
+  const State x0 = model.Embed(model.DefaultStart());
+  internal::StanceEnd end;
+  end.outcome = StepOutcome::kIntegratorFailure;
+  end.t = 7.5;
+  end.steps = internal::kMaxIntegrationSteps + 1;
+  StepRecord stalled;
+  internal::FillRecord(model, x0, x0, end, &stalled);
+  EXPECT_EQ(stalled.outcome, StepOutcome::kNoHeelStrike);
+  EXPECT_TRUE(stalled.outcome.physical());
+  EXPECT_EQ(stalled.message,
+            "no heel strike within 200000 integrator steps (t = 7.5 s): the gait "
+            "stalls");
+  end.steps = 10;
+  StepRecord failed;
+  internal::FillRecord(model, x0, x0, end, &failed);
+  EXPECT_EQ(failed.outcome, StepOutcome::kIntegratorFailure);
+  EXPECT_EQ(failed.message, "the integrator gave up at t = 7.5 after 10 steps");
+}
+
 // A non-finite start is a reported outcome, not a crash or an exception.
 TEST(HybridStep, NonFiniteStartIsReported) {
   const TorsoBiped model{TorsoBipedParams{}};

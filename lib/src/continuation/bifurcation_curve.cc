@@ -14,7 +14,6 @@
 #include <stdexcept>
 #include <utility>
 
-#include "failure_name.h"
 #include "gaitcont/common/interrupt.h"
 #include "gaitcont/model/parameter.h"
 
@@ -74,7 +73,8 @@ class Curve {
     *rec = work_->EvaluateWithJacobian(u.head(n_), &J);
     ++evaluations_;
     if (!rec->ok()) {
-      failure_outcome_ = internal::NamedOutcome(*rec, &failure_message_);
+      failure_outcome_ = rec->outcome;
+      failure_message_ = rec->message;
       parameters_refused_ = false;
       return false;
     }

@@ -2,7 +2,6 @@
 // dF/dq = sigma dP/dp by central differences, the branch tangent, the multipliers and test
 // functions of a point, the first gait, and the gait figures of a point.
 #include "continuer.h"
-#include "failure_name.h"
 
 #include <fmt/format.h>
 
@@ -105,11 +104,10 @@ bool Continuer::Evaluate(const BVec& y, Point* pt, Failure* f, bool with_dp) {
   }
   pt->has_dp = with_dp;
   if (!pt->record.ok()) {
-    std::string why;
     f->kind = Failure::kStep;
-    f->outcome = NamedOutcome(pt->record, &why);
+    f->outcome = pt->record.outcome;
     f->message = fmt::format("{} at {} = {}: {}", ToString(f->outcome), o_.parameter,
-                             FormatDouble(pt->p), why);
+                             FormatDouble(pt->p), pt->record.message);
     return false;
   }
   pt->F = pt->record.z_next - y.head(n_);
@@ -130,10 +128,9 @@ bool Continuer::Plain(const SectionVector& z, double p, SectionVector* out, Fail
   if (input_work != nullptr) *input_work = r.input_work;
   ++summary_->map_evaluations;
   if (!r.ok()) {
-    std::string why;
     f->kind = Failure::kStep;
-    f->outcome = NamedOutcome(r, &why);
-    f->message = fmt::format("a finite-difference step in {} failed: {}", o_.parameter, why);
+    f->outcome = r.outcome;
+    f->message = fmt::format("a finite-difference step in {} failed: {}", o_.parameter, r.message);
     return false;
   }
   *out = r.z_next;

@@ -68,7 +68,8 @@ double ObjectiveOf(GaitObjective objective, const GaitResult& g) {
   return g.figures.speed;
 }
 
-// The gait optimiser's evaluator: parameters -> gait -> objective and constraints.
+// The gait optimiser's evaluator: parameters -> gait -> objective and constraints. Its options
+// have the model's defaults filled in (OptimizeGait does that).
 class GaitEvaluator {
  public:
   GaitEvaluator(const ReturnMap& map, const GaitOptimizationOptions& options,
@@ -77,7 +78,7 @@ class GaitEvaluator {
         options_(options),
         summary_(summary),
         cache_(options.cache_size),
-        min_monitor_(options.min_monitor.value_or(map.monitor().threshold)),
+        min_monitor_(*options.min_monitor),
         use_monitor_(std::isfinite(min_monitor_)),
         monitor_(map.monitor().name) {}
 
@@ -333,14 +334,7 @@ GaitOptimizationSummary OptimizeGait(const ReturnMap& map,
   if (!options_given.IsValid(&why)) throw std::invalid_argument(why);
   // The model's defaults for what the options leave unset.
   GaitOptimizationOptions options = options_given;
-  if (options.variables.empty()) {
-    options.variables = DesignVariablesOf(map);
-    if (options.variables.empty()) {
-      throw std::invalid_argument(fmt::format(
-          "variables: none given, and {} proposes no design variables: name them with bounds",
-          map.model_name()));
-    }
-  }
+  if (options.variables.empty()) options.variables = ResolveVariables(map, {}, {});
   if (!options.min_monitor) options.min_monitor = map.monitor().threshold;
   CheckVariables(map, options.variables);
   const Clock::time_point t0 = Clock::now();

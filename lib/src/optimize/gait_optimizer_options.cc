@@ -83,10 +83,16 @@ std::vector<OptimizationVariable> DesignVariablesOf(const ReturnMap& map) {
 std::vector<OptimizationVariable> ResolveVariables(const ReturnMap& map,
                                                    const std::vector<std::string>& names_given,
                                                    const std::vector<OptimizationVariable>& bounds,
+                                                   std::string_view names_field,
                                                    std::string_view bounds_field) {
   const auto defaults = DesignVariablesOf(map);
   std::vector<std::string> names = names_given;
   if (names.empty()) {
+    if (defaults.empty()) {
+      throw std::invalid_argument(
+          fmt::format("{}: none given, and {} proposes no design variables: name them with bounds",
+                      names_field, map.model_name()));
+    }
     for (const auto& d : defaults) names.push_back(d.name);
   }
   for (const auto& b : bounds) {

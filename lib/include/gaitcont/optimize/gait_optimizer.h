@@ -174,10 +174,12 @@ std::vector<OptimizationVariable> DesignVariablesOf(const ReturnMap& map);
 
 // The variables of `names` in that order (none: the model's design variables), bounds from
 // `bounds` (which may name only variables of `names`) or else from the model's design
-// variables; a name with neither is an error naming `bounds_field`.
+// variables. Throws std::invalid_argument naming `names_field` when no names are given and
+// the model proposes no design variables, and naming `bounds_field` for a name with no bounds.
 std::vector<OptimizationVariable> ResolveVariables(const ReturnMap& map,
                                                    const std::vector<std::string>& names,
                                                    const std::vector<OptimizationVariable>& bounds,
+                                                   std::string_view names_field = "variables",
                                                    std::string_view bounds_field = "bounds");
 
 }  // namespace gaitcont
