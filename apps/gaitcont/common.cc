@@ -31,6 +31,9 @@ void ModelOptions::Add(CLI::App* app) {
   app->add_option("--atol", atol, "Absolute tolerance of the integrator")->capture_default_str();
   app->add_option("--integrator", method, "Integration method: dop853 or dopri5 (Boost.Odeint)")
       ->capture_default_str();
+  app->add_flag("--no-anticipation", no_anticipation,
+                "Integrate a failing step to the failure's zero instead of ending it once the "
+                "approach is recognised (slower; for checking a result)");
 }
 
 std::unique_ptr<ReturnMap> ModelOptions::Build() const {
@@ -57,6 +60,7 @@ std::unique_ptr<ReturnMap> ModelOptions::Build() const {
   io.rtol = rtol;
   io.atol = atol;
   io.method = WithFlag("--integrator", [&] { return IntegrationMethodFromString(method); });
+  io.anticipate_failures = !no_anticipation;
   try {
     map->set_integrator(io);
   } catch (const std::invalid_argument& e) {

@@ -39,6 +39,7 @@ struct ModelOptions {
   double rtol = IntegratorOptions{}.rtol;
   double atol = IntegratorOptions{}.atol;
   std::string method = "dop853";
+  bool no_anticipation = false;
 
   void Add(CLI::App* app);
   // The model's return map with the file's and --set's parameters; throws invalid_argument.

@@ -238,6 +238,20 @@ TEST(ScanTest, ResumedRunEqualsAnUninterruptedOneAndDoesNotRecompute) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("other arguments"), std::string::npos) << e.what();
   }
+  // The same grid with failures integrated to their zero (not anticipated) is another run too:
+  // its failing cells may read otherwise.
+  {
+    auto plain = SeedMap();
+    IntegratorOptions io = plain->integrator();
+    io.anticipate_failures = false;
+    plain->set_integrator(io);
+    try {
+      (void)RunScan(*plain, o);
+      ADD_FAILURE() << "a checkpoint made with anticipated failures was resumed without them";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("other arguments"), std::string::npos) << e.what();
+    }
+  }
   other.fresh = true;
   other.stop_after_lines = 1;
   const ScanResult fresh = RunScan(*map, other);

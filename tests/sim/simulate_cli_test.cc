@@ -20,6 +20,7 @@ namespace {
 
 using testing::CliResult;
 using ::testing::HasSubstr;
+using ::testing::Not;
 using testing::RunCli;
 using testing::TableOneFile;
 using testing::TempDir;
@@ -94,6 +95,14 @@ TEST(SimulateCli, TooSlowStartExitsThreeWithTheOutcome) {
   EXPECT_THAT(r.out, HasSubstr("singularity"));
   EXPECT_THAT(r.out, HasSubstr("FAILED at step 1"));
   EXPECT_THAT(r.out, HasSubstr("thetadot_H reached 0"));
+  // The step's collapse towards the singularity is recognised and the step ended there ...
+  EXPECT_THAT(r.out, HasSubstr("(anticipated: the failure function at"));
+  // ... unless asked to integrate on to the zero itself: the same failure, later.
+  const CliResult plain = RunCli("simulate --params " + TableOneFile() +
+                                 " --steps 3 --initial=-0.2,0.1,-0.1 --no-anticipation");
+  EXPECT_EQ(plain.exit_code, 3) << plain.out;
+  EXPECT_THAT(plain.out, HasSubstr("thetadot_H reached 0"));
+  EXPECT_THAT(plain.out, Not(HasSubstr("anticipated")));
 }
 
 TEST(SimulateCli, BadSetExitsTwoNamingTheField) {

@@ -180,8 +180,11 @@ std::string ScanSetup::Signature() const {
     s += fmt::format("{}={}\n", p.name, Num(m.GetParameter(p.name)));
   for (const auto& c : m.choice_info()) s += fmt::format("{}={}\n", c.name, m.GetChoice(c.name));
   const IntegratorOptions& io = m.integrator();
-  s += fmt::format("integrator={} rtol={} atol={} max_time={} event_tol={}\n", ToString(io.method),
+  s += fmt::format("integrator={} rtol={} atol={} max_time={} event_tol={}", ToString(io.method),
                    io.rtol, io.atol, io.max_time, io.event_time_tolerance);
+  // Named only when off, so that checkpoints written before the switch existed still resume.
+  if (!io.anticipate_failures) s += " anticipate_failures=0";
+  s += '\n';
   const FixedPointOptions& f = options_.gait.fixed_point;
   s += fmt::format(
       "solver={} jacobian={} warmup={} warmup_tol={} max_iter={} residual_tol={} fd_step={} "
