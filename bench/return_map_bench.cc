@@ -7,6 +7,7 @@
 #include "gaitcont/models.h"
 #include "gaitcont/poincare/gait.h"
 #include "gaitcont/poincare/model_return_map.h"
+#include "gaitcont/poincare/walk.h"
 
 namespace {
 
@@ -67,6 +68,32 @@ void BM_ReturnMap_OdeintDopri5(benchmark::State& s) {
   ReturnMapAt(s, IntegrationMethod::kDopri5, s.range(0) == 10 ? 1e-10 : 1e-11);
 }
 BENCHMARK(BM_ReturnMap_OdeintDopri5)->Arg(10)->Arg(11)->Unit(benchmark::kMicrosecond);
+
+// `simulate`'s work per step, at the solvers' default rtol 1e-11 (compare with
+// BM_ReturnMap_Dop853/11): 20 steps from the Table I fixed point, without a trajectory
+// (Arg 0: the per-step table) and with one sampled every 0.01 s into a sink that keeps
+// nothing (Arg 1: what --csv adds besides writing the text).
+void BM_WalkPerStep(benchmark::State& state) {
+  auto map = MakeReturnMap("torso_biped");
+  const SectionVector z = TableOneFixedPoint(*map);
+  WalkOptions o;
+  o.steps = 20;
+  long rows = 0;
+  const TrajectorySink sink = [&rows](double, const std::vector<double>& row) {
+    benchmark::DoNotOptimize(row.data());
+    ++rows;
+  };
+  long rhs = 0;
+  for (auto _ : state) {
+    const WalkResult w = Walk(*map, z, o, state.range(0) == 1 ? &sink : nullptr);
+    rhs = 0;
+    for (const StepRecord& r : w.steps) rhs += r.rhs_evaluations;
+    benchmark::DoNotOptimize(w.total_time);
+  }
+  state.SetItemsProcessed(state.iterations() * o.steps);
+  state.counters["rhs_per_step"] = static_cast<double>(rhs) / o.steps;
+}
+BENCHMARK(BM_WalkPerStep)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 void BM_ReturnMapWithJacobian(benchmark::State& state) {
   auto map = MakeReturnMap("torso_biped");

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <optional>
@@ -130,6 +131,39 @@ TEST(TorsoBipedStance, StanceFlowAgreesWithTheReferenceToRoundOff) {
     }
   }
   EXPECT_GT(compared, 900);
+}
+
+// The invariant the stance loop tracks (Eq. 41), expanded from the two sincos of StanceFlow,
+// against the one composed from Energy (Eq. 20, mass matrix and potential) and CenterOfMass
+// (Eq. 33): the same sums in another order, so equal to round-off (1e-12 of the terms'
+// size, E and M g tan(phi) X_g both O(100) J here).
+TEST(TorsoBipedStance, StanceInvariantAgreesWithTheEnergyToRoundOff) {
+  std::vector<TorsoBipedParams> sets(4);
+  sets[1].psi = 0.37;
+  sets[1].gamma = 0.05;
+  sets[2].control = Control::kPassive;
+  sets[3].R = 0.0;
+  sets[3].phi = 0.2;
+  std::uint64_t seed = 777;
+  auto uniform = [&seed](double lo, double hi) {
+    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * static_cast<double>(seed >> 11) * 0x1.0p-53;
+  };
+  for (const auto& p : sets) {
+    const torso_biped::StanceConstants k(p);
+    for (int i = 0; i < 200; ++i) {
+      const torso_biped::Vec4<double> x(uniform(-1.5, 1.5), uniform(-1.5, 1.5), uniform(-3, 3),
+                                        uniform(-3, 3));
+      const double energy = torso_biped::Energy(p, x);
+      const double work = p.control == Control::kPassive
+                              ? 0.0
+                              : p.total_mass() * p.g * std::tan(p.phi) *
+                                    torso_biped::CenterOfMass(p, x[0], x[1])[0];
+      const double scale = std::max({1.0, std::abs(energy), std::abs(work)});
+      EXPECT_NEAR(torso_biped::StanceInvariant(k, x), energy - work, 1e-12 * scale)
+          << "x = " << x.transpose() << ", psi = " << p.psi << ", R = " << p.R;
+    }
+  }
 }
 
 TEST(TorsoBipedStance, PassiveStanceConservesEnergy) {

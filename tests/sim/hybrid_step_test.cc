@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "gaitcont/model/kneed_walker.h"
+#include "gaitcont/model/rimless_wheel.h"
 #include "gaitcont/model/torso_biped_model.h"
 #include "model/test_util.h"
 
@@ -307,6 +309,69 @@ TEST(HybridStep, AStepOutOfIntegratorStepsIsAStall) {
   internal::FillRecord(model, x0, x0, end, &failed);
   EXPECT_EQ(failed.outcome, StepOutcome::kIntegratorFailure);
   EXPECT_EQ(failed.message, "the integrator gave up at t = 7.5 after 10 steps");
+}
+
+// --- The monitor's refined minimum -------------------------------------------------------------
+
+// The minimum of the monitor over a step, as refine_monitor_min finds it on the dense output,
+// against a brute-force search: the monitor sampled every 2e-5 s (the sampler reads the same
+// dense output). The sampled minimum lies above the true one by at most |m''| dt^2 / 8
+// (|m''| < 100 here: 5e-9) and Brent's 40-bit search finds the true one to ~1e-12, so the two
+// agree to 1e-8, and the refined value is never above the sampled one by more than round-off.
+// The step's other results do not move. `interior`: the minimum lies inside the stance,
+// between integrator steps, where the step ends alone miss it by more than 1e-6.
+template <class M>
+void ExpectRefinedMinimumIsTheTrueOne(const M& model, const typename M::State& x0, bool interior) {
+  using X = typename M::State;
+  struct Fine {
+    const M* model;
+    double dt = 2e-5, t_next = 0.0;
+    double min = std::numeric_limits<double>::infinity();
+    double next() const { return t_next; }
+    void operator()(double, const X& x) {
+      min = std::min(min, model->Monitor(x));
+      t_next += dt;
+    }
+  } fine{&model};
+  StepExtras refined;
+  refined.refine_monitor_min = true;
+  const StepRecord plain = SimulateStep(model, x0, Options(1e-11));
+  const StepRecord r = SimulateStep(model, x0, Options(1e-11), refined, &fine);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_LE(r.min_monitor, fine.min + 1e-14);
+  EXPECT_LE(r.min_monitor, plain.min_monitor);
+  if (interior) {
+    EXPECT_NEAR(r.min_monitor, fine.min, 1e-8);
+    EXPECT_LT(r.min_monitor, plain.min_monitor - 1e-6);
+  } else {
+    // At the step's end: the step ends have it (the search on the last step's dense output
+    // may land a little lower, within its interpolation error), the samples not quite.
+    EXPECT_NEAR(r.min_monitor, plain.min_monitor, 1e-9);
+    EXPECT_LT(r.min_monitor, fine.min);
+  }
+  EXPECT_EQ(r.duration, plain.duration);
+  EXPECT_EQ(r.x_plus, plain.x_plus);
+}
+
+TEST(HybridStep, RefinedMonitorMinimumIsTheTrueMinimumOfTheStep) {
+  // The seed walker from its default start: thetadot_H is smallest at the heel strike.
+  const TorsoBiped biped{TorsoBipedParams{}};
+  {
+    SCOPED_TRACE("torso_biped");
+    ExpectRefinedMinimumIsTheTrueOne(biped, biped.Embed(biped.DefaultStart()), false);
+  }
+  // The rimless wheel vaults over its spoke: slowest mid-stance, at the top.
+  const RimlessWheel wheel{RimlessWheelParams{}};
+  {
+    SCOPED_TRACE("rimless_wheel");
+    ExpectRefinedMinimumIsTheTrueOne(wheel, wheel.Embed(wheel.DefaultStart()), true);
+  }
+  // Two phases (free knee, locked knee), each searched; slowest inside the first.
+  const KneedWalker kneed{KneedWalkerParams{}};
+  {
+    SCOPED_TRACE("kneed_walker");
+    ExpectRefinedMinimumIsTheTrueOne(kneed, kneed.Embed(kneed.DefaultStart()), true);
+  }
 }
 
 // A non-finite start is a reported outcome, not a crash or an exception.

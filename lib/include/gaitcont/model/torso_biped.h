@@ -249,6 +249,27 @@ struct StanceConstants {
   double sin_psi = 0.0, cos_psi = 1.0;
 };
 
+// The sines and cosines of the stance's angles and of their differences, from two sincos: of
+// the half angles, which give theta1 and theta2 by the double angle and
+// theta3 = (theta1 + theta2)/2 + psi (Eq. 3) by the sum of the half angles turned by the
+// constant psi. |theta_i| < pi/2 keeps each formula well conditioned (the half angles within
+// pi/4); the results agree with sin/cos of the angles to a few ulp.
+template <class T>
+struct StanceAngles {
+  StanceAngles(const StanceConstants& k, const T& th1, const T& th2) {
+    using std::cos;
+    using std::sin;
+    const T sa = sin(0.5 * th1), ca = cos(0.5 * th1), sb = sin(0.5 * th2), cb = cos(0.5 * th2);
+    s1 = 2.0 * sa * ca, c1 = (ca - sa) * (ca + sa);
+    s2 = 2.0 * sb * cb, c2 = (cb - sb) * (cb + sb);
+    const T sh = sa * cb + ca * sb, ch = ca * cb - sa * sb;  // of (theta1 + theta2)/2
+    s3 = sh * k.cos_psi + ch * k.sin_psi, c3 = ch * k.cos_psi - sh * k.sin_psi;
+    c12 = c1 * c2 + s1 * s2, s12 = s1 * c2 - c1 * s2;
+    c13 = c1 * c3 + s1 * s3, s13 = s1 * c3 - c1 * s3;
+  }
+  T s1, c1, s2, c2, s3, c3, s12, c12, s13, c13;
+};
+
 // The stance flow of Eq. (29) with each trigonometric function evaluated once: the same
 // equations as StanceFlowReference (M, h, J_g of Eqs. 1, 33-37, the law of Eq. 42/43, and
 // M# = T^T M T, h# = T^T h), expanded by hand for speed (docs/performance.md).
@@ -256,19 +277,9 @@ struct StanceConstants {
 // (|thetadot_H u1| + |thetadot_H u2|) / 2 = g tan(phi) |M Xdot_g| under either law.
 template <class T>
 Vec4<T> StanceFlow(const StanceConstants& k, const Vec4<T>& x, T* input_power = nullptr) {
-  using std::cos;
-  using std::sin;
-  // Two sincos, of the half angles, give all three angles: theta1 and theta2 by the double
-  // angle, theta3 = (theta1 + theta2)/2 + psi (Eq. 3) by the sum of the half angles turned by
-  // the constant psi. |theta_i| < pi/2 keeps each formula well conditioned (the half angles
-  // within pi/4); the results agree with sin/cos of the angles to a few ulp.
-  const T sa = sin(0.5 * x[0]), ca = cos(0.5 * x[0]), sb = sin(0.5 * x[1]), cb = cos(0.5 * x[1]);
-  const T s1 = 2.0 * sa * ca, c1 = (ca - sa) * (ca + sa);
-  const T s2 = 2.0 * sb * cb, c2 = (cb - sb) * (cb + sb);
-  const T sh = sa * cb + ca * sb, ch = ca * cb - sa * sb;  // of (theta1 + theta2)/2
-  const T s3 = sh * k.cos_psi + ch * k.sin_psi, c3 = ch * k.cos_psi - sh * k.sin_psi;
-  const T c12 = c1 * c2 + s1 * s2, s12 = s1 * c2 - c1 * s2;
-  const T c13 = c1 * c3 + s1 * s3, s13 = s1 * c3 - c1 * s3;
+  const StanceAngles<T> a(k, x[0], x[1]);
+  const T &s1 = a.s1, &c1 = a.c1, &s2 = a.s2, &c2 = a.c2, &s3 = a.s3, &c3 = a.c3;
+  const T &s12 = a.s12, &c12 = a.c12, &s13 = a.s13, &c13 = a.c13;
   const T w1 = x[2] * x[2], w2 = x[3] * x[3];
   const T w3h = 0.5 * (x[2] + x[3]);  // Eq. (4)
   const T w3 = w3h * w3h;
@@ -298,6 +309,23 @@ Vec4<T> StanceFlow(const StanceConstants& k, const Vec4<T>& x, T* input_power = 
   const T r2 = -du - (h2 + 0.5 * h3);
   const T det = Mr11 * Mr22 - Mr12 * Mr12;
   return Vec4<T>(x[2], x[3], (Mr22 * r1 - Mr12 * r2) / det, (Mr11 * r2 - Mr12 * r1) / det);
+}
+
+// The stance's invariant from the same two sincos as StanceFlow: the mechanical energy of
+// Eq. (20), E = 1/2 thd^T M thd + P, less the work of the law, M g tan(phi) X_g (Eq. 41;
+// control_gain is 0 for the passive walker). Tests check it against Energy and CenterOfMass.
+inline double StanceInvariant(const StanceConstants& k, const Vec4<double>& x) {
+  const StanceAngles<double> a(k, x[0], x[1]);
+  const double w3h = 0.5 * (x[2] + x[3]);  // Eq. (4)
+  const double M11 = k.A0 + k.A1 * a.c1;
+  const double M12 = -k.mb * (k.R * a.c2 + k.lR * a.c12);
+  const double M13 = k.mTlT * (k.R * a.c3 + k.lR * a.c13);
+  const double kinetic = 0.5 * (M11 * x[2] * x[2] + k.M22 * x[3] * x[3] + k.M33 * w3h * w3h) +
+                         (M12 * x[3] + M13 * w3h) * x[2];
+  // M X_g and M Z_g (Eqs. 33-34).
+  const double MXg = k.Mt * k.R * x[0] + k.K * a.s1 - k.mb * a.s2 + k.mTlT * a.s3;
+  const double MZg = k.Mt * k.R + k.K * a.c1 - k.mb * a.c2 + k.mTlT * a.c3;
+  return kinetic + (k.g_cos * MZg - k.g_sin * MXg) - k.control_gain * MXg;
 }
 
 // Mechanical energy of Eq. (20) for the reduced state.

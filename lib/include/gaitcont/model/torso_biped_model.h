@@ -134,11 +134,7 @@ class TorsoBiped {
   }
 
   // Conserved over a stance: E under u = 0, E - M g tan(phi) X_g under UVPDW (Eq. 41).
-  double Invariant(const State& x) const {
-    const double E = torso_biped::Energy<double>(p_, x);
-    if (p_.control == Control::kPassive) return E;
-    return E - p_.total_mass() * p_.g * std::tan(p_.phi) * ProgressCoordinate(x);
-  }
+  double Invariant(const State& x) const { return torso_biped::StanceInvariant(k_, x); }
   // The monitored quantity whose minimum over the stance is reported: thetadot_H. The UVPDW
   // torque grows as 1 / thetadot_H (Eq. 42); a usable gait keeps it at or above 0.05 rad/s,
   // about half the Table I value (0.108 rad/s).

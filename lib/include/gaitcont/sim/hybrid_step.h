@@ -122,11 +122,10 @@ struct Steppers {
 template <class M, class Sys, class Sampler>
 StanceEnd RunStanceWithMethod(const M& model, Sys& sys, const typename Sys::S& s0,
                               const IntegratorOptions& options, const StepExtras& extras,
-                              std::optional<long> refine_step, Sampler& sampler,
-                              typename Sys::S* s_end) {
+                              Sampler& sampler, typename Sys::S* s_end) {
   auto run = [&](auto& stepper) {
     using Loop = StanceLoop<M, std::remove_reference_t<decltype(stepper)>, Sys, Sampler>;
-    return Loop(model, sys, stepper, options, extras, refine_step, sampler).Run(s0, s_end);
+    return Loop(model, sys, stepper, options, extras, sampler).Run(s0, s_end);
   };
   if (options.method == IntegrationMethod::kDop853) {
     auto stepper = Steppers<Sys::kDim>::MakeDop853(options);
@@ -223,17 +222,10 @@ struct OffsetSampler {
   }
 };
 
-// Where in a multi-phase step something happened: the phase and its integrator step.
-struct PhaseStep {
-  int phase = 0;
-  long step = 0;
-};
-
 // What the phases of one step did together.
 struct PhasedEnd {
   StanceEnd end;              // totals: time, steps, evaluations; outcome of the last phase run
   int last_phase = 0;         // the phase the step ended in
-  PhaseStep min_monitor;      // where the monitor's sampled minimum lies
   bool reset_failed = false;  // an intermediate reset returned a non-finite state
 };
 
@@ -242,8 +234,7 @@ struct PhasedEnd {
 // `between` (quadratures run on; the variational solution is folded into a Jacobian).
 template <class M, template <class> class System, class Sampler, class Between>
 PhasedEnd RunPhases(const M& model, const typename System<PhaseModel<M>>::S& s0,
-                    const IntegratorOptions& options, const StepExtras& extras,
-                    std::optional<PhaseStep> refine, Sampler& sampler,
+                    const IntegratorOptions& options, const StepExtras& extras, Sampler& sampler,
                     typename System<PhaseModel<M>>::S* s_end, Between&& between) {
   constexpr int N = M::kStateDim;
   using State = typename M::State;
@@ -256,9 +247,7 @@ PhasedEnd RunPhases(const M& model, const typename System<PhaseModel<M>>::S& s0,
     IntegratorOptions o = options;
     o.max_time = options.max_time - total.t;
     OffsetSampler<Sampler> at{&sampler, total.t};
-    std::optional<long> refine_step;
-    if (refine && refine->phase == p) refine_step = refine->step;
-    const StanceEnd e = RunStanceWithMethod(phase, sys, s, o, extras, refine_step, at, s_end);
+    const StanceEnd e = RunStanceWithMethod(phase, sys, s, o, extras, at, s_end);
     total.outcome = e.outcome;
     total.failure_index = e.failure_index;
     total.anticipated = e.anticipated;
@@ -270,7 +259,6 @@ PhasedEnd RunPhases(const M& model, const typename System<PhaseModel<M>>::S& s0,
     if (e.min_monitor < total.min_monitor) {
       total.min_monitor = e.min_monitor;
       total.min_monitor_step = e.min_monitor_step;
-      out.min_monitor = {p, e.min_monitor_step};
     }
     out.last_phase = p;
     if (e.outcome != StepOutcome::kHeelStrike || p + 1 == NumPhases<M>()) break;
@@ -316,18 +304,10 @@ StepRecord SimulatePhasedStep(const M& model, const typename M::State& x0,
   // Quadratures run on across the phases: nothing to do between them.
   auto keep = [](const PhaseModel<M>&, const typename M::State&, S*) {};
   NoSampler none;
-  std::optional<PhaseStep> refine;
-  if (extras.refine_monitor_min) {
-    // As for one phase: a first pass finds the phase and step of the sampled minimum.
-    refine =
-        RunPhases<M, QuadratureSystem>(model, s0, options, extras, std::nullopt, none, &s_end, keep)
-            .min_monitor;
-  }
   const PhasedEnd run =
       sampler != nullptr
-          ? RunPhases<M, QuadratureSystem>(model, s0, options, extras, refine, *sampler, &s_end,
-                                           keep)
-          : RunPhases<M, QuadratureSystem>(model, s0, options, extras, refine, none, &s_end, keep);
+          ? RunPhases<M, QuadratureSystem>(model, s0, options, extras, *sampler, &s_end, keep)
+          : RunPhases<M, QuadratureSystem>(model, s0, options, extras, none, &s_end, keep);
   StepRecord rec;
   const typename M::State x_end = Eigen::Map<const typename M::State>(s_end.data());
   FillPhasedRecord(model, x0, x_end, run, &rec);
@@ -354,8 +334,7 @@ StepRecord SimulatePhasedStepWithJacobian(
     Phi.setIdentity();
   };
   NoSampler none;
-  const PhasedEnd run =
-      RunPhases<M, VariationalSystem>(model, s0, options, {}, std::nullopt, none, &s_end, fold);
+  const PhasedEnd run = RunPhases<M, VariationalSystem>(model, s0, options, {}, none, &s_end, fold);
   StepRecord rec;
   const State x_minus = Eigen::Map<const State>(s_end.data());
   FillPhasedRecord(model, x0, x_minus, run, &rec);
@@ -379,18 +358,10 @@ StepRecord SimulateOnePhaseStep(const M& model, const typename M::State& x0,
   typename Sys::S s0{}, s_end{};
   for (int i = 0; i < M::kStateDim; ++i) s0[i] = x0[i];
   NoSampler none;
-  std::optional<long> refine;
-  if (extras.refine_monitor_min) {
-    // A first pass finds the integrator step whose end has the smallest sampled monitor; the
-    // minimum lies in that step or the next, where the second pass searches the dense output.
-    refine =
-        internal::RunStanceWithMethod(model, sys, s0, options, extras, std::nullopt, none, &s_end)
-            .min_monitor_step;
-  }
   const internal::StanceEnd end =
       sampler != nullptr
-          ? internal::RunStanceWithMethod(model, sys, s0, options, extras, refine, *sampler, &s_end)
-          : internal::RunStanceWithMethod(model, sys, s0, options, extras, refine, none, &s_end);
+          ? internal::RunStanceWithMethod(model, sys, s0, options, extras, *sampler, &s_end)
+          : internal::RunStanceWithMethod(model, sys, s0, options, extras, none, &s_end);
   StepRecord rec;
   const typename M::State x_end = Eigen::Map<const typename M::State>(s_end.data());
   internal::FillRecord(model, x0, x_end, end, &rec);
@@ -413,7 +384,7 @@ StepRecord SimulateOnePhaseStepWithJacobian(
   Eigen::Map<Mat>(s0.data() + N).setIdentity();
   NoSampler none;
   const internal::StanceEnd end =
-      internal::RunStanceWithMethod(model, sys, s0, options, {}, std::nullopt, none, &s_end);
+      internal::RunStanceWithMethod(model, sys, s0, options, {}, none, &s_end);
   StepRecord rec;
   const State x_minus = Eigen::Map<const State>(s_end.data());
   internal::FillRecord(model, x0, x_minus, end, &rec);
@@ -467,7 +438,7 @@ StepRecord SimulatePhase(const M& model, int phase, const typename M::State& x0,
   for (int i = 0; i < M::kStateDim; ++i) s0[i] = x0[i];
   NoSampler none;
   const internal::StanceEnd end =
-      internal::RunStanceWithMethod(pm, sys, s0, options, {}, std::nullopt, none, &s_end);
+      internal::RunStanceWithMethod(pm, sys, s0, options, {}, none, &s_end);
   StepRecord rec;
   const typename M::State x_end = Eigen::Map<const typename M::State>(s_end.data());
   internal::FillRecord(pm, x0, x_end, end, &rec);

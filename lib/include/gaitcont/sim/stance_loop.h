@@ -78,13 +78,12 @@ class StanceLoop {
   using State = typename M::State;
 
   StanceLoop(const M& model, Sys& sys, Stepper& stepper, const IntegratorOptions& options,
-             const StepExtras& extras, std::optional<long> refine_step, Sampler& sampler)
+             const StepExtras& extras, Sampler& sampler)
       : model_(model),
         sys_(sys),
         stepper_(stepper),
         options_(options),
         extras_(extras),
-        refine_step_(refine_step),
         sampler_(sampler) {}
 
   // Runs the stance from the augmented state s0; on return *s_end holds the augmented state
@@ -103,6 +102,10 @@ class StanceLoop {
       }
     }
     end_.rhs = stepper_.rhs_evaluations();
+    if (extras_.refine_monitor_min) {
+      RefineMonitorMin(&at_min_);
+      RefineMonitorMin(&after_min_);
+    }
     return end_;
   }
 
@@ -153,16 +156,17 @@ class StanceLoop {
     const std::array<double, F> fv = model_.FailureValues(x);
     const StepEvent event = FirstEventIn(t0, t1, x, fv);
     const long step_index = end_.steps;
-    // Monitor minimum: at the step's end, or on the dense output in the refined steps.
-    if (refine_step_ && (step_index == *refine_step_ || step_index == *refine_step_ + 1)) {
-      RefineMonitorMin(t0, std::min(t1, event.t));
+    // The step's span up to its event, where a refined monitor minimum is searched.
+    const double t_hi = std::min(t1, event.t);
+    if (extras_.refine_monitor_min && step_index == end_.min_monitor_step + 1) {
+      Keep(&after_min_, t0, t_hi);
     }
     if (event.kind != StanceEvent::kNone) {
       LandOnEvent(event, t0, step_index, s_end);
       return true;
     }
     while (sampler_.next() <= std::min(t1, options_.max_time)) Sample(sampler_.next());
-    RecordMonitor(model_.Monitor(x), step_index);
+    RecordMonitor(model_.Monitor(x), step_index, t0, t_hi);
     if (extras_.track_invariant) {
       end_.invariant_drift =
           std::max(end_.invariant_drift, std::abs(model_.Invariant(x) - inv0_) / inv_scale_);
@@ -271,14 +275,36 @@ class StanceLoop {
     return e;
   }
 
-  void RefineMonitorMin(double t0, double t_hi) {
+  // An integrator step kept for the monitor's refined minimum: a copy of the stepper, whose
+  // dense output covers [t0, t1].
+  struct KeptStep {
+    std::optional<Stepper> stepper;
+    double t0 = 0.0, t1 = 0.0;
+    long rhs_at_copy = 0;
+    bool valid = false;
+  };
+
+  void Keep(KeptStep* k, double t0, double t1) {
+    k->stepper = stepper_;
+    k->t0 = t0;
+    k->t1 = t1;
+    k->rhs_at_copy = stepper_.rhs_evaluations();
+    k->valid = true;
+  }
+
+  // The monitor's minimum searched on a kept step's dense output (Brent, 40 bits); the
+  // right-hand sides its dense output needs are counted with the stance's.
+  void RefineMonitorMin(KeptStep* k) {
+    if (!k->valid) return;
+    Stepper& st = *k->stepper;
     auto r = boost::math::tools::brent_find_minima(
         [&](double t) {
-          stepper_.Interpolate(sys_, t, s_tmp_);
+          st.Interpolate(sys_, t, s_tmp_);
           return model_.Monitor(StateOf(s_tmp_));
         },
-        t0, t_hi, 40);
+        k->t0, k->t1, 40);
     if (r.second < end_.min_monitor) end_.min_monitor = r.second;
+    end_.rhs += st.rhs_evaluations() - k->rhs_at_copy;
   }
 
   // Lands on the event with one exact step from the step's start (the interpolant is of
@@ -303,7 +329,7 @@ class StanceLoop {
     }
     end_.t = te;
     while (sampler_.next() < te) Sample(sampler_.next());
-    RecordMonitor(model_.Monitor(StateOf(*s_end)), step_index);
+    RecordMonitor(model_.Monitor(StateOf(*s_end)), step_index, t0, e.t);
   }
 
   // Lands on the time limit with one exact step, as on an event.
@@ -322,10 +348,17 @@ class StanceLoop {
     sampler_(ts, StateOf(s_tmp_));
   }
 
-  void RecordMonitor(double mon, long step_index) {
+  // The monitor at a step's end (the step spanning [t0, t_hi] up to its event). With
+  // extras.refine_monitor_min, the step with the smallest value and the one after it are kept:
+  // the minimum lies in one of them.
+  void RecordMonitor(double mon, long step_index, double t0, double t_hi) {
     if (mon < end_.min_monitor) {
       end_.min_monitor = mon;
       end_.min_monitor_step = step_index;
+      if (extras_.refine_monitor_min) {
+        Keep(&at_min_, t0, t_hi);
+        after_min_.valid = false;
+      }
     }
   }
 
@@ -334,8 +367,8 @@ class StanceLoop {
   Stepper& stepper_;
   const IntegratorOptions& options_;
   const StepExtras& extras_;
-  const std::optional<long> refine_step_;
   Sampler& sampler_;
+  KeptStep at_min_, after_min_;
 
   StanceEnd end_;
   double inv0_ = 0.0;

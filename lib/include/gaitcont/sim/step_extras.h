@@ -7,7 +7,9 @@ namespace gaitcont {
 struct StepExtras {
   bool track_invariant = false;  // evaluate the model's invariant at every step (its drift)
   // Locate the monitor's minimum (seed: min thetadot_H) on the dense output rather than only
-  // sampling it at the integrator's steps; costs a second pass over the stance.
+  // sampling it at the integrator's steps: the stance loop keeps the two integrator steps
+  // around the smallest sampled value and searches their dense output at the end (about two
+  // Brent searches; the stance is integrated once).
   bool refine_monitor_min = false;
 };
 
