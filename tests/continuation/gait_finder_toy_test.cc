@@ -156,8 +156,30 @@ TEST(GaitFinder, BadOptionsAreRefused) {
   o.period = 0;
   EXPECT_THROW((void)FindGait(map, o), std::invalid_argument);
   o.period = 1;
+  for (const double step : {0.0, 1.5, std::nan("")}) {
+    GaitFinderOptions bad = o;
+    bad.homotopy_max_step = step;
+    std::string why;
+    EXPECT_FALSE(bad.IsValid(&why)) << step;
+    EXPECT_THAT(why, HasSubstr("homotopy_max_step")) << why;
+  }
   o.gait.fixed_point.initial_guess = Vec({1.0, 2.0});  // the map's dimension is 1
   EXPECT_THROW((void)FindGait(map, o), std::invalid_argument);
+}
+
+TEST(GaitFinder, LargerHomotopyStepsFollowTheSameBranchInFewerMaps) {
+  // As above, with steps of up to half the path (a scan's path to its neighbouring cell):
+  // the same point of the upper branch, with fewer map evaluations.
+  auto map = FoldMap(0.5);
+  GaitFinderOptions o =
+      HomotopyOnly(Source(1.0, testing::kFoldZ + std::sqrt(1.0 - testing::kFoldP)));
+  const GaitResult tenth = FindGait(map, o);
+  o.homotopy_max_step = 0.5;
+  const GaitResult half = FindGait(map, o);
+  ASSERT_TRUE(tenth.converged && half.converged) << GaitSearchSummary(half);
+  EXPECT_NEAR(half.fixed_point.z[0], testing::kFoldZ + std::sqrt(0.5 - testing::kFoldP),
+              kZTolerance);
+  EXPECT_LT(half.attempts.back().map_evaluations, tenth.attempts.back().map_evaluations);
 }
 
 }  // namespace

@@ -84,6 +84,33 @@ TEST(GaitTest, NewtonWithExactJacobianAgreesAndConvergesQuadratically) {
   }
 }
 
+// Newton with the exact Jacobian has DP at z* in hand when it converges: the gait's exact
+// multipliers are its eigenvalues, bit for bit what a second evaluation at z* gives, at no
+// map evaluation. A solve without it (finite differences) evaluates DP(z*) once.
+TEST(GaitTest, ExactNewtonsLastJacobianGivesTheMultipliers) {
+  auto map = TableOne();
+  GaitOptions o;
+  o.fixed_point.jacobian = JacobianMethod::kExact;
+  const GaitResult g = SolveGait(*map, o);
+  ASSERT_TRUE(g.converged) << g.fixed_point.FullReport();
+  ASSERT_TRUE(g.floquet_exact && g.floquet_exact->ok);
+  EXPECT_EQ(g.floquet_exact->map_evaluations, 0);
+  EXPECT_EQ(g.fixed_point.exact_jacobian_at, g.fixed_point.z);
+  const FloquetResult again = ComputeFloquet(*map, g.fixed_point.z, FloquetMethod::kExact);
+  ASSERT_TRUE(again.ok);
+  EXPECT_EQ(again.map_evaluations, 1);
+  EXPECT_EQ(g.floquet_exact->jacobian, again.jacobian);
+  ASSERT_EQ(g.floquet_exact->multipliers.size(), again.multipliers.size());
+  for (std::size_t i = 0; i < again.multipliers.size(); ++i) {
+    EXPECT_EQ(g.floquet_exact->multipliers[i].re, again.multipliers[i].re);
+    EXPECT_EQ(g.floquet_exact->multipliers[i].im, again.multipliers[i].im);
+  }
+  const GaitResult fd = SolveGait(*map, GaitOptions{});
+  ASSERT_TRUE(fd.converged && fd.floquet_exact);
+  EXPECT_TRUE(fd.fixed_point.exact_jacobian.size() == 0);
+  EXPECT_EQ(fd.floquet_exact->map_evaluations, 1);
+}
+
 TEST(GaitTest, BroydenFromANeighboursJacobianFindsTheSameGaitWithFewerMaps) {
   // The neighbour: Table I's gait and its exact DP. The target: psi 0.01 rad away, started
   // from the neighbour's fixed point, as the optimiser's warm starts are.
@@ -110,6 +137,30 @@ TEST(GaitTest, BroydenFromANeighboursJacobianFindsTheSameGaitWithFewerMaps) {
   const FixedPointSummary p = FindFixedPoint(*map, poor);
   ASSERT_TRUE(p.IsSolutionUsable()) << p.FullReport();
   EXPECT_LE((p.z - newton.z).lpNorm<Eigen::Infinity>(), kSolverAgreement);
+  // With the exact Jacobian (a scan's warm starts): the Broyden iterations evaluate P alone,
+  // against one map with the variational equations per Newton iteration; the same gait. A
+  // useless start hands over to Newton with DP evaluated where Broyden stopped, and that DP
+  // (at z*) is what the multipliers are computed from.
+  FixedPointOptions exact = plain;
+  exact.jacobian = JacobianMethod::kExact;
+  const FixedPointSummary en = FindFixedPoint(*map, exact);
+  exact.initial_jacobian = near.floquet_exact->jacobian;
+  const FixedPointSummary eb = FindFixedPoint(*map, exact);
+  ASSERT_TRUE(en.IsSolutionUsable() && eb.IsSolutionUsable()) << eb.FullReport();
+  EXPECT_LE((eb.z - newton.z).lpNorm<Eigen::Infinity>(), kSolverAgreement);
+  EXPECT_EQ(eb.broyden_iterations, eb.iterations) << eb.FullReport();
+  EXPECT_EQ(eb.exact_jacobian.size(), 0);  // no DP at z*: the multipliers evaluate it
+  EXPECT_EQ(en.exact_jacobian_at, en.z);
+  // DP = 2 I: J = I steps away from the fixed point of this stable map (z - F).
+  exact.initial_jacobian = 2.0 * SectionMatrix::Identity(3, 3);
+  const FixedPointSummary ep = FindFixedPoint(*map, exact);
+  ASSERT_TRUE(ep.IsSolutionUsable()) << ep.FullReport();
+  EXPECT_LE((ep.z - newton.z).lpNorm<Eigen::Infinity>(), kSolverAgreement);
+  EXPECT_LT(ep.broyden_iterations, ep.iterations) << ep.FullReport();
+  ASSERT_EQ(ep.exact_jacobian_at, ep.z);
+  SectionMatrix dp(3, 3);
+  (void)map->EvaluateWithJacobian(ep.z, &dp);
+  EXPECT_EQ(ep.exact_jacobian, dp);
   // A Jacobian of the wrong size or with a NaN is refused by name.
   FixedPointOptions bad = plain;
   bad.initial_jacobian = SectionMatrix::Zero(2, 2);

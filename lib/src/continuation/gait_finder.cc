@@ -328,6 +328,10 @@ bool GaitFinderOptions::IsValid(std::string* why) const {
   if (max_homotopy_points < 2 || max_homotopy_points > 100000)
     return fail(fmt::format("max_homotopy_points = {} is out of range: allowed 2..100000",
                             max_homotopy_points));
+  if (!(homotopy_max_step >= 1e-4 && homotopy_max_step <= 1.0)) {
+    return fail(
+        fmt::format("homotopy_max_step = {} is out of range: allowed 1e-4..1", homotopy_max_step));
+  }
   if (!(homotopy_end_tolerance >= 1e-10 && homotopy_end_tolerance <= 0.5)) {
     return fail(fmt::format("homotopy_end_tolerance = {} is out of range: allowed 1e-10..0.5",
                             homotopy_end_tolerance));

@@ -191,9 +191,10 @@ ContinuationOptions HomotopyOptions(const SectionVector& z0, const GaitFinderOpt
   o.start_solver.initial_guess = z0;
   o.max_points = options.max_homotopy_points;
   o.residual_tolerance = options.gait.fixed_point.residual_tolerance;
-  // Steps of up to a tenth of the path: a smooth path is crossed in about a dozen points.
-  o.max_step = 0.1;
-  o.initial_step = 0.05;
+  // Steps of up to homotopy_max_step of the path (a tenth by default: a smooth path is
+  // crossed in about a dozen points), the first half of that.
+  o.max_step = options.homotopy_max_step;
+  o.initial_step = 0.5 * options.homotopy_max_step;
   // Folds located to 1e-6 in lambda: named to the digits reported. A physical end only to
   // 1e-4 by default: the steps next to the controller singularity are stiff (tens of
   // milliseconds each), and the seven further bisections would cost more than the whole path.

@@ -131,8 +131,12 @@ void Newton(const ReturnMap& map, const FixedPointOptions& o, FixedPointSummary*
   const double h = o.fd_relative_step > 0 ? o.fd_relative_step : DefaultFiniteDifferenceStep(map);
   SectionVector z = s->initial;
   SectionMatrix DP(n, n);
-  StepRecord r =
-      o.jacobian == JacobianMethod::kExact ? map.EvaluateWithJacobian(z, &DP) : map.Evaluate(z);
+  // From a nearby Jacobian the Broyden iterations below need P alone; Newton with the exact
+  // Jacobian evaluates DP where they leave off.
+  const bool broyden = o.initial_jacobian.has_value();
+  const bool exact_at_start = o.jacobian == JacobianMethod::kExact && !broyden;
+  StepRecord r = exact_at_start ? map.EvaluateWithJacobian(z, &DP) : map.Evaluate(z);
+  bool dp_at_z = exact_at_start;  // DP holds the exact Jacobian at z
   ++s->map_evaluations;
   s->record = r;
   s->z = z;
@@ -154,7 +158,7 @@ void Newton(const ReturnMap& map, const FixedPointOptions& o, FixedPointSummary*
   // Broyden from a nearby Jacobian: J = DP0 - I, updated by the secant condition
   // J dz = F(z + dz) - F(z) ("good" Broyden), one map per iteration while each halves the
   // residual; the first that does not leaves z where it was for Newton below.
-  if (o.initial_jacobian && o.jacobian == JacobianMethod::kFiniteDifference) {
+  if (broyden) {
     SectionMatrix J = *o.initial_jacobian - SectionMatrix::Identity(n, n);
     while (res > o.residual_tolerance && s->iterations < o.max_iterations) {
       const Eigen::FullPivLU<SectionMatrix> lu(J);
@@ -173,8 +177,25 @@ void Newton(const ReturnMap& map, const FixedPointOptions& o, FixedPointSummary*
       r = rt;
       res = rest;
       ++s->broyden_iterations;
+      dp_at_z = false;
       record_iteration();
     }
+  }
+  if (broyden && o.jacobian == JacobianMethod::kExact && res > o.residual_tolerance &&
+      s->iterations < o.max_iterations) {
+    // Newton goes on from where Broyden stopped, with the exact DP there.
+    r = map.EvaluateWithJacobian(z, &DP);
+    ++s->map_evaluations;
+    if (!r.ok()) {
+      s->termination = FixedPointTermination::kStepFailed;
+      s->message =
+          "the step with variational equations failed at the Broyden iterate: " + r.message;
+      return;
+    }
+    res = Residual(r);
+    s->record = r;
+    s->residual = res;
+    dp_at_z = true;
   }
   while (s->iterations < o.max_iterations) {
     if (res <= o.residual_tolerance) break;
@@ -213,6 +234,7 @@ void Newton(const ReturnMap& map, const FixedPointOptions& o, FixedPointSummary*
         r = rt;
         res = rest;
         if (o.jacobian == JacobianMethod::kExact) DP = DPt;
+        dp_at_z = o.jacobian == JacobianMethod::kExact;
         accepted = true;
         break;
       }
@@ -225,6 +247,10 @@ void Newton(const ReturnMap& map, const FixedPointOptions& o, FixedPointSummary*
           o.residual_tolerance);
       return;
     }
+  }
+  if (dp_at_z) {
+    s->exact_jacobian = DP;
+    s->exact_jacobian_at = z;
   }
   if (res <= o.residual_tolerance) {
     s->termination = FixedPointTermination::kConverged;

@@ -62,12 +62,22 @@ FloquetResult ComputeFloquet(const ReturnMap& map, const SectionVector& z, Floqu
       return res;
     }
   }
+  const long evaluations = res.map_evaluations;
+  res = FloquetFromJacobian(DP);
+  res.method = method;
+  res.map_evaluations = evaluations;
+  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return res;
+}
+
+FloquetResult FloquetFromJacobian(const SectionMatrix& DP) {
+  FloquetResult res;
+  res.method = FloquetMethod::kExact;
   res.jacobian = DP;
   res.multipliers = SortedEigenvalues(DP);
   res.max_abs = res.multipliers.empty() ? 0.0 : res.multipliers.front().abs;
   res.ok = DP.allFinite();
   if (!res.ok) res.message = "the Jacobian of the return map is not finite";
-  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;
 }
 

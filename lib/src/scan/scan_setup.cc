@@ -85,6 +85,7 @@ void FinishCell(const GaitResult& g, const ScanPoint* from, ScanPoint* p) {
   p->figures = g.figures;
   p->max_multiplier_abs = g.max_multiplier_abs();
   p->stable = g.stable();
+  if (g.floquet_exact && g.floquet_exact->ok) p->dp = g.floquet_exact->jacobian;
   if (from != nullptr) p->step_change = (p->z - from->z).lpNorm<Eigen::Infinity>();
 }
 
@@ -212,6 +213,9 @@ ScanPoint ScanSetup::SolveGaitPoint(ReturnMap* work, long index, const ScanPoint
     // Warm: Newton from the previous cell's gait.
     GaitOptions go = options_.gait;
     go.fixed_point.initial_guess = previous->z;
+    // Broyden from the previous gait's exact DP (FixedPointOptions::initial_jacobian).
+    if (previous->dp.rows() == work->dim() && previous->dp.allFinite())
+      go.fixed_point.initial_jacobian = previous->dp;
     g = SolveGait(*work, go);
     solved = GaitFailure(g) == "ok";
     // Newton from a neighbour can land on another gait where two coexist (near a fold): a
@@ -355,6 +359,7 @@ ScanPoint ScanSetup::FollowToPoint(ReturnMap* work, long index, const ScanPoint*
     // on the way, no cell beyond has a gait on it, and locating that end finely (bisecting
     // stiff steps next to the controller singularity) would cost more than the whole line.
     fo.homotopy_end_tolerance = 0.05;
+    fo.homotopy_max_step = 0.5;  // a short path: half of it per step (docs/performance.md)
   }
   const GaitResult g = FindGait(*work, fo);
   for (const auto& a : g.attempts) *end_located = *end_located || !a.end.empty();

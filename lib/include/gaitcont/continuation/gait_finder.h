@@ -64,6 +64,10 @@ struct GaitFinderOptions {
   // stiff (tens of milliseconds each); a caller that only needs to know that the path does not
   // reach the target (a scan's neighbouring cell) can ask for far less than the default.
   double homotopy_end_tolerance = 1e-4;
+  // The largest step of a homotopy, as a fraction of its path (the first step is half of it).
+  // A tenth crosses a long path (from a reference gait far away) in about a dozen points; a
+  // path between neighbouring cells of a scan is short and can take larger steps.
+  double homotopy_max_step = 0.1;
 
   bool IsValid(std::string* why) const;
 };

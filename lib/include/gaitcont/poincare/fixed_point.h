@@ -43,11 +43,12 @@ struct FixedPointOptions {
   // Central-difference step, relative to max(1, |z_i|); 0 chooses 0.05 cbrt(rtol) of the
   // integrator (DefaultFiniteDifferenceStep explains why).
   double fd_relative_step = 0.0;
-  // For kNewton with kFiniteDifference: DP at a nearby point (a neighbouring gait's exact
-  // Jacobian, e.g. in an optimisation or a scan). The solve then begins with Broyden
-  // iterations on J = DP - I from it, one map evaluation each instead of a finite-difference
-  // Jacobian's 2n + 1, and hands over to Newton at the first iteration that does not halve
-  // the residual. The fixed point is the same: convergence is judged by the residual alone.
+  // For kNewton: DP at a nearby point (a neighbouring gait's exact Jacobian, e.g. in an
+  // optimisation or a scan). The solve then begins with Broyden iterations on J = DP - I from
+  // it, one map evaluation each (instead of a finite-difference Jacobian's 2n + 1, or a map
+  // with the variational equations, about 2.5 maps' cost), and hands over to Newton at the
+  // first iteration that does not halve the residual. The fixed point is the same:
+  // convergence is judged by the residual alone.
   std::optional<SectionMatrix> initial_jacobian;
 
   bool IsValid(std::string* why) const;
@@ -78,6 +79,11 @@ struct [[nodiscard]] FixedPointSummary {
   std::vector<double> residual_history;  // ||P - z||_inf at each iterate, start included
   double seconds = 0.0;
   StepRecord record;  // the step from z (valid when a map evaluation succeeded there)
+  // DP at exact_jacobian_at (the variational equations), when the solver evaluated it at its
+  // last iterate (Newton with the exact Jacobian); empty otherwise. The gait's exact
+  // multipliers at z* are then its eigenvalues, with no second evaluation.
+  SectionMatrix exact_jacobian;
+  SectionVector exact_jacobian_at;
 
   bool IsSolutionUsable() const { return termination == FixedPointTermination::kConverged; }
   std::string BriefReport() const;

@@ -38,6 +38,9 @@ struct [[nodiscard]] FloquetResult {
 FloquetResult ComputeFloquet(const ReturnMap& map, const SectionVector& z, FloquetMethod method,
                              double fd_relative_step = 0.0);
 
+// The multipliers of an exact DP(z*) already evaluated (map_evaluations 0).
+FloquetResult FloquetFromJacobian(const SectionMatrix& DP);
+
 // Eigenvalues of a real square matrix in the order described above.
 std::vector<Multiplier> SortedEigenvalues(const SectionMatrix& A);
 

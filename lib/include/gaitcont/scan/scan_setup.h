@@ -25,7 +25,8 @@ struct ScanPoint {
   std::string status = "ok";        // "ok" or the failure (see above)
   bool ok() const { return status == "ok"; }
   // gait
-  SectionVector z;  // z* (converged only)
+  SectionVector z;   // z* (converged only)
+  SectionMatrix dp;  // DP(z*) exact, when computed (the next cell's Broyden start; not written)
   GaitFigures figures;
   double max_multiplier_abs = 0.0;
   bool stable = false;
