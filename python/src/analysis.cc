@@ -41,10 +41,11 @@ void Merge(py::dict* d, const OrderedJson& j) {
   for (auto item : ToPythonDict(j)) (*d)[item.first] = item.second;
 }
 
-#define GAITCONT_COMMON_ARGS                                                         \
-  py::arg("params") = py::none(), py::kw_only(), py::arg("model") = py::none(),      \
-  py::arg("set") = py::none(), py::arg("rtol") = io.rtol, py::arg("atol") = io.atol, \
-  py::arg("integrator") = std::string(ToString(io.method)), py::arg("max_time") = io.max_time
+#define GAITCONT_COMMON_ARGS                                                                   \
+  py::arg("params") = py::none(), py::kw_only(), py::arg("model") = py::none(),                \
+  py::arg("set") = py::none(), py::arg("rtol") = io.rtol, py::arg("atol") = io.atol,           \
+  py::arg("integrator") = std::string(ToString(io.method)), py::arg("max_time") = io.max_time, \
+  py::arg("anticipate_failures") = io.anticipate_failures
 
 }  // namespace
 
@@ -53,12 +54,12 @@ void BindAnalysis(py::module_& m) {
   m.def(
       "sensitivity",
       [](const py::object& params, const py::object& model, const py::object& set, double rtol,
-         double atol, const std::string& integrator, double max_time, const py::object& guess,
-         const std::vector<std::string>& disturbances, const std::vector<std::string>& indicators,
-         double fd_step) {
+         double atol, const std::string& integrator, double max_time, bool anticipate_failures,
+         const py::object& guess, const std::vector<std::string>& disturbances,
+         const std::vector<std::string>& indicators, double fd_step) {
         Params p = ResolveParams(params, model, set);
         ReturnMap& map = *p.map;
-        ApplyIntegrator(&map, rtol, atol, integrator, max_time);
+        ApplyIntegrator(&map, rtol, atol, integrator, max_time, anticipate_failures);
         SensitivityOptions o;
         o.fd_step = fd_step;
         o.indicators.clear();
@@ -107,11 +108,11 @@ found.
   m.def(
       "lyapunov",
       [](const py::object& params, const py::object& model, const py::object& set, double rtol,
-         double atol, const std::string& integrator, double max_time, const py::object& initial,
-         int transient, int steps) {
+         double atol, const std::string& integrator, double max_time, bool anticipate_failures,
+         const py::object& initial, int transient, int steps) {
         Params p = ResolveParams(params, model, set);
         ReturnMap& map = *p.map;
-        ApplyIntegrator(&map, rtol, atol, integrator, max_time);
+        ApplyIntegrator(&map, rtol, atol, integrator, max_time, anticipate_failures);
         const SectionVector z0 =
             initial.is_none() ? map.DefaultStart() : ToSection(initial, map, "initial");
         LyapunovOptions o;
@@ -140,12 +141,12 @@ first, per step), largest, steps, z_end, map_evaluations.
   m.def(
       "orbit",
       [](const py::object& params, const py::object& model, const py::object& set, double rtol,
-         double atol, const std::string& integrator, double max_time, const std::string& param,
-         double from, double to, int points, int transient, int keep, const py::object& start,
-         double period_tolerance, int threads) {
+         double atol, const std::string& integrator, double max_time, bool anticipate_failures,
+         const std::string& param, double from, double to, int points, int transient, int keep,
+         const py::object& start, double period_tolerance, int threads) {
         Params p = ResolveParams(params, model, set);
         ReturnMap& map = *p.map;
-        ApplyIntegrator(&map, rtol, atol, integrator, max_time);
+        ApplyIntegrator(&map, rtol, atol, integrator, max_time, anticipate_failures);
         OrbitDiagramOptions o;
         o.parameter = param;
         o.from = from;
@@ -201,11 +202,12 @@ first_period_doubling (None when none is seen).
   m.def(
       "floor_steps",
       [](const py::object& params, const py::object& model, const py::object& set, double rtol,
-         double atol, const std::string& integrator, double max_time, const py::object& guess,
-         double max_height, double tolerance, int recovery_steps, double recovery_tolerance) {
+         double atol, const std::string& integrator, double max_time, bool anticipate_failures,
+         const py::object& guess, double max_height, double tolerance, int recovery_steps,
+         double recovery_tolerance) {
         Params p = ResolveParams(params, model, set);
         ReturnMap& map = *p.map;
-        ApplyIntegrator(&map, rtol, atol, integrator, max_time);
+        ApplyIntegrator(&map, rtol, atol, integrator, max_time, anticipate_failures);
         FloorStepLimitOptions o;
         o.max_height = max_height;
         o.height_tolerance = tolerance;

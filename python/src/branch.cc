@@ -215,6 +215,7 @@ struct ContinueArgs {
   double rtol, atol;
   std::string integrator;
   double max_time;
+  bool anticipate_failures;
   std::string param;
   double from, to;
   py::object start, family;
@@ -233,7 +234,7 @@ struct ContinueArgs {
 py::object RunContinuation(const ContinueArgs& a, bool single) {
   Params p = ResolveParams(a.params, a.model, a.set);
   ReturnMap& map = *p.map;
-  ApplyIntegrator(&map, a.rtol, a.atol, a.integrator, a.max_time);
+  ApplyIntegrator(&map, a.rtol, a.atol, a.integrator, a.max_time, a.anticipate_failures);
   ContinuationOptions o;
   o.parameter = a.param;
   o.from = a.from;
@@ -337,13 +338,14 @@ end_tolerance, fd_relative_step, switch_offset.
         name,
         [single](const py::object& params, const py::object& model, const py::object& set,
                  double rtol, double atol, const std::string& integrator, double max_time,
-                 const std::string& param, double from, double to, const py::object& start,
-                 const py::object& family, double step, double min_step, double max_step,
-                 const std::string& method, const py::object& guess, const py::object& stop_at,
-                 bool period2, bool refine_figures, int max_points, int threads,
-                 double parameter_scale, int max_corrector_iterations, double residual_tolerance,
-                 double max_turn, bool detect_bifurcations, double event_tolerance,
-                 double end_tolerance, double fd_relative_step, double switch_offset) {
+                 bool anticipate_failures, const std::string& param, double from, double to,
+                 const py::object& start, const py::object& family, double step, double min_step,
+                 double max_step, const std::string& method, const py::object& guess,
+                 const py::object& stop_at, bool period2, bool refine_figures, int max_points,
+                 int threads, double parameter_scale, int max_corrector_iterations,
+                 double residual_tolerance, double max_turn, bool detect_bifurcations,
+                 double event_tolerance, double end_tolerance, double fd_relative_step,
+                 double switch_offset) {
           if (single && !family.is_none()) {
             throw std::invalid_argument("for_: gaitcont.branch computes one branch; use continue_");
           }
@@ -358,6 +360,7 @@ end_tolerance, fd_relative_step, switch_offset.
                                atol,
                                integrator,
                                max_time,
+                               anticipate_failures,
                                param,
                                from,
                                to,
@@ -387,10 +390,11 @@ end_tolerance, fd_relative_step, switch_offset.
         py::arg("params") = py::none(), py::kw_only(), py::arg("model") = py::none(),
         py::arg("set") = py::none(), py::arg("rtol") = io.rtol, py::arg("atol") = io.atol,
         py::arg("integrator") = std::string(ToString(io.method)), py::arg("max_time") = io.max_time,
-        py::arg("param"), py::arg("from_"), py::arg("to"), py::arg("start") = py::none(),
-        py::arg("for_") = py::none(), py::arg("step") = 0.0, py::arg("min_step") = 0.0,
-        py::arg("max_step") = 0.0, py::arg("method") = std::string(ToString(co.method)),
-        py::arg("guess") = py::none(), py::arg("stop_at") = py::none(), py::arg("period2") = false,
+        py::arg("anticipate_failures") = io.anticipate_failures, py::arg("param"), py::arg("from_"),
+        py::arg("to"), py::arg("start") = py::none(), py::arg("for_") = py::none(),
+        py::arg("step") = 0.0, py::arg("min_step") = 0.0, py::arg("max_step") = 0.0,
+        py::arg("method") = std::string(ToString(co.method)), py::arg("guess") = py::none(),
+        py::arg("stop_at") = py::none(), py::arg("period2") = false,
         py::arg("refine_figures") = co.refine_figures, py::arg("max_points") = co.max_points,
         py::arg("threads") = 0, py::arg("parameter_scale") = co.parameter_scale,
         py::arg("max_corrector_iterations") = co.max_corrector_iterations,

@@ -19,8 +19,9 @@
 namespace gaitcont::python {
 
 void ApplyIntegrator(ReturnMap* map, double rtol, double atol, const std::string& integrator,
-                     double max_time) {
+                     double max_time, bool anticipate_failures) {
   IntegratorOptions io;
+  io.anticipate_failures = anticipate_failures;
   io.rtol = rtol;
   io.atol = atol;
   io.max_time = max_time;

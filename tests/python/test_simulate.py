@@ -72,6 +72,20 @@ def test_a_failing_walker_is_reported_not_raised(run_cli):
     assert "FAILED" in w.report
 
 
+def test_anticipation_switched_off_equals_the_command_line(run_cli):
+    # A collapse towards the controller singularity: ended early by default, integrated on to
+    # the zero with anticipate_failures=False, as --no-anticipation.
+    args = ("simulate", "--initial", "-0.2,0.1,-0.1", "--steps", "1")
+    code, out = run_cli(*args, "--no-anticipation", outputs=("--json", "--csv"))
+    assert code == 3
+    w = gaitcont.simulate(initial=[-0.2, 0.1, -0.1], steps=1, anticipate_failures=False)
+    assert_walk_equals_json(w, json_of(out["--json"]))
+    assert "anticipated" not in w.messages[-1]
+    early = gaitcont.simulate(initial=[-0.2, 0.1, -0.1], steps=1)
+    assert early.outcomes[-1] == w.outcomes[-1] == "singularity"
+    assert "anticipated" in early.messages[-1]
+
+
 @pytest.mark.parametrize("kwargs, field", [
     ({"steps": 0}, "steps"),
     ({"sample_dt": -1.0}, "sample_dt"),
