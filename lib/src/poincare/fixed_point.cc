@@ -195,6 +195,9 @@ void Newton(const ReturnMap& map, const FixedPointOptions& o, FixedPointSummary*
     res = Residual(r);
     s->record = r;
     s->residual = res;
+    // The map with the variational equations steps on all its components: its P(z) differs
+    // from the plain map's in the last digits, and its residual is the one Newton goes on from.
+    s->residual_history.push_back(res);
     dp_at_z = true;
   }
   while (s->iterations < o.max_iterations) {

@@ -156,8 +156,9 @@ class StanceLoop {
     const std::array<double, F> fv = model_.FailureValues(x);
     const StepEvent event = FirstEventIn(t0, t1, x, fv);
     const long step_index = end_.steps;
-    // The step's span up to its event, where a refined monitor minimum is searched.
-    const double t_hi = std::min(t1, event.t);
+    // The step's span up to its event (and the time limit), where a refined monitor minimum
+    // is searched.
+    const double t_hi = std::min({t1, event.t, options_.max_time});
     if (extras_.refine_monitor_min && step_index == end_.min_monitor_step + 1) {
       Keep(&after_min_, t0, t_hi);
     }
