@@ -95,7 +95,7 @@ TEST(GaitTest, ExactNewtonsLastJacobianGivesTheMultipliers) {
   ASSERT_TRUE(g.converged) << g.fixed_point.FullReport();
   ASSERT_TRUE(g.floquet_exact && g.floquet_exact->ok);
   EXPECT_EQ(g.floquet_exact->map_evaluations, 0);
-  EXPECT_EQ(g.fixed_point.exact_jacobian_at, g.fixed_point.z);
+  EXPECT_EQ(g.fixed_point.exact_jacobian.rows(), 3);
   const FloquetResult again = ComputeFloquet(*map, g.fixed_point.z, FloquetMethod::kExact);
   ASSERT_TRUE(again.ok);
   EXPECT_EQ(again.map_evaluations, 1);
@@ -107,7 +107,7 @@ TEST(GaitTest, ExactNewtonsLastJacobianGivesTheMultipliers) {
   }
   const GaitResult fd = SolveGait(*map, GaitOptions{});
   ASSERT_TRUE(fd.converged && fd.floquet_exact);
-  EXPECT_TRUE(fd.fixed_point.exact_jacobian.size() == 0);
+  EXPECT_EQ(fd.fixed_point.exact_jacobian.size(), 0);
   EXPECT_EQ(fd.floquet_exact->map_evaluations, 1);
 }
 
@@ -150,15 +150,15 @@ TEST(GaitTest, BroydenFromANeighboursJacobianFindsTheSameGaitWithFewerMaps) {
   EXPECT_LE((eb.z - newton.z).lpNorm<Eigen::Infinity>(), kSolverAgreement);
   EXPECT_EQ(eb.broyden_iterations, eb.iterations) << eb.FullReport();
   EXPECT_EQ(eb.exact_jacobian.size(), 0);  // no DP at z*: the multipliers evaluate it
-  EXPECT_EQ(en.exact_jacobian_at, en.z);
+  SectionMatrix dp(3, 3);
+  (void)map->EvaluateWithJacobian(en.z, &dp);
+  EXPECT_EQ(en.exact_jacobian, dp);
   // DP = 2 I: J = I steps away from the fixed point of this stable map (z - F).
   exact.initial_jacobian = 2.0 * SectionMatrix::Identity(3, 3);
   const FixedPointSummary ep = FindFixedPoint(*map, exact);
   ASSERT_TRUE(ep.IsSolutionUsable()) << ep.FullReport();
   EXPECT_LE((ep.z - newton.z).lpNorm<Eigen::Infinity>(), kSolverAgreement);
   EXPECT_LT(ep.broyden_iterations, ep.iterations) << ep.FullReport();
-  ASSERT_EQ(ep.exact_jacobian_at, ep.z);
-  SectionMatrix dp(3, 3);
   (void)map->EvaluateWithJacobian(ep.z, &dp);
   EXPECT_EQ(ep.exact_jacobian, dp);
   // A Jacobian of the wrong size or with a NaN is refused by name.

@@ -251,10 +251,7 @@ void Newton(const ReturnMap& map, const FixedPointOptions& o, FixedPointSummary*
       return;
     }
   }
-  if (dp_at_z) {
-    s->exact_jacobian = DP;
-    s->exact_jacobian_at = z;
-  }
+  if (dp_at_z) s->exact_jacobian = DP;  // z is s->z
   if (res <= o.residual_tolerance) {
     s->termination = FixedPointTermination::kConverged;
     s->message = fmt::format("||P(z) - z||_inf = {:.3e} <= {:.1e}", res, o.residual_tolerance);

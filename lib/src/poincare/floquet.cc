@@ -63,16 +63,15 @@ FloquetResult ComputeFloquet(const ReturnMap& map, const SectionVector& z, Floqu
     }
   }
   const long evaluations = res.map_evaluations;
-  res = FloquetFromJacobian(DP);
-  res.method = method;
+  res = FloquetFromJacobian(DP, method);
   res.map_evaluations = evaluations;
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;
 }
 
-FloquetResult FloquetFromJacobian(const SectionMatrix& DP) {
+FloquetResult FloquetFromJacobian(const SectionMatrix& DP, FloquetMethod method) {
   FloquetResult res;
-  res.method = FloquetMethod::kExact;
+  res.method = method;
   res.jacobian = DP;
   res.multipliers = SortedEigenvalues(DP);
   res.max_abs = res.multipliers.empty() ? 0.0 : res.multipliers.front().abs;

@@ -77,11 +77,10 @@ GaitResult CompleteGait(const ReturnMap& map, FixedPointSummary fixed_point,
   if (options.floquet_exact) {
     // The solver's last exact DP, when it is at z* (Newton with the exact Jacobian), is what
     // ComputeFloquet would evaluate again.
-    const FixedPointSummary& f = g.fixed_point;
-    const bool have_dp = f.exact_jacobian.rows() == map.dim() &&
-                         f.exact_jacobian_at.size() == f.z.size() && f.exact_jacobian_at == f.z;
-    g.floquet_exact = have_dp ? FloquetFromJacobian(f.exact_jacobian)
-                              : ComputeFloquet(map, g.fixed_point.z, FloquetMethod::kExact);
+    const SectionMatrix& dp = g.fixed_point.exact_jacobian;
+    g.floquet_exact = dp.rows() == map.dim()
+                          ? FloquetFromJacobian(dp, FloquetMethod::kExact)
+                          : ComputeFloquet(map, g.fixed_point.z, FloquetMethod::kExact);
   }
   return g;
 }

@@ -267,6 +267,10 @@ struct StanceAngles {
     c12 = c1 * c2 + s1 * s2, s12 = s1 * c2 - c1 * s2;
     c13 = c1 * c3 + s1 * s3, s13 = s1 * c3 - c1 * s3;
   }
+  // The mass matrix's first row (MassMatrix; M22, M33 and M23 = 0 are constants).
+  T M11(const StanceConstants& k) const { return k.A0 + k.A1 * c1; }
+  T M12(const StanceConstants& k) const { return -k.mb * (k.R * c2 + k.lR * c12); }
+  T M13(const StanceConstants& k) const { return k.mTlT * (k.R * c3 + k.lR * c13); }
   T s1, c1, s2, c2, s3, c3, s12, c12, s13, c13;
 };
 
@@ -279,14 +283,12 @@ template <class T>
 Vec4<T> StanceFlow(const StanceConstants& k, const Vec4<T>& x, T* input_power = nullptr) {
   const StanceAngles<T> a(k, x[0], x[1]);
   const T &s1 = a.s1, &c1 = a.c1, &s2 = a.s2, &c2 = a.c2, &s3 = a.s3, &c3 = a.c3;
-  const T &s12 = a.s12, &c12 = a.c12, &s13 = a.s13, &c13 = a.c13;
+  const T &s12 = a.s12, &s13 = a.s13;
   const T w1 = x[2] * x[2], w2 = x[3] * x[3];
   const T w3h = 0.5 * (x[2] + x[3]);  // Eq. (4)
   const T w3 = w3h * w3h;
   // Mass matrix entries (MassMatrix) and M# = T^T M T (Eq. 29).
-  const T M11 = k.A0 + k.A1 * c1;
-  const T M12 = -k.mb * (k.R * c2 + k.lR * c12);
-  const T M13 = k.mTlT * (k.R * c3 + k.lR * c13);
+  const T M11 = a.M11(k), M12 = a.M12(k), M13 = a.M13(k);
   const T Mr11 = M11 + M13 + 0.25 * k.M33;
   const T Mr12 = M12 + 0.5 * M13 + 0.25 * k.M33;
   const T Mr22 = T(k.M22 + 0.25 * k.M33);
@@ -317,9 +319,7 @@ Vec4<T> StanceFlow(const StanceConstants& k, const Vec4<T>& x, T* input_power = 
 inline double StanceInvariant(const StanceConstants& k, const Vec4<double>& x) {
   const StanceAngles<double> a(k, x[0], x[1]);
   const double w3h = 0.5 * (x[2] + x[3]);  // Eq. (4)
-  const double M11 = k.A0 + k.A1 * a.c1;
-  const double M12 = -k.mb * (k.R * a.c2 + k.lR * a.c12);
-  const double M13 = k.mTlT * (k.R * a.c3 + k.lR * a.c13);
+  const double M11 = a.M11(k), M12 = a.M12(k), M13 = a.M13(k);
   const double kinetic = 0.5 * (M11 * x[2] * x[2] + k.M22 * x[3] * x[3] + k.M33 * w3h * w3h) +
                          (M12 * x[3] + M13 * w3h) * x[2];
   // M X_g and M Z_g (Eqs. 33-34).

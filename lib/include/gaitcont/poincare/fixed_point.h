@@ -79,11 +79,10 @@ struct [[nodiscard]] FixedPointSummary {
   std::vector<double> residual_history;  // ||P - z||_inf at each iterate, start included
   double seconds = 0.0;
   StepRecord record;  // the step from z (valid when a map evaluation succeeded there)
-  // DP at exact_jacobian_at (the variational equations), when the solver evaluated it at its
-  // last iterate (Newton with the exact Jacobian); empty otherwise. The gait's exact
-  // multipliers at z* are then its eigenvalues, with no second evaluation.
+  // DP(z) from the variational equations, when the solver evaluated it at its last iterate z
+  // (Newton with the exact Jacobian); 0 x 0 otherwise. The gait's exact multipliers at z* are
+  // then its eigenvalues, with no second evaluation.
   SectionMatrix exact_jacobian;
-  SectionVector exact_jacobian_at;
 
   bool IsSolutionUsable() const { return termination == FixedPointTermination::kConverged; }
   std::string BriefReport() const;

@@ -38,8 +38,8 @@ struct [[nodiscard]] FloquetResult {
 FloquetResult ComputeFloquet(const ReturnMap& map, const SectionVector& z, FloquetMethod method,
                              double fd_relative_step = 0.0);
 
-// The multipliers of an exact DP(z*) already evaluated (map_evaluations 0).
-FloquetResult FloquetFromJacobian(const SectionMatrix& DP);
+// The multipliers of a DP(z*) already evaluated by `method` (map_evaluations 0).
+FloquetResult FloquetFromJacobian(const SectionMatrix& DP, FloquetMethod method);
 
 // Eigenvalues of a real square matrix in the order described above.
 std::vector<Multiplier> SortedEigenvalues(const SectionMatrix& A);
