@@ -90,5 +90,52 @@ TEST(ScanFinder, EveryCellOnTheFig10PsiBranchesIsFound) {
   EXPECT_GE(on_branch, 30);
 }
 
+// A line whose first cells have no gait that walking finds: at psi = -0.025 the walk and the
+// multi-start find the first gait at R = 0.07, and the second pass reaches the cells below it
+// by Newton from each solved neighbour in turn (docs/scan.md), down to R = 0. Each of them is
+// the gait the finder's cold solve (homotopy from Table I) finds at its parameters, to the
+// solvers' 1e-12 residual magnified by (I - DP)^-1: 1e-10.
+TEST(ScanFinder, CellsBeforeALinesFirstGaitAreReachedByNewtonFromTheirNeighbour) {
+  auto map = MakeReturnMap("torso_biped");
+  IntegratorOptions io = map->integrator();
+  io.max_time = 3.0;  // `gaitcont scan`'s default
+  map->set_integrator(io);
+  ScanOptions o;
+  o.grid = ParseGrid("psi=-0.025:-0.025:1,R=0:0.1:11");
+  o.threads = 1;
+  const ScanResult scan = RunScan(*map, o);
+  ASSERT_TRUE(scan.IsSolutionUsable());
+  const auto rows = Rows(scan.csv);
+  const auto& h = rows[0];
+  ASSERT_EQ(rows.size(), 12u);
+  int walked = 0, backfilled = 0;
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    const auto& row = rows[r];
+    SCOPED_TRACE("R = " + row[Col(h, "R")]);
+    ASSERT_EQ(row[Col(h, "status")], "ok");
+    const std::string by = row[Col(h, "found_by")];
+    walked += by == "multistart" || by == "warmup";
+    const double R = std::stod(row[Col(h, "R")]);
+    if (R < 0.065) {
+      EXPECT_EQ(by, "warm_start");
+      EXPECT_EQ(row[Col(h, "warm_start")], "1");
+      ++backfilled;
+    }
+    auto m = map->Clone();
+    m->SetParameters({{"psi", -0.025}, {"R", R}}, {});
+    GaitFinderOptions cold;
+    cold.gait = ScanOptions::DefaultGait();
+    const GaitResult g = FindGait(*m, cold);
+    ASSERT_TRUE(g.converged);
+    for (int i = 0; i < 3; ++i) {
+      const char* name[] = {"theta1", "thetadot1", "thetadot2"};
+      EXPECT_NEAR(std::stod(row[Col(h, name[i])]), g.fixed_point.z[i], 1e-10) << name[i];
+    }
+    EXPECT_NEAR(std::stod(row[Col(h, "max_multiplier_abs")]), g.max_multiplier_abs(), 1e-8);
+  }
+  EXPECT_EQ(walked, 1);
+  EXPECT_EQ(backfilled, 7);
+}
+
 }  // namespace
 }  // namespace gaitcont

@@ -156,7 +156,7 @@ TEST(HybridStep, SingularityIsLocated) {
   const TorsoBiped model(WithControl(Control::kUvpdw));
   const Section z(-0.2, 0.5, -0.5);
   std::vector<double> times;
-  for (const double rtol : {1e-11, 1e-13}) {
+  for (const double rtol : {1e-11, 1e-12, 1e-13}) {
     IntegratorOptions o = Options(rtol);
     o.anticipate_failures = false;
     const StepRecord r = SimulateStep(model, model.Embed(z), o);
@@ -165,7 +165,14 @@ TEST(HybridStep, SingularityIsLocated) {
     EXPECT_TRUE(AllFinite(r.x_minus));
     times.push_back(r.duration);
   }
-  EXPECT_NEAR(times[0], times[1], 1e-9);
+  // Against the rtol 1e-13 time: at 1e-11 the error is ~1e-9 (measured 9.4e-10; one-ulp
+  // changes of sin and cos were seen to move it by 2.5e-10), the integration's global error
+  // over the slow approach to the crossing, where dt = d(thetadot_H) / (d thetadot_H / dt)
+  // magnifies it.
+  // A tolerance 10 times tighter shrinks it at least 3 times (measured: 18 times).
+  const double err11 = std::abs(times[0] - times[2]), err12 = std::abs(times[1] - times[2]);
+  EXPECT_LT(err11, 2e-9);
+  EXPECT_LT(err12, err11 / 3);
   EXPECT_GT(times[0], 0.5);
 }
 

@@ -202,50 +202,51 @@ std::string ScanSetup::Signature() const {
 
 std::uint64_t ScanSetup::SignatureHash() const { return Fnv1a64(Signature()); }
 
+bool ScanSetup::WarmStart(ReturnMap* work, const ScanPoint& previous, GaitResult* out,
+                          ScanPoint* p) const {
+  // Newton from the previous cell's gait, Broyden from its exact DP
+  // (FixedPointOptions::initial_jacobian).
+  GaitOptions go = options_.gait;
+  go.fixed_point.initial_guess = previous.z;
+  if (previous.dp.rows() == work->dim() && previous.dp.allFinite())
+    go.fixed_point.initial_jacobian = previous.dp;
+  GaitResult g = SolveGait(*work, go);
+  p->warm_start = GaitFailure(g) == "ok";
+  if (!p->warm_start) return false;
+  // Newton from a neighbour can land on another gait where two coexist (near a fold): a
+  // change of stability, or a jump of z* much larger than the previous cell's, is checked
+  // by following the neighbour's gait to this cell (homotopy), which stays on its branch.
+  const double jump = (g.fixed_point.z - previous.z).lpNorm<Eigen::Infinity>();
+  const bool suspicious = g.stable() != previous.stable ||
+                          (previous.step_change > 0 && jump > 4.0 * previous.step_change);
+  p->found_by = "warm_start";
+  if (suspicious) {
+    GaitFinderOptions fo;
+    fo.gait = options_.gait;
+    fo.gait.fixed_point.initial_guess.reset();
+    fo.warmup = fo.multistart = false;
+    fo.source = Source(*work, previous);
+    fo.references = false;  // only the neighbour's branch
+    fo.max_homotopy_points = 60;
+    GaitResult h = FindGait(*work, fo);
+    if (h.converged) {
+      if ((h.fixed_point.z - g.fixed_point.z).lpNorm<Eigen::Infinity>() > 1e-6) g = std::move(h);
+      p->found_by = "homotopy";
+    } else {
+      p->branch_switch = true;  // the neighbour's branch does not reach this cell
+    }
+  }
+  *out = std::move(g);
+  return true;
+}
+
 ScanPoint ScanSetup::SolveGaitPoint(ReturnMap* work, long index, const ScanPoint* previous,
                                     bool* interrupted) const {
   ScanPoint p;
   if (!StartCell(grid(), work, index, &p)) return p;
   const bool have_previous = previous != nullptr && previous->ok() && options_.warm_start;
   GaitResult g;
-  bool solved = false;
-  if (have_previous) {
-    // Warm: Newton from the previous cell's gait.
-    GaitOptions go = options_.gait;
-    go.fixed_point.initial_guess = previous->z;
-    // Broyden from the previous gait's exact DP (FixedPointOptions::initial_jacobian).
-    if (previous->dp.rows() == work->dim() && previous->dp.allFinite())
-      go.fixed_point.initial_jacobian = previous->dp;
-    g = SolveGait(*work, go);
-    solved = GaitFailure(g) == "ok";
-    // Newton from a neighbour can land on another gait where two coexist (near a fold): a
-    // change of stability, or a jump of z* much larger than the previous cell's, is checked
-    // by following the neighbour's gait to this cell (homotopy), which stays on its branch.
-    if (solved) {
-      const double jump = (g.fixed_point.z - previous->z).lpNorm<Eigen::Infinity>();
-      const bool suspicious = g.stable() != previous->stable ||
-                              (previous->step_change > 0 && jump > 4.0 * previous->step_change);
-      if (suspicious) {
-        GaitFinderOptions fo;
-        fo.gait = options_.gait;
-        fo.gait.fixed_point.initial_guess.reset();
-        fo.warmup = fo.multistart = false;
-        fo.source = Source(*work, *previous);
-        fo.references = false;  // only the neighbour's branch
-        fo.max_homotopy_points = 60;
-        GaitResult h = FindGait(*work, fo);
-        if (h.converged) {
-          if ((h.fixed_point.z - g.fixed_point.z).lpNorm<Eigen::Infinity>() > 1e-6)
-            g = std::move(h);
-          p.found_by = "homotopy";
-        } else {
-          p.branch_switch = true;  // the neighbour's branch does not reach this cell
-        }
-      }
-      if (p.found_by.empty()) p.found_by = "warm_start";
-    }
-    p.warm_start = solved;
-  }
+  const bool solved = have_previous && WarmStart(work, *previous, &g, &p);
   if (!solved) {
     // Cold, first pass: walking from the model's default start (and the multi-start). The
     // homotopies come in the second pass (FollowToPoint), from the nearest solved cell.
@@ -305,45 +306,6 @@ HomotopySource ScanSetup::Source(const ReturnMap& work, const ScanPoint& point) 
   return src;
 }
 
-ScanPoint ScanSetup::WalkBasinPoint(const ReturnMap& work, long index, bool* interrupted) const {
-  ScanPoint p;
-  p.index = index;
-  p.coordinates = grid().Point(index);
-  SectionVector z = z_star_;
-  for (std::size_t k = 0; k < section_axis_.size(); ++k) z[section_axis_[k]] = p.coordinates[k];
-  p.distance = (z - z_star_).lpNorm<Eigen::Infinity>();
-  if (p.distance < options_.tolerance) {
-    p.steps = 0;
-    return p;
-  }
-  // Step by step rather than poincare/walk.h's Walk: the walk ends as soon as it arrives,
-  // which Walk (a fixed number of steps) cannot tell.
-  for (int k = 1; k <= options_.max_steps; ++k) {
-    const StepRecord r = work.Evaluate(z);
-    if (r.outcome == StepOutcome::kInterrupted || InterruptRequested()) {
-      *interrupted = true;
-      return p;
-    }
-    if (!r.ok()) {
-      p.status = std::string(ToString(r.outcome));
-      p.steps = k;  // the step that failed (not reported: the row's steps field is empty)
-      return p;
-    }
-    z = r.z_next;
-    p.distance = (z - z_star_).lpNorm<Eigen::Infinity>();
-    if (!std::isfinite(p.distance)) {
-      p.status = "non_finite";
-      return p;
-    }
-    if (p.distance < options_.tolerance) {
-      p.steps = k;
-      return p;
-    }
-  }
-  p.status = "not_converged";
-  return p;
-}
-
 ScanPoint ScanSetup::FollowToPoint(ReturnMap* work, long index, const ScanPoint* source,
                                    bool* end_located) const {
   ScanPoint p;
@@ -370,12 +332,11 @@ ScanPoint ScanSetup::FollowToPoint(ReturnMap* work, long index, const ScanPoint*
 
 // A line in two passes. First, in order, each cell by Newton from the previous solved cell,
 // else by walking (the cheap strategies). Second, each cell left without a gait, nearest to a
-// solved cell first: that cell's gait followed to it by homotopy (a line without a solved
-// cell: the gait finder from the model's references). Where the branch followed from a
-// solved cell ends before a cell (a fold, a physical end), every cell farther along the
-// line on that side lies on the same ray from the solved cell and shares that end: it is
-// not followed again. Each line is computed alone, so the CSV does not depend on threads or
-// ranks.
+// solved cell first: Newton from that cell's gait, else the gait followed to it by homotopy
+// (a line without a solved cell: the gait finder from the model's references). Where the branch
+// followed from a solved cell ends before a cell (a fold, a physical end), every cell farther along
+// the line on that side lies on the same ray from the solved cell and shares that end: it is not
+// followed again. Each line is computed alone, so the CSV does not depend on threads or ranks.
 std::vector<ScanPoint> ScanSetup::SolveGaitLine(ReturnMap* work, long line,
                                                 bool* interrupted) const {
   const int n = grid().line_length();
@@ -417,9 +378,22 @@ std::vector<ScanPoint> ScanSetup::SolveGaitLine(ReturnMap* work, long line,
       out[best].status = it->second;  // beyond the end already located on this side
       continue;
     }
+    // Newton from the solved neighbour first, as in the first pass (a few maps where the
+    // homotopy takes tens); the homotopy where that fails.
+    ScanPoint p;
+    bool warm = false;
+    if (best_source >= 0 && StartCell(grid(), work, line * n + best, &p)) {
+      GaitResult g;
+      if (WarmStart(work, out[best_source], &g, &p)) {
+        FinishCell(g, &out[best_source], &p);
+        warm = p.ok();
+      }
+    }
     bool end_located = false;
-    ScanPoint p = FollowToPoint(work, line * n + best,
-                                best_source >= 0 ? &out[best_source] : nullptr, &end_located);
+    if (!warm) {
+      p = FollowToPoint(work, line * n + best, best_source >= 0 ? &out[best_source] : nullptr,
+                        &end_located);
+    }
     if (InterruptRequested()) {
       *interrupted = true;
       return {};

@@ -78,10 +78,15 @@ class ScanSetup {
   std::string Csv(const std::map<long, std::string>& lines) const;
 
  private:
+  // Newton (Broyden from its DP) from the solved cell `previous`, with `work` at the cell's
+  // parameters; a change of stability or a jump of z* checked by homotopy from `previous`.
+  // Sets p's warm_start, found_by and branch_switch; true with the gait in `out`.
+  bool WarmStart(ReturnMap* work, const ScanPoint& previous, GaitResult* out, ScanPoint* p) const;
   // First pass of a line: Newton from the previous solved cell, else walking (cheap).
   ScanPoint SolveGaitPoint(ReturnMap* work, long index, const ScanPoint* previous,
                            bool* interrupted) const;
-  // Second pass: the solved cell `source` of the line followed to cell `index` by homotopy;
+  // Second pass, where Newton from `source` fails: the solved cell `source` of the line
+  // followed to cell `index` by homotopy;
   // with no source, the gait finder from the model's references. `end_located` is set when
   // the branch followed ends (fold, physical end) before the cell.
   ScanPoint FollowToPoint(ReturnMap* work, long index, const ScanPoint* source,
