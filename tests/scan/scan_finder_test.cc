@@ -137,5 +137,40 @@ TEST(ScanFinder, CellsBeforeALinesFirstGaitAreReachedByNewtonFromTheirNeighbour)
   EXPECT_EQ(backfilled, 7);
 }
 
+// Along a smooth branch each cell from the third on starts from the secant through the two
+// cells before it (z* and DP to second order in the spacing): 3 Broyden iterations where the
+// second cell, from its neighbour alone, takes 5. The gaits are the gait finder's cold
+// solves to 1e-10, as every warm start's.
+TEST(ScanFinder, WarmStartsFromTheSecantOfTheTwoCellsBeforeTakeFewerIterations) {
+  auto map = MakeReturnMap("torso_biped");
+  ScanOptions o;
+  o.grid = ParseGrid("psi=0:0:1,R=0.1:0.3:11");
+  o.threads = 1;
+  const ScanResult scan = RunScan(*map, o);
+  ASSERT_TRUE(scan.IsSolutionUsable());
+  const auto rows = Rows(scan.csv);
+  const auto& h = rows[0];
+  ASSERT_EQ(rows.size(), 12u);
+  const auto iterations = [&](std::size_t r) { return std::stoi(rows[r][Col(h, "iterations")]); };
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    const auto& row = rows[r];
+    SCOPED_TRACE("R = " + row[Col(h, "R")]);
+    ASSERT_EQ(row[Col(h, "status")], "ok");
+    if (r >= 2) EXPECT_EQ(row[Col(h, "warm_start")], "1");
+    if (r >= 3) EXPECT_LE(iterations(r), iterations(2) - 2);
+    auto m = map->Clone();
+    m->SetParameters({{"psi", 0.0}, {"R", std::stod(row[Col(h, "R")])}}, {});
+    GaitFinderOptions cold;
+    cold.gait = ScanOptions::DefaultGait();
+    const GaitResult g = FindGait(*m, cold);
+    ASSERT_TRUE(g.converged);
+    for (int i = 0; i < 3; ++i) {
+      const char* name[] = {"theta1", "thetadot1", "thetadot2"};
+      EXPECT_NEAR(std::stod(row[Col(h, name[i])]), g.fixed_point.z[i], 1e-10) << name[i];
+    }
+    EXPECT_NEAR(std::stod(row[Col(h, "max_multiplier_abs")]), g.max_multiplier_abs(), 1e-8);
+  }
+}
+
 }  // namespace
 }  // namespace gaitcont

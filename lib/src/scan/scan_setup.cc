@@ -202,15 +202,27 @@ std::string ScanSetup::Signature() const {
 
 std::uint64_t ScanSetup::SignatureHash() const { return Fnv1a64(Signature()); }
 
-bool ScanSetup::WarmStart(ReturnMap* work, const ScanPoint& previous, GaitResult* out,
-                          ScanPoint* p) const {
+bool ScanSetup::WarmStart(ReturnMap* work, const ScanPoint& previous, const ScanPoint* before,
+                          GaitResult* out, ScanPoint* p) const {
   // Newton from the previous cell's gait, Broyden from its exact DP
   // (FixedPointOptions::initial_jacobian).
+  const auto has_dp = [&](const ScanPoint& c) {
+    return c.dp.rows() == work->dim() && c.dp.allFinite();
+  };
   GaitOptions go = options_.gait;
   go.fixed_point.initial_guess = previous.z;
-  if (previous.dp.rows() == work->dim() && previous.dp.allFinite())
-    go.fixed_point.initial_jacobian = previous.dp;
-  GaitResult g = SolveGait(*work, go);
+  if (has_dp(previous)) go.fixed_point.initial_jacobian = previous.dp;
+  GaitResult g;
+  if (before != nullptr) {
+    // The secant through the two cells before: z* and DP predicted to second order in the
+    // grid spacing, where the previous cell's are first order (3.9 maps a cell instead of 6).
+    GaitOptions secant = go;
+    secant.fixed_point.initial_guess = SectionVector(2.0 * previous.z - before->z);
+    if (has_dp(previous) && has_dp(*before))
+      secant.fixed_point.initial_jacobian = SectionMatrix(2.0 * previous.dp - before->dp);
+    g = SolveGait(*work, secant);
+  }
+  if (before == nullptr || GaitFailure(g) != "ok") g = SolveGait(*work, go);
   p->warm_start = GaitFailure(g) == "ok";
   if (!p->warm_start) return false;
   // Newton from a neighbour can land on another gait where two coexist (near a fold): a
@@ -241,12 +253,12 @@ bool ScanSetup::WarmStart(ReturnMap* work, const ScanPoint& previous, GaitResult
 }
 
 ScanPoint ScanSetup::SolveGaitPoint(ReturnMap* work, long index, const ScanPoint* previous,
-                                    bool* interrupted) const {
+                                    const ScanPoint* before, bool* interrupted) const {
   ScanPoint p;
   if (!StartCell(grid(), work, index, &p)) return p;
   const bool have_previous = previous != nullptr && previous->ok() && options_.warm_start;
   GaitResult g;
-  const bool solved = have_previous && WarmStart(work, *previous, &g, &p);
+  const bool solved = have_previous && WarmStart(work, *previous, before, &g, &p);
   if (!solved) {
     // Cold, first pass: walking from the model's default start (and the multi-start). The
     // homotopies come in the second pass (FollowToPoint), from the nearest solved cell.
@@ -342,11 +354,20 @@ std::vector<ScanPoint> ScanSetup::SolveGaitLine(ReturnMap* work, long line,
   const int n = grid().line_length();
   std::vector<ScanPoint> out;
   out.reserve(n);
-  std::optional<ScanPoint> previous;  // the line's last solved cell
+  std::optional<ScanPoint> previous, before;  // the line's last two solved cells
   for (int i = 0; i < n; ++i) {
-    out.push_back(SolveGaitPoint(work, line * n + i, previous ? &*previous : nullptr, interrupted));
+    // The secant through the two cells before this one: when both have gaits, the second
+    // reached from the first by Newton (the same branch).
+    const bool secant = previous && before && previous->index == line * n + i - 1 &&
+                        before->index == line * n + i - 2 && previous->warm_start &&
+                        !previous->branch_switch;
+    out.push_back(SolveGaitPoint(work, line * n + i, previous ? &*previous : nullptr,
+                                 secant ? &*before : nullptr, interrupted));
     if (*interrupted) return {};
-    if (out.back().ok()) previous = out.back();
+    if (out.back().ok()) {
+      before = std::move(previous);
+      previous = out.back();
+    }
   }
   if (!options_.warm_start) return out;
   std::vector<bool> tried(n, false);
@@ -384,7 +405,7 @@ std::vector<ScanPoint> ScanSetup::SolveGaitLine(ReturnMap* work, long line,
     bool warm = false;
     if (best_source >= 0 && StartCell(grid(), work, line * n + best, &p)) {
       GaitResult g;
-      if (WarmStart(work, out[best_source], &g, &p)) {
+      if (WarmStart(work, out[best_source], nullptr, &g, &p)) {
         FinishCell(g, &out[best_source], &p);
         warm = p.ok();
       }

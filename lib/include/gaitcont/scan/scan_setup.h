@@ -80,11 +80,15 @@ class ScanSetup {
  private:
   // Newton (Broyden from its DP) from the solved cell `previous`, with `work` at the cell's
   // parameters; a change of stability or a jump of z* checked by homotopy from `previous`.
-  // Sets p's warm_start, found_by and branch_switch; true with the gait in `out`.
-  bool WarmStart(ReturnMap* work, const ScanPoint& previous, GaitResult* out, ScanPoint* p) const;
-  // First pass of a line: Newton from the previous solved cell, else walking (cheap).
+  // With `before` (the solved cell before `previous`, one grid step further on the same
+  // line and branch), first from the secant through the two, then from `previous` alone if
+  // that fails. Sets p's warm_start, found_by and branch_switch; true with the gait in `out`.
+  bool WarmStart(ReturnMap* work, const ScanPoint& previous, const ScanPoint* before,
+                 GaitResult* out, ScanPoint* p) const;
+  // First pass of a line: Newton from the previous solved cell (`before`: see WarmStart),
+  // else walking (cheap).
   ScanPoint SolveGaitPoint(ReturnMap* work, long index, const ScanPoint* previous,
-                           bool* interrupted) const;
+                           const ScanPoint* before, bool* interrupted) const;
   // Second pass, where Newton from `source` fails: the solved cell `source` of the line
   // followed to cell `index` by homotopy;
   // with no source, the gait finder from the model's references. `end_located` is set when
