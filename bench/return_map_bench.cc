@@ -95,9 +95,14 @@ void BM_WalkPerStep(benchmark::State& state) {
 }
 BENCHMARK(BM_WalkPerStep)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
+// state.range(0) = 1: the sensitivities in DOP853's error norm (the default); 0: they ride
+// on the state's steps (IntegratorOptions::sensitivity_error_control, as scans use it).
 void BM_ReturnMapWithJacobian(benchmark::State& state) {
   auto map = MakeReturnMap("torso_biped");
   const SectionVector z = TableOneFixedPoint(*map);
+  IntegratorOptions io = map->integrator();
+  io.sensitivity_error_control = state.range(0) != 0;
+  map->set_integrator(io);
   SectionMatrix DP(3, 3);
   long rhs = 0;
   for (auto _ : state) {
@@ -107,7 +112,7 @@ void BM_ReturnMapWithJacobian(benchmark::State& state) {
   }
   state.counters["rhs_per_map"] = static_cast<double>(rhs);
 }
-BENCHMARK(BM_ReturnMapWithJacobian)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ReturnMapWithJacobian)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
 
 void BM_GaitSolve(benchmark::State& state) {
   auto map = MakeReturnMap("torso_biped");

@@ -222,6 +222,38 @@ TEST(GaitTest, ExactJacobianMatchesFiniteDifferencesAwayFromTheFixedPoint) {
   EXPECT_LE((DP - FD).lpNorm<Eigen::Infinity>(), 1e-6) << "exact\n" << DP << "\nfd\n" << FD;
 }
 
+// IntegratorOptions::sensitivity_error_control. On (the default), DOP853 controls the step
+// by the sensitivities' error too: DP at rtol 1e-11 is within 1.2e-12 of DP at rtol 1e-13
+// (measured; |DP| = 1.5). Off, the step is controlled by the state's error alone and the
+// sensitivities ride on the state's steps: the map with its Jacobian takes the plain map's
+// steps (55 against 54: the event's landing differs; 76 with the sensitivities in the norm),
+// P(z*) is the plain map's to 2e-13, and DP is within 2.5e-11 of the tight one (1e-10 leaves
+// a margin of 4).
+TEST(GaitTest, SensitivitiesOutOfTheErrorNormRideOnTheStatesSteps) {
+  auto map = TableOne();
+  const GaitResult g = Solve(*map);
+  ASSERT_TRUE(g.converged);
+  const SectionVector& z = g.fixed_point.z;
+  IntegratorOptions io = map->integrator();
+  SectionMatrix controlled(3, 3), riding(3, 3), tight(3, 3);
+  const StepRecord c = map->EvaluateWithJacobian(z, &controlled);
+  io.sensitivity_error_control = false;
+  map->set_integrator(io);
+  const StepRecord r = map->EvaluateWithJacobian(z, &riding);
+  const StepRecord plain = map->Evaluate(z);
+  ASSERT_TRUE(c.ok() && r.ok() && plain.ok());
+  EXPECT_LE(r.integration_steps, plain.integration_steps + 2);
+  EXPECT_GT(c.integration_steps, r.integration_steps + 5);
+  EXPECT_LE((r.z_next - plain.z_next).lpNorm<Eigen::Infinity>(), 1e-11);
+  io.sensitivity_error_control = true;
+  io.rtol = 1e-13;
+  io.atol = 1e-15;
+  map->set_integrator(io);
+  ASSERT_TRUE(map->EvaluateWithJacobian(z, &tight).ok());
+  EXPECT_LE((controlled - tight).lpNorm<Eigen::Infinity>(), 1e-11) << controlled << "\n" << tight;
+  EXPECT_LE((riding - tight).lpNorm<Eigen::Infinity>(), 1e-10) << riding << "\n" << tight;
+}
+
 TEST(GaitTest, SpecificResistanceIsTanPhiAtTableOne) {
   auto map = TableOne();
   const GaitResult g = Solve(*map);

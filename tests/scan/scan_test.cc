@@ -153,11 +153,16 @@ TEST(ScanTest, GaitMapIsTheSameBytesOnOneAndTwoThreadsAndMatchesIndependentSolve
     const double mu = std::stod(row[Col(h, "max_multiplier_abs")]);
     const std::string by = row[Col(h, "found_by")];
     if (!warm && (by == "warmup" || by == "multistart")) {
-      // Found by walking in the scan's first pass: the finder's walk alone is the same
-      // computation, hence the same digits (shortest round-trip printing).
+      // Found by walking in the scan's first pass: the finder's walk alone, on the scan's
+      // integrator (the sensitivities out of the error norm), is the same computation, hence
+      // the same digits (shortest round-trip printing).
       GaitFinderOptions walk = cold;
       walk.homotopy = false;
-      const GaitResult w = FindGait(*m, walk);
+      auto ms = m->Clone();
+      IntegratorOptions io = ms->integrator();
+      io.sensitivity_error_control = false;
+      ms->set_integrator(io);
+      const GaitResult w = FindGait(*ms, walk);
       ASSERT_TRUE(w.converged) << "point " << row[0];
       EXPECT_EQ(speed, w.figures.speed) << "point " << row[0];
       EXPECT_EQ(mu, w.max_multiplier_abs()) << "point " << row[0];

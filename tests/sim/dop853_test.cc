@@ -575,6 +575,40 @@ TEST(Dop853Test, HonoursMaxStepAndCountsEvaluations) {
             5 + 12 * solver.accepted_steps() + 11 * solver.rejected_steps());
 }
 
+// Dop853Options::error_components: a rider component (an oscillation 40 times faster than
+// the Kepler orbit, without feedback into it) left out of the error norm does not change the
+// orbit's steps: the orbit and its step counts are bit-identical to the orbit integrated
+// alone; in the norm it forces far more steps.
+TEST(Dop853Test, ComponentsLeftOutOfTheErrorNormRideOnTheOthersSteps) {
+  Kepler kepler;
+  auto with_rider = [&kepler](const std::array<double, 5>& s, std::array<double, 5>& ds, double t) {
+    std::array<double, 4> x{s[0], s[1], s[2], s[3]}, dx;
+    kepler(x, dx, t);
+    for (int i = 0; i < 4; ++i) ds[i] = dx[i];
+    ds[4] = std::cos(40.0 * t);
+  };
+  const std::array<double, 4> x0 = KeplerPericentre(0.5);
+  Dop853<4> alone{Dop853Options{}};
+  alone.Initialize(kepler, 0.0, x0);
+  Dop853Options o;
+  o.error_components = 4;
+  Dop853<5> riding(o);
+  riding.Initialize(with_rider, 0.0, {x0[0], x0[1], x0[2], x0[3], 0.0});
+  Dop853<5> controlled{Dop853Options{}};
+  controlled.Initialize(with_rider, 0.0, {x0[0], x0[1], x0[2], x0[3], 0.0});
+  while (alone.t() < 6.0) ASSERT_TRUE(alone.Step(kepler));
+  while (riding.t() < 6.0) ASSERT_TRUE(riding.Step(with_rider));
+  while (controlled.t() < 6.0) ASSERT_TRUE(controlled.Step(with_rider));
+  EXPECT_EQ(riding.t(), alone.t());
+  EXPECT_EQ(riding.accepted_steps(), alone.accepted_steps());
+  EXPECT_EQ(riding.rejected_steps(), alone.rejected_steps());
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(riding.x()[i], alone.x()[i]) << i;
+  // In the norm, the rider is integrated to the tolerance (sin(40 t) / 40); left out, its
+  // error is whatever the orbit's steps give it (here 7e-2: the steps span radians of it).
+  EXPECT_NEAR(controlled.x()[4], std::sin(40.0 * controlled.t()) / 40.0, 1e-9);
+  EXPECT_GT(controlled.accepted_steps(), 2 * alone.accepted_steps());
+}
+
 // ---------------------------------------------------------------------------
 // 4. Dense output.
 

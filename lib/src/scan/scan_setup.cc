@@ -94,6 +94,11 @@ void FinishCell(const GaitResult& g, const ScanPoint* from, ScanPoint* p) {
 ScanSetup::ScanSetup(const ReturnMap& map, const ScanOptions& options)
     : options_(options), map_(map.Clone()) {
   options_.progress = nullptr;
+  // DP to ~1e-10 rather than ~1e-11 for a fifth less work: the sensitivities ride on the
+  // state's steps (IntegratorOptions::sensitivity_error_control).
+  IntegratorOptions io = map_->integrator();
+  io.sensitivity_error_control = false;
+  map_->set_integrator(io);
   std::string why;
   if (!options_.IsValid(&why)) throw std::invalid_argument(why);
   const Grid& g = options_.grid;

@@ -45,6 +45,10 @@ struct Dop853Options {
   double min_factor = 0.333;  // Hairer's fac1: hnew/h >= min_factor
   double max_factor = 6.0;    // Hairer's fac2: hnew/h <= max_factor
   double beta = 0.0;          // Lund stabilization exponent (Hairer's beta)
+  // Only the first error_components components enter the error norms of the step-size
+  // control and of the initial step (0 or more than N: all). The rest ride on their steps:
+  // for the variational equations, the sensitivities on the state's (CVODES' errconS off).
+  int error_components = 0;
 };
 
 template <int N>
@@ -61,6 +65,7 @@ class Dop853 {
     // Hairer's expo1 = 1/8 - 0.2*beta: the step-size exponent of an 8th
     // order method, reduced by the Lund (PI) stabilization.
     expo1_ = 0.125 - 0.2 * opt_.beta;
+    ne_ = opt_.error_components > 0 && opt_.error_components < N ? opt_.error_components : N;
   }
 
   // Sets the initial value and evaluates f(t0, x0) (FSAL stage of the first
@@ -119,7 +124,7 @@ class Dop853 {
       // behaves like an 8th order error for small h (hence expo1 = 1/8).
       double err5 = 0.0;
       double err3 = 0.0;
-      for (int i = 0; i < N; ++i) {
+      for (int i = 0; i < ne_; ++i) {
         const double sk = opt_.atol + opt_.rtol * std::max(std::abs(x_[i]), std::abs(y1_[i]));
         // k_[3] holds the increment sum_j b_j k_j (Hairer's k4).
         const double e3 = k_[3][i] - T::kBhh1 * f_[i] - T::kBhh2 * k_[8][i] - T::kBhh3 * k_[11][i];
@@ -131,7 +136,7 @@ class Dop853 {
       }
       double deno = err5 + 0.01 * err3;
       if (deno <= 0.0) deno = 1.0;
-      const double err = std::abs(h) * err5 * std::sqrt(1.0 / (deno * N));
+      const double err = std::abs(h) * err5 * std::sqrt(1.0 / (deno * ne_));
 
       if (!std::isfinite(err)) {
         // NaN/Inf somewhere in the trial: shrink as much as allowed, retry.
@@ -423,7 +428,7 @@ class Dop853 {
         opt_.max_step > 0.0 ? opt_.max_step : std::numeric_limits<double>::infinity();
     double dnf = 0.0;
     double dny = 0.0;
-    for (int i = 0; i < N; ++i) {
+    for (int i = 0; i < ne_; ++i) {
       const double sk = opt_.atol + opt_.rtol * std::abs(x_[i]);
       dnf += (f_[i] / sk) * (f_[i] / sk);
       dny += (x_[i] / sk) * (x_[i] / sk);
@@ -438,7 +443,7 @@ class Dop853 {
     ++rhs_evaluations_;
 
     double der2 = 0.0;
-    for (int i = 0; i < N; ++i) {
+    for (int i = 0; i < ne_; ++i) {
       const double sk = opt_.atol + opt_.rtol * std::abs(x_[i]);
       der2 += ((f1[i] - f_[i]) / sk) * ((f1[i] - f_[i]) / sk);
     }
@@ -458,6 +463,7 @@ class Dop853 {
   double h_ = 0.0;        // next proposed step
   double h_last_ = 0.0;   // size of the last accepted step
   double facold_ = 1e-4;  // previous accepted err (Lund stabilization)
+  int ne_ = N;            // components in the error norms (Dop853Options::error_components)
   State x_{};
   State x_prev_{};
   State f_{};   // f(t, x): FSAL stage k13 of the last step, k1 of the next

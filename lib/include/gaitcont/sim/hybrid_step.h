@@ -80,11 +80,14 @@ struct QuadratureSystem {
   }
 };
 
-// The flow with its variational equations: s = [x, vec(Phi)] (Phi column-major).
+// The flow with its variational equations: s = [x, vec(Phi)] (Phi column-major). Without
+// IntegratorOptions::sensitivity_error_control, DOP853 controls the step by the state's error
+// alone (its first kErrorComponents components): Phi rides on the steps the state needs.
 template <class M>
 struct VariationalSystem {
   static constexpr int N = M::kStateDim;
   static constexpr int kDim = N + N * N;
+  static constexpr int kErrorComponents = N;
   using S = std::array<double, kDim>;
   using Jet = ceres::Jet<double, N>;
   const M* model;
@@ -104,10 +107,12 @@ struct VariationalSystem {
 
 template <int Dim>
 struct Steppers {
-  static sim::Dop853<Dim> MakeDop853(const IntegratorOptions& o) {
+  // error_components: Dop853Options::error_components (0: all).
+  static sim::Dop853<Dim> MakeDop853(const IntegratorOptions& o, int error_components) {
     sim::Dop853Options d;
     d.rtol = o.rtol;
     d.atol = o.atol;
+    d.error_components = error_components;
     return sim::Dop853<Dim>(d);
   }
   static sim::OdeintDopri5<Dim> MakeDopri5(const IntegratorOptions& o) {
@@ -128,7 +133,15 @@ StanceEnd RunStanceWithMethod(const M& model, Sys& sys, const typename Sys::S& s
     return Loop(model, sys, stepper, options, extras, sampler).Run(s0, s_end);
   };
   if (options.method == IntegrationMethod::kDop853) {
-    auto stepper = Steppers<Sys::kDim>::MakeDop853(options);
+    constexpr int kErrorComponents = [] {
+      if constexpr (requires { Sys::kErrorComponents; }) {
+        return Sys::kErrorComponents;
+      } else {
+        return 0;
+      }
+    }();
+    auto stepper = Steppers<Sys::kDim>::MakeDop853(
+        options, options.sensitivity_error_control ? 0 : kErrorComponents);
     return run(stepper);
   }
   auto stepper = Steppers<Sys::kDim>::MakeDopri5(options);

@@ -29,6 +29,12 @@ struct IntegratorOptions {
   // values over the accepted steps anticipates its zero while the integrator crawls towards
   // it (sim/failure_approach.h); false integrates on until the zero or the step-size underflow.
   bool anticipate_failures = true;
+  // The sensitivities of the variational equations (the exact Jacobians) in DOP853's error
+  // norm. false controls the step by the state's error alone: the sensitivities ride on the
+  // steps the state needs (the plain map's), a map with its Jacobian costs about a fifth less,
+  // and DP is accurate to a few times the tolerance instead of about the tolerance
+  // (docs/performance.md). Odeint's dopri5 always controls all components.
+  bool sensitivity_error_control = true;
 
   // Returns false and a reason naming the field when an option is out of range.
   bool IsValid(std::string* why) const;
