@@ -156,8 +156,12 @@ TEST(ScanFinder, WarmStartsFromTheSecantOfTheTwoCellsBeforeTakeFewerIterations) 
     const auto& row = rows[r];
     SCOPED_TRACE("R = " + row[Col(h, "R")]);
     ASSERT_EQ(row[Col(h, "status")], "ok");
-    if (r >= 2) EXPECT_EQ(row[Col(h, "warm_start")], "1");
-    if (r >= 3) EXPECT_LE(iterations(r), iterations(2) - 2);
+    if (r >= 2) {
+      EXPECT_EQ(row[Col(h, "warm_start")], "1");
+    }
+    if (r >= 3) {
+      EXPECT_LE(iterations(r), iterations(2) - 2);
+    }
     auto m = map->Clone();
     m->SetParameters({{"psi", 0.0}, {"R", std::stod(row[Col(h, "R")])}}, {});
     GaitFinderOptions cold;
