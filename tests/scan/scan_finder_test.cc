@@ -90,11 +90,30 @@ TEST(ScanFinder, EveryCellOnTheFig10PsiBranchesIsFound) {
   EXPECT_GE(on_branch, 30);
 }
 
+// A scan row (header h) of the seed walker's (psi, R) map against the gait finder's cold
+// solve (homotopy from Table I) at its parameters: z* to the solvers' 1e-12 residual
+// magnified by (I - DP)^-1, 1e-10; max |mu| to 1e-8 (the scan's DP rides on the state's
+// steps).
+void ExpectTheColdGait(const ReturnMap& map, const std::vector<std::string>& h,
+                       const std::vector<std::string>& row) {
+  auto m = map.Clone();
+  m->SetParameters({{"psi", std::stod(row[Col(h, "psi")])}, {"R", std::stod(row[Col(h, "R")])}},
+                   {});
+  GaitFinderOptions cold;
+  cold.gait = ScanOptions::DefaultGait();
+  const GaitResult g = FindGait(*m, cold);
+  ASSERT_TRUE(g.converged);
+  for (int i = 0; i < 3; ++i) {
+    const char* name[] = {"theta1", "thetadot1", "thetadot2"};
+    EXPECT_NEAR(std::stod(row[Col(h, name[i])]), g.fixed_point.z[i], 1e-10) << name[i];
+  }
+  EXPECT_NEAR(std::stod(row[Col(h, "max_multiplier_abs")]), g.max_multiplier_abs(), 1e-8);
+}
+
 // A line whose first cells have no gait that walking finds: at psi = -0.025 the walk and the
 // multi-start find the first gait at R = 0.07, and the second pass reaches the cells below it
 // by Newton from each solved neighbour in turn (docs/scan.md), down to R = 0. Each of them is
-// the gait the finder's cold solve (homotopy from Table I) finds at its parameters, to the
-// solvers' 1e-12 residual magnified by (I - DP)^-1: 1e-10.
+// the gait the finder's cold solve finds at its parameters (ExpectTheColdGait).
 TEST(ScanFinder, CellsBeforeALinesFirstGaitAreReachedByNewtonFromTheirNeighbour) {
   auto map = MakeReturnMap("torso_biped");
   IntegratorOptions io = map->integrator();
@@ -121,17 +140,7 @@ TEST(ScanFinder, CellsBeforeALinesFirstGaitAreReachedByNewtonFromTheirNeighbour)
       EXPECT_EQ(row[Col(h, "warm_start")], "1");
       ++backfilled;
     }
-    auto m = map->Clone();
-    m->SetParameters({{"psi", -0.025}, {"R", R}}, {});
-    GaitFinderOptions cold;
-    cold.gait = ScanOptions::DefaultGait();
-    const GaitResult g = FindGait(*m, cold);
-    ASSERT_TRUE(g.converged);
-    for (int i = 0; i < 3; ++i) {
-      const char* name[] = {"theta1", "thetadot1", "thetadot2"};
-      EXPECT_NEAR(std::stod(row[Col(h, name[i])]), g.fixed_point.z[i], 1e-10) << name[i];
-    }
-    EXPECT_NEAR(std::stod(row[Col(h, "max_multiplier_abs")]), g.max_multiplier_abs(), 1e-8);
+    ExpectTheColdGait(*map, h, row);
   }
   EXPECT_EQ(walked, 1);
   EXPECT_EQ(backfilled, 7);
@@ -140,7 +149,7 @@ TEST(ScanFinder, CellsBeforeALinesFirstGaitAreReachedByNewtonFromTheirNeighbour)
 // Along a smooth branch each cell from the third on starts from the secant through the two
 // cells before it (z* and DP to second order in the spacing): 3 Broyden iterations where the
 // second cell, from its neighbour alone, takes 5. The gaits are the gait finder's cold
-// solves to 1e-10, as every warm start's.
+// solves (ExpectTheColdGait).
 TEST(ScanFinder, WarmStartsFromTheSecantOfTheTwoCellsBeforeTakeFewerIterations) {
   auto map = MakeReturnMap("torso_biped");
   ScanOptions o;
@@ -162,17 +171,7 @@ TEST(ScanFinder, WarmStartsFromTheSecantOfTheTwoCellsBeforeTakeFewerIterations) 
     if (r >= 3) {
       EXPECT_LE(iterations(r), iterations(2) - 2);
     }
-    auto m = map->Clone();
-    m->SetParameters({{"psi", 0.0}, {"R", std::stod(row[Col(h, "R")])}}, {});
-    GaitFinderOptions cold;
-    cold.gait = ScanOptions::DefaultGait();
-    const GaitResult g = FindGait(*m, cold);
-    ASSERT_TRUE(g.converged);
-    for (int i = 0; i < 3; ++i) {
-      const char* name[] = {"theta1", "thetadot1", "thetadot2"};
-      EXPECT_NEAR(std::stod(row[Col(h, name[i])]), g.fixed_point.z[i], 1e-10) << name[i];
-    }
-    EXPECT_NEAR(std::stod(row[Col(h, "max_multiplier_abs")]), g.max_multiplier_abs(), 1e-8);
+    ExpectTheColdGait(*map, h, row);
   }
 }
 

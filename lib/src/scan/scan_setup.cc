@@ -359,20 +359,16 @@ std::vector<ScanPoint> ScanSetup::SolveGaitLine(ReturnMap* work, long line,
   const int n = grid().line_length();
   std::vector<ScanPoint> out;
   out.reserve(n);
-  std::optional<ScanPoint> previous, before;  // the line's last two solved cells
+  std::optional<ScanPoint> previous;  // the line's last solved cell
   for (int i = 0; i < n; ++i) {
     // The secant through the two cells before this one: when both have gaits, the second
-    // reached from the first by Newton (the same branch).
-    const bool secant = previous && before && previous->index == line * n + i - 1 &&
-                        before->index == line * n + i - 2 && previous->warm_start &&
-                        !previous->branch_switch;
+    // reached from the first by Newton (the same branch). `out` is reserved: no reallocation.
+    const bool secant = i >= 2 && out[i - 1].ok() && out[i - 2].ok() && out[i - 1].warm_start &&
+                        !out[i - 1].branch_switch;
     out.push_back(SolveGaitPoint(work, line * n + i, previous ? &*previous : nullptr,
-                                 secant ? &*before : nullptr, interrupted));
+                                 secant ? &out[i - 2] : nullptr, interrupted));
     if (*interrupted) return {};
-    if (out.back().ok()) {
-      before = std::move(previous);
-      previous = out.back();
-    }
+    if (out.back().ok()) previous = out.back();
   }
   if (!options_.warm_start) return out;
   std::vector<bool> tried(n, false);
