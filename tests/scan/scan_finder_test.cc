@@ -37,23 +37,32 @@ double SpeedOn(const BranchSummary& b, double psi) {
   return pts.back().second;
 }
 
+// The CSV rows (header first) of a scan of the seed walker at Table I over `grid`, its steps
+// limited to `max_step_time` (`gaitcont scan`'s default 3 s); none if the scan failed.
+std::vector<std::vector<std::string>> SeedScanRows(const std::string& grid, double max_step_time,
+                                                   int threads) {
+  auto map = MakeReturnMap("torso_biped");
+  IntegratorOptions io = map->integrator();
+  io.max_time = max_step_time;
+  map->set_integrator(io);
+  ScanOptions o;
+  o.grid = ParseGrid(grid);
+  o.threads = threads;
+  const ScanResult scan = RunScan(*map, o);
+  EXPECT_TRUE(scan.IsSolutionUsable());
+  return scan.IsSolutionUsable() ? Rows(scan.csv) : std::vector<std::vector<std::string>>{};
+}
+
 TEST(ScanFinder, EveryCellOnTheFig10PsiBranchesIsFound) {
   Fig10Options fo;
   fo.sweeps = {Fig10Options::DefaultSweeps()[2]};  // psi in [-0.4, 0.4]
   ASSERT_EQ(fo.sweeps[0].parameter, "psi");
   const Fig10Study study = RunFig10Study(fo);
 
-  auto map = MakeReturnMap("torso_biped");
-  IntegratorOptions io = map->integrator();
-  io.max_time = fo.max_step_time;  // as the study
-  map->set_integrator(io);
-  ScanOptions o;
-  // R is the fastest axis: every line of four radii starts cold at R = 0.1.
-  o.grid = ParseGrid("psi=-0.4:0.4:33,R=0.1:0.4:4");
-  o.threads = 2;
-  const ScanResult scan = RunScan(*map, o);
-  ASSERT_TRUE(scan.IsSolutionUsable());
-  const auto rows = Rows(scan.csv);
+  // R is the fastest axis: every line of four radii starts cold at R = 0.1. Steps limited as
+  // in the study.
+  const auto rows = SeedScanRows("psi=-0.4:0.4:33,R=0.1:0.4:4", fo.max_step_time, 2);
+  ASSERT_FALSE(rows.empty());
   const auto& h = rows[0];
   int on_branch = 0;
   for (std::size_t r = 1; r < rows.size(); ++r) {
@@ -94,9 +103,8 @@ TEST(ScanFinder, EveryCellOnTheFig10PsiBranchesIsFound) {
 // solve (homotopy from Table I) at its parameters: z* to the solvers' 1e-12 residual
 // magnified by (I - DP)^-1, 1e-10; max |mu| to 1e-8 (the scan's DP rides on the state's
 // steps).
-void ExpectTheColdGait(const ReturnMap& map, const std::vector<std::string>& h,
-                       const std::vector<std::string>& row) {
-  auto m = map.Clone();
+void ExpectTheColdGait(const std::vector<std::string>& h, const std::vector<std::string>& row) {
+  auto m = MakeReturnMap("torso_biped");
   m->SetParameters({{"psi", std::stod(row[Col(h, "psi")])}, {"R", std::stod(row[Col(h, "R")])}},
                    {});
   GaitFinderOptions cold;
@@ -115,16 +123,8 @@ void ExpectTheColdGait(const ReturnMap& map, const std::vector<std::string>& h,
 // by Newton from each solved neighbour in turn (docs/scan.md), down to R = 0. Each of them is
 // the gait the finder's cold solve finds at its parameters (ExpectTheColdGait).
 TEST(ScanFinder, CellsBeforeALinesFirstGaitAreReachedByNewtonFromTheirNeighbour) {
-  auto map = MakeReturnMap("torso_biped");
-  IntegratorOptions io = map->integrator();
-  io.max_time = 3.0;  // `gaitcont scan`'s default
-  map->set_integrator(io);
-  ScanOptions o;
-  o.grid = ParseGrid("psi=-0.025:-0.025:1,R=0:0.1:11");
-  o.threads = 1;
-  const ScanResult scan = RunScan(*map, o);
-  ASSERT_TRUE(scan.IsSolutionUsable());
-  const auto rows = Rows(scan.csv);
+  const auto rows = SeedScanRows("psi=-0.025:-0.025:1,R=0:0.1:11", 3.0, 1);
+  ASSERT_FALSE(rows.empty());
   const auto& h = rows[0];
   ASSERT_EQ(rows.size(), 12u);
   int walked = 0, backfilled = 0;
@@ -140,7 +140,7 @@ TEST(ScanFinder, CellsBeforeALinesFirstGaitAreReachedByNewtonFromTheirNeighbour)
       EXPECT_EQ(row[Col(h, "warm_start")], "1");
       ++backfilled;
     }
-    ExpectTheColdGait(*map, h, row);
+    ExpectTheColdGait(h, row);
   }
   EXPECT_EQ(walked, 1);
   EXPECT_EQ(backfilled, 7);
@@ -151,13 +151,8 @@ TEST(ScanFinder, CellsBeforeALinesFirstGaitAreReachedByNewtonFromTheirNeighbour)
 // second cell, from its neighbour alone, takes 5. The gaits are the gait finder's cold
 // solves (ExpectTheColdGait).
 TEST(ScanFinder, WarmStartsFromTheSecantOfTheTwoCellsBeforeTakeFewerIterations) {
-  auto map = MakeReturnMap("torso_biped");
-  ScanOptions o;
-  o.grid = ParseGrid("psi=0:0:1,R=0.1:0.3:11");
-  o.threads = 1;
-  const ScanResult scan = RunScan(*map, o);
-  ASSERT_TRUE(scan.IsSolutionUsable());
-  const auto rows = Rows(scan.csv);
+  const auto rows = SeedScanRows("psi=0:0:1,R=0.1:0.3:11", IntegratorOptions{}.max_time, 1);
+  ASSERT_FALSE(rows.empty());
   const auto& h = rows[0];
   ASSERT_EQ(rows.size(), 12u);
   const auto iterations = [&](std::size_t r) { return std::stoi(rows[r][Col(h, "iterations")]); };
@@ -171,7 +166,7 @@ TEST(ScanFinder, WarmStartsFromTheSecantOfTheTwoCellsBeforeTakeFewerIterations) 
     if (r >= 3) {
       EXPECT_LE(iterations(r), iterations(2) - 2);
     }
-    ExpectTheColdGait(*map, h, row);
+    ExpectTheColdGait(h, row);
   }
 }
 
