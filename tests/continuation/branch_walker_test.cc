@@ -69,6 +69,45 @@ TEST(SeedWalkerBranchTest, PointsAgreeWithIndependentGaitSolves) {
   }
 }
 
+// Beyond its fold in psi (0.0833) the seed walker's branch turns back with its heel strike
+// ever more tangential, and ends by grazing: after mid-stance the swing foot comes up out of
+// the ground line ever later and no longer clears it before the strike. The last gaits the
+// continuation computes depend on the integrator's tolerance (the map's derivative grows like
+// 1 / strike rate, and the steps stall); the grazing extrapolated from their strike rates does
+// not: at rtol 1e-11 and 1e-13 the two estimates agree within their errors. (The end used to
+// be a fall located where a step first missed the strike: psi = 0.0179, 0.0194, 0.0211 at rtol
+// 1e-11, 1e-12, 1e-13; a denser branch at rtol 1e-11 puts the grazing at 0.017123.)
+TEST(SeedWalkerBranchTest, TheBranchBeyondThePsiFoldEndsByGrazing) {
+  double previous = 0.0, previous_error = -1.0;
+  for (const double rtol : {1e-11, 1e-13}) {
+    auto map = MakeReturnMap("torso_biped");  // Table I, psi = 0
+    IntegratorOptions io = map->integrator();
+    io.rtol = rtol;
+    map->set_integrator(io);
+    ContinuationOptions o;
+    o.parameter = "psi";
+    o.from = 0.0;
+    o.to = 0.1;
+    const BranchSummary b = ContinueBranch(*map, o);
+    ASSERT_TRUE(b.IsSolutionUsable()) << b.FullReport();
+    const auto folds = b.EventsOf(BranchEventType::kFold);
+    ASSERT_EQ(folds.size(), 1u) << b.FullReport();
+    EXPECT_NEAR(folds.front()->parameter, 0.08326656, 1e-8);
+    const BranchEvent& end = b.events.back();
+    EXPECT_EQ(b.termination, BranchTermination::kPhysicalEnd) << b.FullReport();
+    EXPECT_EQ(EventName(end), "grazing") << b.FullReport();
+    EXPECT_LT(end.bracket, 1e-5) << "rtol " << rtol;
+    EXPECT_NEAR(end.parameter, 0.017123, 2e-5) << "rtol " << rtol;
+    // The grazing lies beyond the last gait (the branch runs back towards smaller psi).
+    EXPECT_LT(end.parameter, b.points.back().parameter);
+    if (previous_error >= 0.0) {
+      EXPECT_NEAR(end.parameter, previous, end.bracket + previous_error) << b.FullReport();
+    }
+    previous = end.parameter;
+    previous_error = end.bracket;
+  }
+}
+
 TEST(SeedWalkerBranchTest, NaturalAndArclengthGiveTheSameGaits) {
   auto map = MakeReturnMap("torso_biped");
   ContinuationOptions o;

@@ -60,10 +60,12 @@ class ToyMap final : public ReturnMap {
     if (!r.ok()) {
       r.message = "outside the toy map's viable region";
       r.integration_steps = failure_steps_;
+      r.duration = failure_time_;
       return r;
     }
     r.z_next = map_(z, params_);
     r.duration = 1.0;
+    if (strike_rate_) r.strike_rate = strike_rate_(z, params_);
     r.figures.step_length = 1.0 + z[0];  // speed = 1 + z0, period 1
     r.input_work = 0.5;
     r.min_monitor = 1.0;  // a forward rate well away from 0: never a standstill
@@ -123,6 +125,12 @@ class ToyMap final : public ReturnMap {
 
   // The integrator steps a failing evaluation reports having taken (0 by default).
   void set_failure_steps(long steps) { failure_steps_ = steps; }
+  // When a failing evaluation failed (0 by default; a completed step takes 1).
+  void set_failure_time(double t) { failure_time_ = t; }
+  // The heel strike's rate of a completed step (StepRecord::strike_rate; 0 by default).
+  void set_strike_rate(std::function<double(const SectionVector&, const ToyParams&)> rate) {
+    strike_rate_ = std::move(rate);
+  }
 
  private:
   int dim_;
@@ -132,6 +140,8 @@ class ToyMap final : public ReturnMap {
   ToyParams params_;
   double p_lower_, p_upper_;
   long failure_steps_ = 0;
+  double failure_time_ = 0.0;
+  std::function<double(const SectionVector&, const ToyParams&)> strike_rate_;
 };
 
 inline SectionVector Vec(std::initializer_list<double> v) {
@@ -223,6 +233,27 @@ inline ToyMap FallingMap(double p, StepOutcome outcome = StepOutcome::kFall) {
       [outcome](const SectionVector& z, const ToyParams&) {
         return z[0] > 1.0 ? outcome : StepOutcome::kHeelStrike;
       });
+}
+
+// A branch z* = p whose heel strike turns tangential at p = 1: the strike rate
+// (1 - z)(1 + z/2) falls to 0 there, and where it is below 0.02 the step fails
+// with `outcome` at `failure_time` (past the period 1: the swing foot missed the ground; inside
+// it: a failure before the strike, which is no grazing).
+inline ToyMap GrazingMap(double failure_time, StepOutcome outcome = StepOutcome::kFall) {
+  // (Of z alone, as FallingMap's failure: the central differences in p at fixed z then do not
+  // meet the failure before the branch does.)
+  auto rate = [](const SectionVector& z, const ToyParams&) {
+    return (1.0 - z[0]) * (1.0 + 0.5 * z[0]);
+  };
+  ToyMap map(
+      1, [](const SectionVector& z, const ToyParams& q) { return Vec({0.5 * (z[0] + q.p)}); },
+      [](const SectionVector&, const ToyParams&) { return Mat1(0.5); }, ToyParams{0.0, 0.0},
+      [rate, outcome](const SectionVector& z, const ToyParams& q) {
+        return rate(z, q) < 0.02 ? outcome : StepOutcome::kHeelStrike;
+      });
+  map.set_failure_time(failure_time);
+  map.set_strike_rate(rate);
+  return map;
 }
 
 }  // namespace gaitcont::testing

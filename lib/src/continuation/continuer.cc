@@ -106,6 +106,7 @@ bool Continuer::Evaluate(const BVec& y, Point* pt, Failure* f, bool with_dp) {
   if (!pt->record.ok()) {
     f->kind = Failure::kStep;
     f->outcome = pt->record.outcome;
+    f->time = pt->record.duration;
     f->message = fmt::format("{} at {} = {}: {}", ToString(f->outcome), o_.parameter,
                              FormatDouble(pt->p), pt->record.message);
     return false;
@@ -115,6 +116,7 @@ bool Continuer::Evaluate(const BVec& y, Point* pt, Failure* f, bool with_dp) {
   if ((with_dp && !pt->DP.allFinite()) || !std::isfinite(pt->residual)) {
     f->kind = Failure::kStep;
     f->outcome = StepOutcome::kNonFinite;
+    f->time = pt->record.duration;
     f->message = "the return map or its Jacobian is not finite";
     return false;
   }
@@ -130,6 +132,7 @@ bool Continuer::Plain(const SectionVector& z, double p, SectionVector* out, Fail
   if (!r.ok()) {
     f->kind = Failure::kStep;
     f->outcome = r.outcome;
+    f->time = r.duration;
     f->message = fmt::format("a finite-difference step in {} failed: {}", o_.parameter, r.message);
     return false;
   }

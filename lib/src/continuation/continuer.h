@@ -35,6 +35,9 @@ using BMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxBorder
 
 // Test functions, in this order, at every point.
 constexpr int kTestFold = 0, kTestPeriodDoubling = 1, kTestNeimarkSacker = 2, kTests = 3;
+// A leg near a grazing whose step length falls below this fraction of the distance to the
+// extrapolated grazing ends there (Continuer::EndGrazing).
+constexpr double kGrazingStall = 1e-3;
 constexpr BranchEventType kTestTypes[kTests] = {
     BranchEventType::kFold, BranchEventType::kPeriodDoubling, BranchEventType::kNeimarkSacker};
 
@@ -61,6 +64,7 @@ struct Failure {
   enum Kind { kNone, kStep, kCorrector, kRange } kind = kNone;
   StepOutcome outcome = StepOutcome::kHeelStrike;
   std::string message;
+  double time = 0.0;  // when the failing step failed (its record's duration), for kStep
   bool physical() const { return kind == kStep && IsPhysicalFailure(outcome); }
 };
 
@@ -127,7 +131,8 @@ class Continuer {
   struct StepResult {
     enum Kind {
       kGoOn,         // a point was accepted, or the step is retried with a new length
-      kStopped,      // an event in stop_at was located (HandleEvents recorded the end)
+      kStopped,      // the end is recorded: an event in stop_at was located (HandleEvents),
+                     // or the leg ended by grazing (EndGrazing)
       kEnded,        // the leg ends at its last point: `termination`, `message`
       kPhysicalEnd,  // the step fails within `bracket` beyond the last point: `failure`
     };
@@ -135,7 +140,7 @@ class Continuer {
     BranchTermination termination = BranchTermination::kNotRun;
     std::string message;
     double bracket = 0.0;
-    Failure failure;
+    Failure failure;  // for kPhysicalEnd, and for kEnded by kStepTooSmall
   };
 
   // What LocateBoundary found.
@@ -182,6 +187,11 @@ class Continuer {
   BranchEvent EventAt(BranchEventType type, const Point& pt);
   Boundary LocateBoundary(const Point& base, double h, const Failure& failure);
   void EndPhysical(Leg* leg, const Point& last, double bracket, const Failure& failure);
+  // Ends the leg at the grazing beyond `last` and returns true when the leg's gaits (from
+  // `start`) show it and either `failure`'s step ran past the last gait's heel strike or,
+  // with no failure, the step length h has stalled (event_location.cc).
+  bool EndGrazing(Leg* leg, const Point& start, const Point& last, const Failure* failure,
+                  double h = 0.0);
 
   std::unique_ptr<ReturnMap> map_;
   const ContinuationOptions& o_;
@@ -195,6 +205,7 @@ class Continuer {
   // The leg's start: its tangent's p-component (natural continuation's fold test) and its
   // speed and step length (the scale of a degenerate gait).
   double leg_start_tp_ = 1.0, start_speed_ = 0.0, start_step_length_ = 0.0;
+  const Point* leg_start_ = nullptr;  // the start of the leg being run
   double qstart_ = std::numeric_limits<double>::quiet_NaN();
   int sign_ = 1;
 };

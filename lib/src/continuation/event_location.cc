@@ -3,15 +3,19 @@
 // Illinois variant of regula falsi on the arclength of the step, each trial point corrected
 // onto the branch; and the physical ends of a branch, where the step starts to fail (controller
 // singularity, fall, no heel strike), located by bisection between the last good point and
-// the failing one.
+// the failing one, or by extrapolation where the heel strike turns tangential (grazing).
 #include "continuer.h"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <string>
 #include <utility>
 #include <vector>
+
+#include "gaitcont/continuation/grazing.h"
 
 namespace gaitcont::internal {
 
@@ -180,6 +184,61 @@ void Continuer::EndPhysical(Leg* leg, const Point& last, double bracket, const F
   leg->message = fmt::format("the step fails beyond {} = {} (bracket {:.1e}): {}", o_.parameter,
                              FormatDouble(e.parameter), e.bracket, e.message);
   leg->events.push_back({std::move(e), static_cast<int>(leg->points.size()) + 1});
+}
+
+// The heel strike of the leg's last gaits turns tangential (continuation/grazing.h), and
+// either the failing step `failure` ran past the last gait's strike time (the swing foot
+// missed the ground), or, without a failure, the step length h (in q) has shrunk below
+// kGrazingStall of the distance to the grazing (the tangent turns ever faster as the strike
+// rate falls). The event lies at the parameter the strike rates extrapolate to 0 at, with
+// the extrapolated z; its figures and multipliers are the last gait's.
+bool Continuer::EndGrazing(Leg* leg, const Point& start, const Point& last, const Failure* failure,
+                           double h) {
+  if (failure != nullptr && (failure->kind == Failure::kNone || failure->kind == Failure::kRange ||
+                             !(failure->time > last.record.duration))) {
+    return false;
+  }
+  std::vector<double> p, rate;
+  std::vector<SectionVector> z;
+  const std::size_t n = leg->points.size() + 1;
+  p.reserve(n);
+  rate.reserve(n);
+  z.reserve(n);
+  auto add = [&](const Point& pt) {
+    p.push_back(pt.p);
+    rate.push_back(pt.record.strike_rate);
+    z.push_back(pt.y.head(n_));
+  };
+  add(start);
+  for (const Point& pt : leg->points) add(pt);
+  const std::optional<GrazingEstimate> g = EstimateGrazing(p, rate, z);
+  if (!g) return false;
+  if (failure == nullptr && !(h * sigma_ < kGrazingStall * std::abs(g->parameter - last.p))) {
+    return false;
+  }
+  BranchEvent e = EventAt(BranchEventType::kPhysicalEnd, last);
+  e.parameter = g->parameter;
+  e.z = g->z;
+  e.bracket = g->error;
+  e.located = g->error <= o_.event_tolerance;
+  e.outcome = StepOutcome::kGrazing;
+  e.termination = BranchTermination::kPhysicalEnd;
+  const std::string beyond =
+      failure != nullptr
+          ? "beyond it the swing foot misses the ground: " + failure->message
+          : fmt::format("the continuation's steps shrink to {:.1e} there", h * sigma_);
+  e.message = fmt::format(
+      "the heel strike turns tangential (its rate extrapolated to 0 from {} gaits, within "
+      "{:.1e}); the last gait computed at {} = {} strikes at {:.2g} of the fastest strike's "
+      "rate on the branch and has period {:.6g} and {} minimum {:.3g}; {}",
+      g->gaits, g->error, o_.parameter, FormatDouble(last.p), g->last_fraction, e.figures.period,
+      map_->monitor().symbol, e.figures.monitor_min, beyond);
+  leg->termination = e.termination;
+  leg->message =
+      fmt::format("the branch ends by grazing at {} = {} (extrapolated, within {:.1e}): {}",
+                  o_.parameter, FormatDouble(e.parameter), e.bracket, e.message);
+  leg->events.push_back({std::move(e), static_cast<int>(leg->points.size()) + 1});
+  return true;
 }
 
 }  // namespace gaitcont::internal

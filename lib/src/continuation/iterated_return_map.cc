@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -26,6 +27,9 @@ void Accumulate(const StepRecord& step, StepRecord* stride) {
   stride->input_work += step.input_work;
   stride->invariant_drift = std::max(stride->invariant_drift, step.invariant_drift);
   stride->min_monitor = std::min(stride->min_monitor, step.min_monitor);
+  if (std::abs(step.strike_rate) < std::abs(stride->strike_rate)) {
+    stride->strike_rate = step.strike_rate;
+  }
   stride->rhs_evaluations += step.rhs_evaluations;
   stride->integration_steps += step.integration_steps;
   stride->x_minus = step.x_minus;
@@ -47,6 +51,7 @@ StepRecord StartRecord(const SectionVector& z) {
   r.z_start = z;
   r.z_next = z;
   r.min_monitor = std::numeric_limits<double>::infinity();
+  r.strike_rate = std::numeric_limits<double>::infinity();
   r.figures.energy_minus = 0.0;
   r.figures.energy_plus = 0.0;
   return r;

@@ -16,6 +16,7 @@ namespace gaitcont::internal {
 
 void Continuer::RunLeg(const Point& start, int sign, Leg* leg) {
   sign_ = sign;
+  leg_start_ = &start;
   leg_start_tp_ = std::abs(start.tangent[n_]);
   const GaitFigures f0 = FiguresOf(start.record);
   start_speed_ = std::abs(f0.speed);
@@ -28,9 +29,16 @@ void Continuer::RunLeg(const Point& start, int sign, Leg* leg) {
     r = TakeStep(&w, leg);
   } while (r.kind == StepResult::kGoOn);
   // A stop event's end is recorded by HandleEvents, where it is located.
+  // A step that fails once the gaits' heel strike is nearly tangential ends the leg by
+  // grazing, extrapolated beyond the last gait (EndGrazing).
   if (r.kind == StepResult::kEnded) {
+    if (r.termination == BranchTermination::kStepTooSmall &&
+        EndGrazing(leg, start, w.base, &r.failure)) {
+      return;
+    }
     End(leg, w.base, r.termination, std::move(r.message));
   } else if (r.kind == StepResult::kPhysicalEnd) {
+    if (EndGrazing(leg, start, w.base, &r.failure)) return;
     EndPhysical(leg, w.base, r.bracket, r.failure);
   }
 }
@@ -42,6 +50,12 @@ Continuer::StepResult Continuer::TakeStep(Walk* w, Leg* leg) {
     r.kind = StepResult::kEnded;
     r.termination = BranchTermination::kMaxPoints;
     r.message = fmt::format("{} points accepted (max_points)", o_.max_points);
+    return r;
+  }
+  // Steps that have stalled next to a grazing: the leg ends there, by extrapolation.
+  if (w->h < kGrazingStall * hmax_ && EndGrazing(leg, *leg_start_, w->base, nullptr, w->h)) {
+    StepResult r;
+    r.kind = StepResult::kStopped;
     return r;
   }
   Point next;
@@ -85,6 +99,13 @@ bool Continuer::Advance(const Walk& w, Point* next, std::optional<double>* bound
 // branch, which may end the leg; any other failure halves the step, down to min_step.
 Continuer::StepResult Continuer::AfterFailure(Walk* w, const Failure& f, Leg* leg) {
   StepResult r;
+  // A step that missed the heel strike next to a grazing ends the leg there, by extrapolation:
+  // no corrector gets close to a tangential strike, the map's derivative growing like 1 over
+  // the strike rate (continuation/grazing.h).
+  if (EndGrazing(leg, *leg_start_, w->base, &f)) {
+    r.kind = StepResult::kStopped;
+    return r;
+  }
   if (f.kind == Failure::kStep) {
     const Boundary b = LocateBoundary(w->base, w->h, f);
     if (b.moved) {
@@ -123,6 +144,7 @@ Continuer::StepResult Continuer::AfterFailure(Walk* w, const Failure& f, Leg* le
       r.termination = BranchTermination::kStepTooSmall;
       r.message = fmt::format("no correction at steps down to {} (min_step): {}",
                               FormatDouble(hmin_ * sigma_), f.message);
+      r.failure = f;
     }
   }
   return r;

@@ -118,6 +118,7 @@ std::pair<int, std::string> FailureMarker(const std::string& status) {
   if (status == "fall") return {2, "#d62728"};            // a cross, red
   if (status == "singularity") return {9, "#9467bd"};     // a triangle, purple
   if (status == "no_heel_strike") return {5, "#8c564b"};  // a square, brown
+  if (status == "grazing") return {13, "#e377c2"};        // a diamond, pink
   if (status == "not_converged") return {7, "#808080"};   // a dot, grey
   return {6, "#17becf"};                                  // a circle
 }
@@ -126,6 +127,7 @@ std::string FailureText(const std::string& status) {
   if (status == "fall") return "falls";
   if (status == "singularity") return "controller singularity";
   if (status == "no_heel_strike") return "no heel strike";
+  if (status == "grazing") return "grazing heel strike";
   if (status == "not_converged") return "does not reach the gait";
   return status;
 }

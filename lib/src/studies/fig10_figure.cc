@@ -51,13 +51,14 @@ struct EventStyle {
   const char* legend;
   int point_type;
 };
-constexpr std::array<EventStyle, 6> kEventStyles = {{
+constexpr std::array<EventStyle, 7> kEventStyles = {{
     {"fold", "fold", 7},
     {"period_doubling", "period doubling", 5},
     {"neimark_sacker", "Neimark-Sacker", 9},
     {"singularity", "controller singularity", 2},
     {"fall", "fall", 3},
     {"no_heel_strike", "no heel strike", 6},
+    {"grazing", "grazing", 13},
 }};
 
 // A torso_biped parameter in the paper's notation (gnuplot enhanced text).

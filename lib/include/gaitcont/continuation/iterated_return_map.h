@@ -8,8 +8,9 @@
 // The record of P^k describes the whole k-step stride: duration, step length, input work and
 // energy loss are sums over the k steps (so the speed and specific resistance are the
 // stride's averages), the monitor minimum is the minimum over the steps, the invariant drift
-// the maximum; alpha and the end-of-step states are those of the last step. A failing step j
-// returns its own record with the message prefixed "step j of k: ".
+// the maximum, the strike rate the most tangential strike's (smallest in magnitude); alpha and the
+// end-of-step states are those of the last step. A failing step j returns its own record with the
+// message prefixed "step j of k: ".
 #pragma once
 
 #include <memory>

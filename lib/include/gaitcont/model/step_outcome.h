@@ -35,6 +35,11 @@ inline constexpr OutcomeKind kControllerSingularity{
 inline constexpr OutcomeKind kFall{"fall", true, "the walker fell"};
 inline constexpr OutcomeKind kNoHeelStrike{"no_heel_strike", true,
                                            "no heel strike before the time limit"};
+// Named by a continuation, never by one step: the gaits' heel strike turns tangential, and
+// beyond, the swing foot misses the ground (continuation/grazing.h).
+inline constexpr OutcomeKind kGrazing{"grazing", true,
+                                      "the heel strike turned tangential: the swing foot only "
+                                      "grazes the ground, and beyond it misses it"};
 inline constexpr OutcomeKind kNonFinite{"non_finite", false, "the state became NaN or infinite"};
 inline constexpr OutcomeKind kIntegratorFailure{
     "integrator_failure", false, "the step size underflowed or the integrator gave up"};
@@ -51,6 +56,7 @@ class StepOutcome {
   static const StepOutcome kControllerSingularity;
   static const StepOutcome kFall;
   static const StepOutcome kNoHeelStrike;
+  static const StepOutcome kGrazing;
   static const StepOutcome kNonFinite;
   static const StepOutcome kIntegratorFailure;
   static const StepOutcome kInterrupted;
@@ -73,6 +79,7 @@ inline constexpr StepOutcome StepOutcome::kControllerSingularity{
     outcome_kinds::kControllerSingularity};
 inline constexpr StepOutcome StepOutcome::kFall{outcome_kinds::kFall};
 inline constexpr StepOutcome StepOutcome::kNoHeelStrike{outcome_kinds::kNoHeelStrike};
+inline constexpr StepOutcome StepOutcome::kGrazing{outcome_kinds::kGrazing};
 inline constexpr StepOutcome StepOutcome::kNonFinite{outcome_kinds::kNonFinite};
 inline constexpr StepOutcome StepOutcome::kIntegratorFailure{outcome_kinds::kIntegratorFailure};
 inline constexpr StepOutcome StepOutcome::kInterrupted{outcome_kinds::kInterrupted};

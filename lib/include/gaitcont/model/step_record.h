@@ -39,6 +39,10 @@ struct StepRecord {
   double input_work = 0.0;       // integral of Eq. (23)'s integrand over the stance
   double invariant_drift = 0.0;  // max |I(x(t)) - I(x(0))| / max(1, |I(x(0))|) at the steps
   double min_monitor = 0.0;      // min over the stance of the model's monitor (seed: thetadot_H)
+  // d/dt of the guard at the heel strike, grad g(x_minus) . f(x_minus) (0 on a failure): how
+  // transversally the swing foot meets the ground. It falls to 0 where a branch of gaits ends
+  // by grazing (continuation/grazing.h).
+  double strike_rate = 0.0;
   long rhs_evaluations = 0;
   long integration_steps = 0;
 

@@ -186,6 +186,7 @@ void FillRecord(const M& model, const typename M::State& x0, const typename M::S
     const typename M::State x_plus = model.template Reset<double>(x_end);
     rec->x_plus = x_plus;
     rec->figures = model.Figures(x0, x_end, x_plus);
+    rec->strike_rate = model.GuardGradient(x_end).dot(model.template Flow<double>(x_end));
     if (!internal::AllFinite<M::kStateDim>(x_plus)) {
       rec->outcome = StepOutcome::kNonFinite;
       rec->message = "the impact map returned a non-finite state";

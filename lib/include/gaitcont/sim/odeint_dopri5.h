@@ -59,6 +59,14 @@ class OdeintDopri5 {
   double t_prev() const { return stepper_.previous_time(); }
   const State& x() const { return stepper_.current_state(); }
   const State& x_prev() const { return stepper_.previous_state(); }
+  // f at the ends of the last accepted step, evaluated (odeint keeps its FSAL derivative
+  // private): two evaluations, counted.
+  template <class F>
+  void Derivatives(F& f, State& at_prev, State& at_end) {
+    Counted<F> counted{&f, &rhs_evaluations_};
+    counted(x_prev(), at_prev, t_prev());
+    counted(x(), at_end, t());
+  }
 
   template <class F>
   void Interpolate(F& f, double t, State& out) {

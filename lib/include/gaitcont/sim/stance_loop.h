@@ -32,6 +32,9 @@ inline constexpr long kMaxIntegrationSteps = 200000;
 // integrator breakdown to count as that failure: the step size collapses to round-off
 // (~1e-14 t) a few steps before a singular failure's zero, far inside this window.
 inline constexpr double kSingularFailureWindow = 1e-9;
+// Bits of Brent's search for the guard's extremum inside a step: the extremum's value, whose
+// sign is all that is used, is then exact to (2^-32 h)^2 |g''|, far below any tolerance.
+inline constexpr int kExtremumBits = 32;
 
 template <int N, class S>
 bool AllFinite(const S& s) {
@@ -256,13 +259,13 @@ class StanceLoop {
       }
     }
     const double g = model_.Guard(x);
-    if (g_prev_ < 0.0 && g >= 0.0) {
-      const double tg = Locate(
-          [&](double t) {
-            stepper_.Interpolate(sys_, t, s_tmp_);
-            return model_.Guard(StateOf(s_tmp_));
-          },
-          t0, t1, g_prev_, g);
+    auto guard = [&](double t) {
+      stepper_.Interpolate(sys_, t, s_tmp_);
+      return model_.Guard(StateOf(s_tmp_));
+    };
+    double a = t0, b = t1, ga = g_prev_, gb = g;
+    if ((g_prev_ < 0.0 && g >= 0.0) || HiddenGuardCrossing(x, guard, &a, &b, &ga, &gb)) {
+      const double tg = Locate(guard, a, b, ga, gb);
       stepper_.Interpolate(sys_, tg, s_tmp_);
       if (tg <= e.t && model_.GuardArmed(StateOf(s_tmp_))) {
         e.t = tg;
@@ -274,6 +277,43 @@ class StanceLoop {
     // Nothing after the time limit counts: the step then ends at max_time.
     if (e.t > options_.max_time) e.kind = StanceEvent::kNone;
     return e;
+  }
+
+  // An upward crossing of the guard hidden inside the step, whose ends lie on one side of 0:
+  // next to a grazing heel strike the swing foot comes up out of the ground line and strikes
+  // again within one step (a dip of the guard below 0), or touches it and lifts off (a bump
+  // above 0). The guard's rates at the step's ends, from the stepper's end derivatives, show
+  // an extremum inside; it is found on the dense output (Brent), and when it lies across 0 the
+  // upward root is bracketed between it and the step's end (dip) or start (bump): *a, *b with
+  // guard values *ga < 0 <= *gb. Checked only where the guard is armed at an end of the step.
+  template <class Guard>
+  bool HiddenGuardCrossing(const State& x, Guard& guard, double* a, double* b, double* ga,
+                           double* gb) {
+    const double t0 = *a, t1 = *b, g0 = *ga, g1 = *gb;
+    const bool dip = g0 >= 0.0 && g1 >= 0.0;
+    const bool bump = g0 < 0.0 && g1 < 0.0;
+    if (!(dip || bump) || !(t1 > t0)) return false;
+    const State x0 = StateOf(stepper_.x_prev());
+    if (!model_.GuardArmed(x) && !model_.GuardArmed(x0)) return false;
+    stepper_.Derivatives(sys_, d0_, d1_);
+    const double r0 = model_.GuardGradient(x0).dot(StateOf(d0_));
+    const double r1 = model_.GuardGradient(x).dot(StateOf(d1_));
+    if (dip ? !(r0 < 0.0 && r1 > 0.0) : !(r0 > 0.0 && r1 < 0.0)) return false;
+    const double sign = dip ? 1.0 : -1.0;  // Brent minimises sign * guard
+    const auto m = boost::math::tools::brent_find_minima([&](double t) { return sign * guard(t); },
+                                                         t0, t1, kExtremumBits);
+    const double tm = m.first, gm = sign * m.second;
+    if (dip && gm < 0.0) {
+      *a = tm;
+      *ga = gm;
+      return true;
+    }
+    if (bump && gm >= 0.0) {
+      *b = tm;
+      *gb = gm;
+      return true;
+    }
+    return false;
   }
 
   // An integrator step kept for the monitor's refined minimum: a copy of the stepper, whose
@@ -377,6 +417,7 @@ class StanceLoop {
   double g_prev_ = 0.0;
   std::array<FailureApproach, F> approach_{};
   S s_tmp_;
+  S d0_, d1_;  // the stepper's derivatives at the ends of a step (HiddenGuardCrossing)
 };
 
 }  // namespace gaitcont::internal

@@ -1,0 +1,53 @@
+// Where a branch of gaits ends by grazing: its heel strike turns tangential.
+//
+// Along such a branch the strike rate r = d/dt g(x(t)) at the heel strike (StepRecord::
+// strike_rate) falls to 0 at a parameter p_g, and just beyond p_g the swing foot misses the
+// ground (the walker then falls, or runs to the time limit). Near p_g the return map's
+// derivative grows like 1/r (the strike time's dependence on z: a multiplier of 57 at
+// r = 0.0075 on the seed walker), so no corrector converges close to p_g and the step's
+// failure is met where the continuation's predictor or its finite differences first cross
+// the edge: a place that moves with the integrator's tolerance.
+//
+// The strike rate itself stays smooth through p_g: with the guard's value near its minimum
+// g(t) ~ a (t - t_m)^2 + c, the strike r = -2 sqrt(-a c) is a smooth function of w = sqrt(-c),
+// and (z, p, w) solve a smooth system through w = 0. So p and z are smooth functions of r
+// along the branch, and p_g is their value at r = 0: inverse polynomial interpolation through
+// gaits whose strike rates are about r_L, 2 r_L, 3 r_L, 4 r_L (r_L the last gait's), which
+// extrapolates by one node spacing. The error estimate is the difference between the cubic
+// (four gaits) and the quadratic (three) at r = 0. On the seed walker beyond its psi fold
+// the estimates from the ends found at rtol 1e-11, 1e-12 and 1e-13 (psi = 0.0179, 0.0194,
+// 0.0211, multipliers 57, 20, 12) agree to within their error estimates (tests).
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "gaitcont/model/step_record.h"
+
+namespace gaitcont {
+
+// A branch ends by grazing only once its strike rate is below this fraction of the fastest
+// strike on it.
+inline constexpr double kGrazingFraction = 0.05;
+// ... and when the cubic and quadratic estimates agree to this fraction of the distance
+// extrapolated.
+inline constexpr double kGrazingAgreement = 0.1;
+
+struct GrazingEstimate {
+  double parameter = 0.0;      // where the strike rate extrapolates to 0
+  double error = 0.0;          // |cubic - quadratic| estimate of parameter
+  SectionVector z;             // the gait extrapolated to parameter
+  int gaits = 0;               // the gaits interpolated (4)
+  double last_fraction = 0.0;  // the last gait's |strike rate| / the fastest strike's
+};
+
+// The grazing of a branch whose gaits, in order along it up to the last one computed, have
+// parameters p, strike rates `rate` and section states z (all of one size). nullopt unless the
+// last gait's |rate| is below kGrazingFraction of the largest, the stretch of four gaits used
+// is monotone in p and in |rate| (one sign), the grazing lies beyond the last gait in the
+// branch's direction, and the two estimates agree to kGrazingAgreement of the extrapolation.
+std::optional<GrazingEstimate> EstimateGrazing(const std::vector<double>& p,
+                                               const std::vector<double>& rate,
+                                               const std::vector<SectionVector>& z);
+
+}  // namespace gaitcont

@@ -1,0 +1,124 @@
+// EstimateGrazing (continuation/grazing.h): the parameter where a branch's strike rate
+// extrapolates to 0, on sequences whose answer is known.
+#include "gaitcont/continuation/grazing.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <vector>
+
+namespace gaitcont {
+namespace {
+
+struct Branch {
+  std::vector<double> p, rate;
+  std::vector<SectionVector> z;
+};
+
+// Gaits at strike rates r_k = r_last * (count - k) for k = 0 .. count-1 (decreasing along the
+// branch), with p = p_of(r) and z = (p, 2 r).
+Branch Sample(const std::function<double(double)>& p_of, double r_last, int count) {
+  Branch b;
+  for (int k = 0; k < count; ++k) {
+    const double r = r_last * (count - k);
+    b.p.push_back(p_of(r));
+    b.rate.push_back(r);
+    SectionVector z(2);
+    z << p_of(r), 2.0 * r;
+    b.z.push_back(z);
+  }
+  return b;
+}
+
+TEST(GrazingTest, ACubicInTheRateIsExtrapolatedExactly) {
+  // p(r) = 1 - 0.3 r + 0.2 r^2 - 0.1 r^3: the cubic through four gaits is p itself, so the
+  // estimate is 1 to round-off (a few ulps of the nodes' values).
+  const auto p_of = [](double r) { return 1.0 - 0.3 * r + 0.2 * r * r - 0.1 * r * r * r; };
+  const Branch b = Sample(p_of, 0.01, 40);
+  const auto g = EstimateGrazing(b.p, b.rate, b.z);
+  ASSERT_TRUE(g.has_value());
+  EXPECT_NEAR(g->parameter, 1.0, 1e-14);
+  EXPECT_EQ(g->gaits, 4);
+  EXPECT_NEAR(g->last_fraction, 1.0 / 40, 1e-15);
+  ASSERT_EQ(g->z.size(), 2);
+  EXPECT_NEAR(g->z[0], 1.0, 1e-14);
+  EXPECT_NEAR(g->z[1], 0.0, 1e-14);
+  // The quadratic through three gaits misses the cubic term: -0.1 r1 r2 r3 at r = 0 (nodes
+  // at 0.01, 0.02, 0.03), which is the reported error.
+  EXPECT_NEAR(g->error, 0.1 * 0.01 * 0.02 * 0.03, 1e-15);
+}
+
+TEST(GrazingTest, TheErrorBoundsASmoothCurve) {
+  // p(r) = 1 - sin(r) / (1 + r): not a polynomial; the estimate's error is the size of the
+  // next term, below the difference of the cubic and the quadratic.
+  const auto p_of = [](double r) { return 1.0 - std::sin(r) / (1.0 + r); };
+  for (double r_last : {0.01, 0.003}) {
+    const Branch b = Sample(p_of, r_last, 60);
+    const auto g = EstimateGrazing(b.p, b.rate, b.z);
+    ASSERT_TRUE(g.has_value()) << r_last;
+    EXPECT_LE(std::abs(g->parameter - 1.0), g->error) << r_last;
+    EXPECT_LT(g->error, 1e-5) << r_last;
+  }
+}
+
+TEST(GrazingTest, NodesAreChosenByRateNotByPosition) {
+  // The last gaits bunched up (as a bisection leaves them) do not enter as separate nodes:
+  // the estimate is that of the evenly spaced branch.
+  const auto p_of = [](double r) { return 1.0 - 0.3 * r + 0.2 * r * r - 0.1 * r * r * r; };
+  Branch b = Sample(p_of, 0.01, 40);
+  for (int k = 1; k <= 5; ++k) {
+    const double r = 0.01 * (1.0 - 1e-9 * k);
+    b.p.push_back(p_of(r));
+    b.rate.push_back(r);
+    SectionVector z(2);
+    z << p_of(r), 2.0 * r;
+    b.z.push_back(z);
+  }
+  const auto g = EstimateGrazing(b.p, b.rate, b.z);
+  ASSERT_TRUE(g.has_value());
+  EXPECT_NEAR(g->parameter, 1.0, 1e-13);
+}
+
+TEST(GrazingTest, NoEstimateWithoutAGrazingAhead) {
+  const auto p_of = [](double r) { return 1.0 - 0.3 * r; };
+  // The strike still fast: the last rate is 1/10 of the fastest, not below 1/20.
+  {
+    const Branch b = Sample(p_of, 0.1, 10);
+    EXPECT_FALSE(EstimateGrazing(b.p, b.rate, b.z).has_value());
+  }
+  // Too few gaits for four nodes.
+  {
+    const Branch b = Sample(p_of, 0.01, 3);
+    EXPECT_FALSE(EstimateGrazing(b.p, b.rate, b.z).has_value());
+  }
+  // The rate rising again towards the end: no approach to 0.
+  {
+    Branch b = Sample(p_of, 0.01, 40);
+    b.rate.back() = 0.05;
+    EXPECT_FALSE(EstimateGrazing(b.p, b.rate, b.z).has_value());
+  }
+  // The branch turning back in p among the nodes (a fold between them).
+  {
+    Branch b = Sample([](double r) { return 1.0 - 0.3 * (r - 0.025) * (r - 0.025); }, 0.01, 40);
+    EXPECT_FALSE(EstimateGrazing(b.p, b.rate, b.z).has_value());
+  }
+  // A sign change of the rate (the strike crossing the other way) and non-finite input.
+  {
+    Branch b = Sample(p_of, 0.01, 40);
+    b.rate[b.rate.size() - 3] *= -1.0;
+    EXPECT_FALSE(EstimateGrazing(b.p, b.rate, b.z).has_value());
+    Branch c = Sample(p_of, 0.01, 40);
+    c.p[5] = std::nan("");
+    EXPECT_FALSE(EstimateGrazing(c.p, c.rate, c.z).has_value());
+  }
+  // Sizes that disagree.
+  {
+    Branch b = Sample(p_of, 0.01, 40);
+    b.z.pop_back();
+    EXPECT_FALSE(EstimateGrazing(b.p, b.rate, b.z).has_value());
+  }
+}
+
+}  // namespace
+}  // namespace gaitcont
