@@ -19,6 +19,7 @@ namespace gaitcont {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 // Both solves stop at ||P(z) - z||_inf <= 1e-12, so each z* is within
 // ||(DP - I)^-1|| 1e-12 of the exact fixed point. Away from folds ||(DP - I)^-1|| stays below
@@ -91,6 +92,11 @@ TEST(GaitFinderWalker, BeyondThePsiFoldThereIsNoneAndTheFoldIsNamed) {
   EXPECT_EQ(h.end, "fold");
   EXPECT_THAT(h.message, HasSubstr("reached a fold at psi = 0.0832"));
   EXPECT_THAT(h.message, HasSubstr("before psi = 0.1"));
+  // Where the branch, turned back, ends: by grazing, at psi = 0.017123
+  // (SeedWalkerBranchTest.TheBranchBeyondThePsiFoldEndsByGrazing), in the target's parameters.
+  EXPECT_THAT(h.message, HasSubstr("turns back and ends at psi = 0.01712"));
+  EXPECT_THAT(h.message, HasSubstr("the heel strike turns tangential"));
+  EXPECT_THAT(h.message, Not(HasSubstr("homotopy =")));
   // The other strategies were tried and said why they failed.
   EXPECT_GE(g.attempts.size(), 3u);
   for (const auto& a : g.attempts) EXPECT_FALSE(a.message.empty());

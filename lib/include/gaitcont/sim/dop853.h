@@ -205,12 +205,16 @@ class Dop853 {
   double step_size() const { return h_; }  // next proposed h
   const State& x() const { return x_; }
   const State& x_prev() const { return x_prev_; }
-  // f at the ends of the last accepted step (its FSAL stages: no evaluation).
+  // f at the start and at the end of the last accepted step (its FSAL stages: no evaluation).
   template <class F>
-  void Derivatives(F& f, State& at_prev, State& at_end) {
+  const State& DxdtPrev(F& f) {
     (void)f;
-    at_prev = k1_;
-    at_end = f_;
+    return k1_;
+  }
+  template <class F>
+  const State& Dxdt(F& f) {
+    (void)f;
+    return f_;
   }
 
   // Dense output on [t_prev(), t()] with Hairer's 7th order continuous

@@ -59,13 +59,19 @@ class OdeintDopri5 {
   double t_prev() const { return stepper_.previous_time(); }
   const State& x() const { return stepper_.current_state(); }
   const State& x_prev() const { return stepper_.previous_state(); }
-  // f at the ends of the last accepted step, evaluated (odeint keeps its FSAL derivative
-  // private): two evaluations, counted.
+  // f at the start and at the end of the last accepted step, evaluated (odeint keeps its FSAL
+  // derivative private): one evaluation each, counted.
   template <class F>
-  void Derivatives(F& f, State& at_prev, State& at_end) {
+  const State& DxdtPrev(F& f) {
     Counted<F> counted{&f, &rhs_evaluations_};
-    counted(x_prev(), at_prev, t_prev());
-    counted(x(), at_end, t());
+    counted(x_prev(), dxdt_, t_prev());
+    return dxdt_;
+  }
+  template <class F>
+  const State& Dxdt(F& f) {
+    Counted<F> counted{&f, &rhs_evaluations_};
+    counted(x(), dxdt_, t());
+    return dxdt_;
   }
 
   template <class F>
@@ -104,6 +110,7 @@ class OdeintDopri5 {
   Dense stepper_;
   boost::numeric::odeint::runge_kutta_dopri5<State> single_;
   double initial_step_;
+  State dxdt_{};  // the last derivative Dxdt or DxdtPrev evaluated
   long rhs_evaluations_ = 0;
   long accepted_steps_ = 0;
 };

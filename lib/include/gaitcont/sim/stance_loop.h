@@ -295,10 +295,11 @@ class StanceLoop {
     if (!(dip || bump) || !(t1 > t0)) return false;
     const State x0 = StateOf(stepper_.x_prev());
     if (!model_.GuardArmed(x) && !model_.GuardArmed(x0)) return false;
-    stepper_.Derivatives(sys_, d0_, d1_);
-    const double r0 = model_.GuardGradient(x0).dot(StateOf(d0_));
-    const double r1 = model_.GuardGradient(x).dot(StateOf(d1_));
-    if (dip ? !(r0 < 0.0 && r1 > 0.0) : !(r0 > 0.0 && r1 < 0.0)) return false;
+    // A dip turns up by the step's end (a bump down), and went down at its start (up).
+    const double r1 = model_.GuardGradient(x).dot(StateOf(stepper_.Dxdt(sys_)));
+    if (dip ? !(r1 > 0.0) : !(r1 < 0.0)) return false;
+    const double r0 = model_.GuardGradient(x0).dot(StateOf(stepper_.DxdtPrev(sys_)));
+    if (dip ? !(r0 < 0.0) : !(r0 > 0.0)) return false;
     const double sign = dip ? 1.0 : -1.0;  // Brent minimises sign * guard
     const auto m = boost::math::tools::brent_find_minima([&](double t) { return sign * guard(t); },
                                                          t0, t1, kExtremumBits);
@@ -417,7 +418,6 @@ class StanceLoop {
   double g_prev_ = 0.0;
   std::array<FailureApproach, F> approach_{};
   S s_tmp_;
-  S d0_, d1_;  // the stepper's derivatives at the ends of a step (HiddenGuardCrossing)
 };
 
 }  // namespace gaitcont::internal
