@@ -319,8 +319,8 @@ void BindBranch(py::module_& m) {
   const IntegratorOptions io;
   const char* doc = R"doc(
 Continues the gait in one parameter: a branch of fixed points with figures, multipliers and
-located events (fold, period_doubling, neimark_sacker, singularity, fall, no_heel_strike, grazing, end),
-as `gaitcont continue` (same numbers as its --json to the last digit).
+located events (fold, period_doubling, neimark_sacker, singularity, fall, no_heel_strike,
+grazing, end), as `gaitcont continue` (same numbers as its --json to the last digit).
 
 param: the continued parameter; from_, to: its interval; start: where the first gait is
 solved (default from_; inside the interval the branch goes both ways). params, model, set,

@@ -313,47 +313,6 @@ TEST(PhysicalEndTest, AStallIsAPhysicalEndAndAnIntegratorFailureIsNot) {
   }
 }
 
-// GrazingMap (toy_maps.h): the strike rate on the branch z* = p is (1 - p)(1 + p/2), 0 at
-// p = 1; where a step's rate is below 0.02 it fails, on this branch from p = p_fail on.
-double GrazingMapFailureStart() {
-  // (1 - p)(1 + p/2) = 0.02 with u = 1 - p: u^2 / 2 - 3u/2 + 0.02 = 0.
-  return 1.0 - (1.5 - std::sqrt(2.25 - 0.04));
-}
-
-TEST(GrazingEndTest, ABranchWhoseStrikeTurnsTangentialEndsAtTheGrazing) {
-  // The failing steps run past the period (t = 2 > 1): the swing foot missed the ground. The
-  // end is where the strike rate extrapolates to 0, not the failure met at p = 0.9866.
-  const auto map = testing::GrazingMap(2.0);
-  const BranchSummary b = ContinueBranch(map, Options(0.0, 2.0, Vec({0.0})));
-  ASSERT_TRUE(b.IsSolutionUsable()) << b.FullReport();
-  EXPECT_EQ(b.termination, BranchTermination::kPhysicalEnd) << b.FullReport();
-  ASSERT_FALSE(b.events.empty());
-  const BranchEvent& end = b.events.back();
-  EXPECT_EQ(end.type, BranchEventType::kPhysicalEnd);
-  EXPECT_EQ(EventName(end), "grazing") << b.FullReport();
-  EXPECT_EQ(end.outcome, StepOutcome::kGrazing);
-  // The reported error bounds the estimate's; the cubic in the rate is good to ~1e-6 here.
-  EXPECT_LE(std::abs(end.parameter - 1.0), end.bracket) << b.FullReport();
-  EXPECT_LT(end.bracket, 1e-4);
-  EXPECT_NEAR(end.z[0], end.parameter, 1e-9);  // z* = p, extrapolated alike
-  // The last gait computed lies before the failures begin.
-  EXPECT_LE(b.points.back().parameter, GrazingMapFailureStart() + kLocationTolerance);
-  EXPECT_THAT(end.message, HasSubstr("beyond it the swing foot misses the ground: fall"));
-  EXPECT_THAT(b.message, HasSubstr("the branch ends by grazing at p = "));
-}
-
-TEST(GrazingEndTest, AFailureBeforeTheStrikeIsNoGrazing) {
-  // The same branch, its failing steps failing at t = 0.5, before the strike (period 1): the
-  // end is the failure's, located by bisection, though the strike rate is small there.
-  const auto map = testing::GrazingMap(0.5);
-  const BranchSummary b = ContinueBranch(map, Options(0.0, 2.0, Vec({0.0})));
-  ASSERT_FALSE(b.events.empty());
-  const BranchEvent& end = b.events.back();
-  EXPECT_EQ(EventName(end), "fall") << b.FullReport();
-  EXPECT_NEAR(end.parameter, GrazingMapFailureStart(), kLocationTolerance);
-  EXPECT_LE(end.bracket, 1e-10);
-}
-
 TEST(DegenerateGaitTest, AGaitStandingStillEndsTheBranch) {
   // The fixed point of FallingMap is z = p, its speed 1 + z: the walker stands still at
   // p = -1. The branch ends at the last point walking faster than 1/100 of the start's 1.

@@ -1,15 +1,36 @@
-// EstimateGrazing (continuation/grazing.h): the parameter where a branch's strike rate
-// extrapolates to 0, on sequences whose answer is known.
+// Grazing ends (continuation/grazing.h): EstimateGrazing, the parameter where a branch's
+// strike rate extrapolates to 0, on sequences whose answer is known; and the continuation's
+// branches that end by grazing, on a toy map (toy_maps.h).
 #include "gaitcont/continuation/grazing.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <vector>
 
+#include "continuation/toy_maps.h"
+#include "gaitcont/continuation/branch.h"
+
 namespace gaitcont {
 namespace {
+
+using ::testing::HasSubstr;
+using testing::Vec;
+
+// The accuracy of ends located by bisection (in the parameter), as in branch_toy_test.
+constexpr double kLocationTolerance = 1e-8;
+
+ContinuationOptions Options(double from, double to) {
+  ContinuationOptions o;
+  o.parameter = "p";
+  o.from = from;
+  o.to = to;
+  o.start_solver.initial_guess = Vec({0.0});
+  return o;
+}
 
 struct Branch {
   std::vector<double> p, rate;
@@ -39,7 +60,8 @@ TEST(GrazingTest, ACubicInTheRateIsExtrapolatedExactly) {
   const auto g = EstimateGrazing(b.p, b.rate, b.z);
   ASSERT_TRUE(g.has_value());
   EXPECT_NEAR(g->parameter, 1.0, 1e-14);
-  EXPECT_EQ(g->gaits, 4);
+  EXPECT_EQ(g->node[0], 39);  // the last gait first, then those at rates 0.02, 0.03, 0.04
+  EXPECT_EQ(g->node[3], 36);
   EXPECT_NEAR(g->last_fraction, 1.0 / 40, 1e-15);
   ASSERT_EQ(g->z.size(), 2);
   EXPECT_NEAR(g->z[0], 1.0, 1e-14);
@@ -118,6 +140,61 @@ TEST(GrazingTest, NoEstimateWithoutAGrazingAhead) {
     b.z.pop_back();
     EXPECT_FALSE(EstimateGrazing(b.p, b.rate, b.z).has_value());
   }
+}
+
+// GrazingMap (toy_maps.h): the strike rate on the branch z* = p is (1 - p)(1 + p/2), 0 at
+// p = 1; where a step's rate is below 0.02 it fails, on this branch from p = p_fail on.
+double GrazingMapFailureStart() {
+  // (1 - p)(1 + p/2) = 0.02 with u = 1 - p: u^2 / 2 - 3u/2 + 0.02 = 0.
+  return 1.0 - (1.5 - std::sqrt(2.25 - 0.04));
+}
+
+TEST(GrazingEndTest, ABranchWhoseStrikeTurnsTangentialEndsAtTheGrazing) {
+  // The failing steps run past the period (t = 2 > 1): the swing foot missed the ground. The
+  // end is where the strike rate extrapolates to 0, not the failure met at p = 0.9866.
+  const auto map = testing::GrazingMap(2.0);
+  const BranchSummary b = ContinueBranch(map, Options(0.0, 2.0));
+  ASSERT_TRUE(b.IsSolutionUsable()) << b.FullReport();
+  EXPECT_EQ(b.termination, BranchTermination::kPhysicalEnd) << b.FullReport();
+  ASSERT_FALSE(b.events.empty());
+  const BranchEvent& end = b.events.back();
+  EXPECT_EQ(end.type, BranchEventType::kPhysicalEnd);
+  EXPECT_EQ(EventName(end), "grazing") << b.FullReport();
+  EXPECT_EQ(end.outcome, StepOutcome::kGrazing);
+  // The reported error bounds the estimate's; the cubic in the rate is good to ~1e-6 here.
+  EXPECT_LE(std::abs(end.parameter - 1.0), end.bracket) << b.FullReport();
+  EXPECT_LT(end.bracket, 1e-4);
+  EXPECT_NEAR(end.z[0], end.parameter, 1e-9);  // z* = p, extrapolated alike
+  // The grazing lies beyond the last gait computed; the figures are extrapolated with z (the
+  // toy's speed is 1 + z: both are the same combination of the gaits').
+  EXPECT_LT(b.points.back().parameter, end.parameter);
+  EXPECT_NEAR(end.figures.speed, 1.0 + end.z[0], 1e-12);
+  EXPECT_THAT(end.message, HasSubstr("beyond it the swing foot misses the ground: fall"));
+  EXPECT_THAT(b.message, HasSubstr("the branch ends by grazing at p = "));
+}
+
+TEST(GrazingEndTest, AGrazingBeyondTheIntervalIsNotReported) {
+  // The interval ends at p = 0.99, before the grazing at 1: the branch ends where its steps
+  // start to fail (p = 0.9866), named by their failure.
+  const auto map = testing::GrazingMap(2.0);
+  const BranchSummary b = ContinueBranch(map, Options(0.0, 0.99));
+  ASSERT_FALSE(b.events.empty());
+  const BranchEvent& end = b.events.back();
+  EXPECT_EQ(EventName(end), "fall") << b.FullReport();
+  EXPECT_NEAR(end.parameter, GrazingMapFailureStart(), kLocationTolerance);
+  for (const BranchEvent& e : b.events) EXPECT_LE(e.parameter, 0.99);
+}
+
+TEST(GrazingEndTest, AFailureBeforeTheStrikeIsNoGrazing) {
+  // The same branch, its failing steps failing at t = 0.5, before the strike (period 1): the
+  // end is the failure's, located by bisection, though the strike rate is small there.
+  const auto map = testing::GrazingMap(0.5);
+  const BranchSummary b = ContinueBranch(map, Options(0.0, 2.0));
+  ASSERT_FALSE(b.events.empty());
+  const BranchEvent& end = b.events.back();
+  EXPECT_EQ(EventName(end), "fall") << b.FullReport();
+  EXPECT_NEAR(end.parameter, GrazingMapFailureStart(), kLocationTolerance);
+  EXPECT_LE(end.bracket, 1e-10);
 }
 
 }  // namespace

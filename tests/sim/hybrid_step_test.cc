@@ -127,28 +127,27 @@ TEST(HybridStep, LocatedEventSatisfiesTheGuard) {
 // step's ends show the dip; the strike is found inside, alike at every tolerance and by both
 // steppers. Its rate is grad g . f = thetadot1 + thetadot2 at x_minus.
 TEST(HybridStep, AStrikeHiddenInsideOneIntegratorStepIsFound) {
-  TorsoBipedParams p;
-  p.psi = 0.021122307687788427;
-  const TorsoBiped model(p);
-  Section z;
-  z << -0.06191987017281385, 0.28950076077843023, 0.246346793887094;
-  const State x0 = model.Embed(z);
+  const TorsoBiped model(TorsoBipedParams{.psi = 0.021122307687788427});
+  const State x0 =
+      model.Embed(Section(-0.06191987017281385, 0.28950076077843023, 0.246346793887094));
   const StepRecord ref = SimulateStep(model, x0, Options(1e-13));
   ASSERT_TRUE(ref.ok()) << ref.message;
   EXPECT_LT(ref.duration, 0.55);
   for (const double rtol : {1e-10, 1e-11, 1e-12}) {
     for (const IntegrationMethod m : {IntegrationMethod::kDop853, IntegrationMethod::kDopri5}) {
-      const StepRecord r = SimulateStep(model, x0, Options(rtol, m));
-      ASSERT_TRUE(r.ok()) << "rtol " << rtol << ": " << r.message;
-      // The period to the looser tolerance's global error (measured: 1.3e-10, DOPRI5 at 1e-10).
-      EXPECT_NEAR(r.duration, ref.duration, 1e-9) << "rtol " << rtol;
-      const State xm(r.x_minus);
-      EXPECT_LE(std::abs(model.Guard(xm)), kGuardTolerance);
-      EXPECT_TRUE(model.GuardArmed(xm));
-      EXPECT_EQ(r.strike_rate, xm[2] + xm[3]);
-      // A shallow strike: its rate about 1/100 of Table I's (1.70 rad/s).
-      EXPECT_GT(r.strike_rate, 0.0);
-      EXPECT_LT(r.strike_rate, 0.05);
+      Eigen::Matrix<double, 4, 4> J;  // the variational flow's steps differ: checked too
+      const StepRecord runs[] = {SimulateStep(model, x0, Options(rtol, m)),
+                                 SimulateStepWithJacobian(model, x0, Options(rtol, m), &J)};
+      for (const StepRecord& r : runs) {
+        ASSERT_TRUE(r.ok()) << "rtol " << rtol << ": " << r.message;
+        // The period to the looser tolerance's global error (measured: 1.3e-10, DOPRI5 at 1e-10).
+        EXPECT_NEAR(r.duration, ref.duration, 1e-9) << "rtol " << rtol;
+        const State xm(r.x_minus);
+        EXPECT_LE(std::abs(model.Guard(xm)), kGuardTolerance);
+        EXPECT_TRUE(model.GuardArmed(xm));
+        EXPECT_EQ(r.strike_rate, xm[2] + xm[3]);
+        EXPECT_TRUE(r.strike_rate > 0.0 && r.strike_rate < 0.05);  // shallow: Table I's is 1.70
+      }
     }
   }
 }

@@ -90,6 +90,7 @@ bool Continuer::Evaluate(const BVec& y, Point* pt, Failure* f, bool with_dp) {
   pt->p = Param(y[n_]);
   if (!y.allFinite()) {  // (the map would throw on a non-finite section state)
     f->kind = Failure::kCorrector;
+    f->time = 0.0;
     f->message = "the corrector produced a non-finite iterate";
     return false;
   }

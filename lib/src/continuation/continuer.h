@@ -23,6 +23,7 @@
 
 #include "gaitcont/continuation/bifurcation.h"
 #include "gaitcont/continuation/branch.h"
+#include "gaitcont/continuation/grazing.h"
 #include "gaitcont/internal/eigen.h"
 #include "gaitcont/poincare/return_map.h"
 
@@ -64,7 +65,9 @@ struct Failure {
   enum Kind { kNone, kStep, kCorrector, kRange } kind = kNone;
   StepOutcome outcome = StepOutcome::kHeelStrike;
   std::string message;
-  double time = 0.0;  // when the failing step failed (its record's duration), for kStep
+  // When the failing step failed (its record's duration): for kStep, and for a kCorrector
+  // that a failing step caused ("left the viable region"); 0 for any other failure.
+  double time = 0.0;
   bool physical() const { return kind == kStep && IsPhysicalFailure(outcome); }
 };
 
@@ -140,7 +143,7 @@ class Continuer {
     BranchTermination termination = BranchTermination::kNotRun;
     std::string message;
     double bracket = 0.0;
-    Failure failure;  // for kPhysicalEnd, and for kEnded by kStepTooSmall
+    Failure failure;  // for kPhysicalEnd
   };
 
   // What LocateBoundary found.
@@ -192,6 +195,8 @@ class Continuer {
   // with no failure, the step length h has stalled (event_location.cc).
   bool EndGrazing(Leg* leg, const Point& start, const Point& last, const Failure* failure,
                   double h = 0.0);
+  GaitFigures ExtrapolatedFigures(const GrazingEstimate& g,
+                                  const std::vector<const Point*>& points);
 
   std::unique_ptr<ReturnMap> map_;
   const ContinuationOptions& o_;

@@ -53,6 +53,7 @@ bool Continuer::CorrectFrom(const BVec& y_start, const BVec& y_pred, const BVec&
     }
     if (k >= o_.max_corrector_iterations) {
       f->kind = Failure::kCorrector;
+      f->time = 0.0;
       f->message = fmt::format(
           "the corrector did not converge in {} iterations (||P(z) - z|| = {:.2e} > {:.1e})", k,
           pt.residual, o_.residual_tolerance);
@@ -72,6 +73,7 @@ bool Continuer::CorrectFrom(const BVec& y_start, const BVec& y_pred, const BVec&
     const Eigen::FullPivLU<BMat> lu(A);
     if (!lu.isInvertible()) {
       f->kind = Failure::kCorrector;
+      f->time = 0.0;
       f->message = "the bordered Jacobian is singular";
       return false;
     }
@@ -81,6 +83,7 @@ bool Continuer::CorrectFrom(const BVec& y_start, const BVec& y_pred, const BVec&
     const double norm = dy.lpNorm<Eigen::Infinity>();
     if (!std::isfinite(norm) || norm > 2.0 * last_norm) {
       f->kind = Failure::kCorrector;
+      f->time = 0.0;
       f->message =
           fmt::format("the corrector diverges (update {:.2e} after {:.2e})", norm, last_norm);
       return false;

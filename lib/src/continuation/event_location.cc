@@ -186,41 +186,68 @@ void Continuer::EndPhysical(Leg* leg, const Point& last, double bracket, const F
   leg->events.push_back({std::move(e), static_cast<int>(leg->points.size()) + 1});
 }
 
+// The gait figures extrapolated to the grazing with the estimate's weights; the invariant's
+// drift is the largest of the nodes'.
+GaitFigures Continuer::ExtrapolatedFigures(const GrazingEstimate& g,
+                                           const std::vector<const Point*>& points) {
+  double GaitFigures::*const smooth[] = {
+      &GaitFigures::period,     &GaitFigures::step_length,         &GaitFigures::speed,
+      &GaitFigures::alpha,      &GaitFigures::specific_resistance, &GaitFigures::monitor_min,
+      &GaitFigures::input_work, &GaitFigures::impact_energy_loss};
+  GaitFigures out;
+  for (int k = 0; k < GrazingEstimate::kNodes; ++k) {
+    const GaitFigures f = Figures(*points[g.node[k]]);
+    for (double GaitFigures::*field : smooth) out.*field += g.weight[k] * f.*field;
+    out.invariant_drift = std::max(out.invariant_drift, f.invariant_drift);
+  }
+  return out;
+}
+
 // The heel strike of the leg's last gaits turns tangential (continuation/grazing.h), and
 // either the failing step `failure` ran past the last gait's strike time (the swing foot
-// missed the ground), or, without a failure, the step length h (in q) has shrunk below
-// kGrazingStall of the distance to the grazing (the tangent turns ever faster as the strike
-// rate falls). The event lies at the parameter the strike rates extrapolate to 0 at, with
-// the extrapolated z; its figures and multipliers are the last gait's.
+// missed the ground: a physical failure of the map, not of the corrector), or, without a
+// failure, the step length h (in q) has shrunk below kGrazingStall of the distance to the
+// grazing (the tangent turns ever faster as the strike rate falls). The event lies where the
+// strike rates extrapolate to 0, inside the interval and the parameter's range, with z and
+// the figures extrapolated alike; its multipliers are the last gait's (they grow like 1 / rate
+// towards the grazing).
 bool Continuer::EndGrazing(Leg* leg, const Point& start, const Point& last, const Failure* failure,
                            double h) {
-  if (failure != nullptr && (failure->kind == Failure::kNone || failure->kind == Failure::kRange ||
-                             !(failure->time > last.record.duration))) {
+  if (failure != nullptr &&
+      (!(failure->kind == Failure::kStep || failure->kind == Failure::kCorrector) ||
+       !IsPhysicalFailure(failure->outcome) || !(failure->time > last.record.duration))) {
     return false;
   }
   std::vector<double> p, rate;
   std::vector<SectionVector> z;
+  std::vector<const Point*> points;
   const std::size_t n = leg->points.size() + 1;
   p.reserve(n);
   rate.reserve(n);
   z.reserve(n);
+  points.reserve(n);
   auto add = [&](const Point& pt) {
     p.push_back(pt.p);
     rate.push_back(pt.record.strike_rate);
     z.push_back(pt.y.head(n_));
+    points.push_back(&pt);
   };
   add(start);
   for (const Point& pt : leg->points) add(pt);
   const std::optional<GrazingEstimate> g = EstimateGrazing(p, rate, z);
   if (!g) return false;
+  const double q = g->parameter / sigma_;
+  if (!(q >= qlo_ && q <= qhi_) || !info_.Admits(g->parameter)) return false;
   if (failure == nullptr && !(h * sigma_ < kGrazingStall * std::abs(g->parameter - last.p))) {
     return false;
   }
   BranchEvent e = EventAt(BranchEventType::kPhysicalEnd, last);
+  const GaitFigures last_figures = e.figures;
   e.parameter = g->parameter;
   e.z = g->z;
+  e.figures = ExtrapolatedFigures(*g, points);
   e.bracket = g->error;
-  e.located = g->error <= o_.event_tolerance;
+  e.located = g->error <= (o_.end_tolerance > 0 ? o_.end_tolerance : o_.event_tolerance);
   e.outcome = StepOutcome::kGrazing;
   e.termination = BranchTermination::kPhysicalEnd;
   const std::string beyond =
@@ -230,9 +257,9 @@ bool Continuer::EndGrazing(Leg* leg, const Point& start, const Point& last, cons
   e.message = fmt::format(
       "the heel strike turns tangential (its rate extrapolated to 0 from {} gaits, within "
       "{:.1e}); the last gait computed at {} = {} strikes at {:.2g} of the fastest strike's "
-      "rate on the branch and has period {:.6g} and {} minimum {:.3g}; {}",
-      g->gaits, g->error, o_.parameter, FormatDouble(last.p), g->last_fraction, e.figures.period,
-      map_->monitor().symbol, e.figures.monitor_min, beyond);
+      "rate since the start and has period {:.6g} and {} minimum {:.3g}; {}",
+      GrazingEstimate::kNodes, g->error, o_.parameter, FormatDouble(last.p), g->last_fraction,
+      last_figures.period, map_->monitor().symbol, last_figures.monitor_min, beyond);
   leg->termination = e.termination;
   leg->message =
       fmt::format("the branch ends by grazing at {} = {} (extrapolated, within {:.1e}): {}",

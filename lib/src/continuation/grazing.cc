@@ -8,16 +8,19 @@ namespace gaitcont {
 
 namespace {
 
-// The Lagrange polynomial through (x[i], y[i]) for the first n nodes, at x = 0.
-double AtZero(const double* x, const double* y, int n) {
-  double sum = 0.0;
+// The weights at x = 0 of the Lagrange polynomial through the first n nodes x[i].
+void WeightsAtZero(const double* x, int n, double* w) {
   for (int i = 0; i < n; ++i) {
-    double term = y[i];
+    w[i] = 1.0;
     for (int j = 0; j < n; ++j) {
-      if (j != i) term *= x[j] / (x[j] - x[i]);
+      if (j != i) w[i] *= x[j] / (x[j] - x[i]);
     }
-    sum += term;
   }
+}
+
+double Dot(const double* w, const double* y, int n) {
+  double sum = 0.0;
+  for (int i = 0; i < n; ++i) sum += w[i] * y[i];
   return sum;
 }
 
@@ -26,7 +29,7 @@ double AtZero(const double* x, const double* y, int n) {
 std::optional<GrazingEstimate> EstimateGrazing(const std::vector<double>& p,
                                                const std::vector<double>& rate,
                                                const std::vector<SectionVector>& z) {
-  constexpr int kNodes = 4;
+  constexpr int kNodes = GrazingEstimate::kNodes;
   const std::size_t n = p.size();
   if (n < kNodes || rate.size() != n || z.size() != n) return std::nullopt;
   const std::size_t last = n - 1;
@@ -62,23 +65,22 @@ std::optional<GrazingEstimate> EstimateGrazing(const std::vector<double>& p,
     r[k] = std::abs(rate[node[k]]);
     q[k] = p[node[k]];
   }
-  const double cubic = AtZero(r, q, kNodes);
-  const double quadratic = AtZero(r, q, kNodes - 1);
+  GrazingEstimate g;
+  double w3[kNodes - 1];
+  WeightsAtZero(r, kNodes, g.weight);
+  WeightsAtZero(r, kNodes - 1, w3);
+  const double cubic = Dot(g.weight, q, kNodes);
+  const double quadratic = Dot(w3, q, kNodes - 1);
   const double beyond = (cubic - p[last]) * direction;
   const double error = std::abs(cubic - quadratic);
   if (!(beyond > 0.0) || !(error <= kGrazingAgreement * beyond)) return std::nullopt;
 
-  GrazingEstimate g;
   g.parameter = cubic;
   g.error = error;
-  g.gaits = kNodes;
   g.last_fraction = r_last / r_max;
-  g.z = z[last];
-  for (int c = 0; c < g.z.size(); ++c) {
-    double zc[kNodes];
-    for (int k = 0; k < kNodes; ++k) zc[k] = z[node[k]][c];
-    g.z[c] = AtZero(r, zc, kNodes);
-  }
+  for (int k = 0; k < kNodes; ++k) g.node[k] = static_cast<int>(node[k]);
+  g.z = SectionVector::Zero(z[last].size());
+  for (int k = 0; k < kNodes; ++k) g.z += g.weight[k] * z[node[k]];
   return g;
 }
 

@@ -29,18 +29,14 @@ void Continuer::RunLeg(const Point& start, int sign, Leg* leg) {
     r = TakeStep(&w, leg);
   } while (r.kind == StepResult::kGoOn);
   // A stop event's end is recorded by HandleEvents, where it is located.
-  // A step that fails once the gaits' heel strike is nearly tangential ends the leg by
-  // grazing, extrapolated beyond the last gait (EndGrazing).
+  // A located end whose failing step missed the heel strike of gaits striking nearly
+  // tangentially is the grazing beyond them (EndGrazing).
   if (r.kind == StepResult::kEnded) {
-    if (r.termination == BranchTermination::kStepTooSmall &&
-        EndGrazing(leg, start, w.base, &r.failure)) {
-      return;
-    }
     End(leg, w.base, r.termination, std::move(r.message));
-  } else if (r.kind == StepResult::kPhysicalEnd) {
-    if (EndGrazing(leg, start, w.base, &r.failure)) return;
+  } else if (r.kind == StepResult::kPhysicalEnd && !EndGrazing(leg, start, w.base, &r.failure)) {
     EndPhysical(leg, w.base, r.bracket, r.failure);
   }
+  leg_start_ = nullptr;
 }
 
 // One attempt at a step of length w->h from w->base.
@@ -144,7 +140,6 @@ Continuer::StepResult Continuer::AfterFailure(Walk* w, const Failure& f, Leg* le
       r.termination = BranchTermination::kStepTooSmall;
       r.message = fmt::format("no correction at steps down to {} (min_step): {}",
                               FormatDouble(hmin_ * sigma_), f.message);
-      r.failure = f;
     }
   }
   return r;

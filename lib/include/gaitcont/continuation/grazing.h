@@ -9,14 +9,14 @@
 // the edge: a place that moves with the integrator's tolerance.
 //
 // The strike rate itself stays smooth through p_g: with the guard's value near its minimum
-// g(t) ~ a (t - t_m)^2 + c, the strike r = -2 sqrt(-a c) is a smooth function of w = sqrt(-c),
+// g(t) ~ a (t - t_m)^2 + c, the strike r = 2 sqrt(-a c) is a smooth function of w = sqrt(-c),
 // and (z, p, w) solve a smooth system through w = 0. So p and z are smooth functions of r
 // along the branch, and p_g is their value at r = 0: inverse polynomial interpolation through
-// gaits whose strike rates are about r_L, 2 r_L, 3 r_L, 4 r_L (r_L the last gait's), which
-// extrapolates by one node spacing. The error estimate is the difference between the cubic
-// (four gaits) and the quadratic (three) at r = 0. On the seed walker beyond its psi fold
-// the estimates from the ends found at rtol 1e-11, 1e-12 and 1e-13 (psi = 0.0179, 0.0194,
-// 0.0211, multipliers 57, 20, 12) agree to within their error estimates (tests).
+// the gaits that, going back from the last one (rate r_L), first reach rates 2 r_L, 3 r_L and
+// 4 r_L: the extrapolation is by one node spacing. The error estimate is the difference between the
+// cubic (four gaits) and the quadratic (three) at r = 0. On the seed walker beyond its psi fold the
+// estimates from the branches computed at rtol 1e-11 and 1e-13 (their last gaits at
+// psi = 0.01779 and 0.01745) agree to 6e-7, within their errors (2.6e-6 and 4.2e-7; tests).
 #pragma once
 
 #include <optional>
@@ -27,18 +27,22 @@
 namespace gaitcont {
 
 // A branch ends by grazing only once its strike rate is below this fraction of the fastest
-// strike on it.
+// strike in the sequence given (a continuation's: its leg, from the start).
 inline constexpr double kGrazingFraction = 0.05;
 // ... and when the cubic and quadratic estimates agree to this fraction of the distance
 // extrapolated.
 inline constexpr double kGrazingAgreement = 0.1;
 
 struct GrazingEstimate {
+  static constexpr int kNodes = 4;
   double parameter = 0.0;      // where the strike rate extrapolates to 0
   double error = 0.0;          // |cubic - quadratic| estimate of parameter
   SectionVector z;             // the gait extrapolated to parameter
-  int gaits = 0;               // the gaits interpolated (4)
   double last_fraction = 0.0;  // the last gait's |strike rate| / the fastest strike's
+  // The cubic's nodes (indices into the sequence, the last gait first) and its weights at
+  // rate 0: any quantity q smooth along the branch extrapolates to sum_k weight[k] q[node[k]].
+  int node[kNodes] = {0, 0, 0, 0};
+  double weight[kNodes] = {0, 0, 0, 0};
 };
 
 // The grazing of a branch whose gaits, in order along it up to the last one computed, have

@@ -189,6 +189,7 @@ void FillRecord(const M& model, const typename M::State& x0, const typename M::S
     rec->strike_rate = model.GuardGradient(x_end).dot(model.template Flow<double>(x_end));
     if (!internal::AllFinite<M::kStateDim>(x_plus)) {
       rec->outcome = StepOutcome::kNonFinite;
+      rec->strike_rate = 0.0;
       rec->message = "the impact map returned a non-finite state";
     }
     return;

@@ -32,9 +32,10 @@ inline constexpr long kMaxIntegrationSteps = 200000;
 // integrator breakdown to count as that failure: the step size collapses to round-off
 // (~1e-14 t) a few steps before a singular failure's zero, far inside this window.
 inline constexpr double kSingularFailureWindow = 1e-9;
-// Bits of Brent's search for the guard's extremum inside a step: the extremum's value, whose
-// sign is all that is used, is then exact to (2^-32 h)^2 |g''|, far below any tolerance.
-inline constexpr int kExtremumBits = 32;
+// Bits of Brent's search for the guard's extremum inside a step: Boost's most for a double
+// (half its mantissa), so the extremum's time is found to about 2^-25 of t and its value,
+// whose sign is all that is used, to (2^-25 t)^2 |g''| / 2, far below any tolerance.
+inline constexpr int kExtremumBits = 26;
 
 template <int N, class S>
 bool AllFinite(const S& s) {
