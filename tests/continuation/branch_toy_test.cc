@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "continuation/toy_maps.h"
@@ -24,6 +25,7 @@ using testing::kFoldZ;
 using testing::LogisticMap;
 using testing::NeimarkSackerMap;
 using testing::NeutralSaddleMap;
+using testing::ToyParams;
 using testing::Vec;
 
 // The accuracy required of located events and ends (in the parameter).
@@ -419,7 +421,8 @@ TEST(DeterminismTest, ThreadCountDoesNotChangeTheResult) {
 }
 
 TEST(IteratedMapTest, JacobianIsTheProductAndRecordsAdd) {
-  const auto map = LogisticMap(3.2);
+  auto map = LogisticMap(3.2);
+  map.set_strike_rate([](const SectionVector& z, const ToyParams&) { return 1.0 - z[0]; });
   const IteratedReturnMap twice(map.Clone(), 2);
   EXPECT_EQ(MapIterations(twice), 2);
   EXPECT_EQ(MapIterations(map), 1);
@@ -433,6 +436,8 @@ TEST(IteratedMapTest, JacobianIsTheProductAndRecordsAdd) {
   EXPECT_DOUBLE_EQ(r.duration, 2.0);
   EXPECT_DOUBLE_EQ(r.figures.step_length, (1 + 0.3) + (1 + z1));
   EXPECT_DOUBLE_EQ(r.input_work, 1.0);
+  // The stride's strike is its most tangential one: 1 - z1 = 0.328 after 1 - z = 0.7.
+  EXPECT_DOUBLE_EQ(r.strike_rate, std::min(1.0 - 0.3, 1.0 - z1));
   EXPECT_THROW(IteratedReturnMap(map.Clone(), 0), std::invalid_argument);
   EXPECT_THROW(IteratedReturnMap(nullptr, 2), std::invalid_argument);
   // A failing step says which.
