@@ -16,10 +16,10 @@ namespace {
 // Columns of Walk.steps, as the keys of `gaitcont simulate --json`'s step records.
 std::vector<std::string> StepColumns(const ReturnMap& map) {
   std::vector<std::string> columns = {
-      "period",         "step_length",         "contact_step_length",  "speed",
-      "input_work",     "specific_resistance", "energy_before_impact", "energy_after_impact",
-      "alpha",          "impact_energy_loss",  "invariant_drift",      "monitor_min",
-      "rhs_evaluations"};
+      "period",      "step_length",         "contact_step_length",  "speed",
+      "input_work",  "specific_resistance", "energy_before_impact", "energy_after_impact",
+      "alpha",       "strike_rate",         "impact_energy_loss",   "invariant_drift",
+      "monitor_min", "rhs_evaluations"};
   for (auto& c : columns) {
     if (c == "monitor_min") c = std::string(map.monitor().name) + "_min";
   }
@@ -70,6 +70,7 @@ void BindSimulate(py::module_& m) {
                                    ok ? r.figures.energy_minus : nan,
                                    ok ? r.figures.energy_plus : nan,
                                    ok ? r.figures.alpha : nan,
+                                   ok ? r.strike_rate : nan,
                                    ok ? r.impact_energy_loss() : nan,
                                    r.invariant_drift,
                                    r.min_monitor,
@@ -117,10 +118,11 @@ trajectory's sampling interval (s). trajectory=False skips the dense trajectory.
 
 Returns a gaitcont.Walk: completed (all steps ended in a heel strike), total_time, initial
 (dim,), outcomes / messages (one str per step record: the completed steps, then the failed one
-if any), z_before / z_after ((s, dim); NaN after a failed step), steps (gaitcont.Table (s, 13):
+if any), z_before / z_after ((s, dim); NaN after a failed step), steps (gaitcont.Table (s, 14):
 period, step_length, contact_step_length, speed, input_work, specific_resistance,
-energy_before_impact, energy_after_impact, alpha, impact_energy_loss, invariant_drift,
-thetaH_dot_min, rhs_evaluations; NaN where a failed step has no value), trajectory
+energy_before_impact, energy_after_impact, alpha, strike_rate (d/dt of the guard at the heel
+strike), impact_energy_loss, invariant_drift, thetaH_dot_min, rhs_evaluations; NaN where a
+failed step has no value), trajectory
 (gaitcont.Trajectory (n, 12) for torso_biped: t, theta1, theta2, theta3, dtheta1, dtheta2,
 dtheta3, u1, u2, E, Xg, Zg, time continuous and Xg absolute across steps; or None), section,
 params, report (the command line's per-step table). A failing walker is not an error.

@@ -12,7 +12,7 @@ from conftest import json_of, same
 
 STEP_KEYS = ["period", "step_length", "contact_step_length", "speed", "input_work",
              "specific_resistance", "energy_before_impact", "energy_after_impact", "alpha",
-             "invariant_drift", "thetaH_dot_min", "rhs_evaluations"]
+             "strike_rate", "invariant_drift", "thetaH_dot_min", "rhs_evaluations"]
 
 
 def assert_walk_equals_json(w, j):
@@ -44,9 +44,9 @@ def test_walk_equals_the_command_line(run_cli, table1):
     assert tuple(rows[0]) == w.trajectory.columns
     expected = np.array([[float(x) for x in r] for r in rows[1:]])
     assert np.array_equal(w.trajectory.data, expected)
-    # Shapes: (s, dim) section states, (s, 13) step table, (n, 12) trajectory.
+    # Shapes: (s, dim) section states, (s, 14) step table, (n, 12) trajectory.
     assert w.z_before.shape == (4, 3) and w.z_after.shape == (4, 3)
-    assert w.steps.shape == (4, 13)
+    assert w.steps.shape == (4, 14)
     assert w.trajectory.shape[1] == 12 and len(w.trajectory) > 100
     assert np.all(np.diff(w.trajectory["t"]) > 0)
     assert "All 4 steps completed" in w.report

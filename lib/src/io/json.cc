@@ -189,6 +189,7 @@ void to_json(OrderedJson& j, const StepRecord& r) {
     j["energy_before_impact"] = JsonNumber(r.figures.energy_minus);
     j["energy_after_impact"] = JsonNumber(r.figures.energy_plus);
     j["alpha"] = JsonNumber(r.figures.alpha);
+    j["strike_rate"] = JsonNumber(r.strike_rate);
   }
   j["invariant_drift"] = JsonNumber(r.invariant_drift);
   j["monitor_min"] = JsonNumber(r.min_monitor);
