@@ -57,15 +57,16 @@ TEST(GrazingTest, ACubicInTheRateIsExtrapolatedExactly) {
   // estimate is 1 to round-off (a few ulps of the nodes' values).
   const auto p_of = [](double r) { return 1.0 - 0.3 * r + 0.2 * r * r - 0.1 * r * r * r; };
   const Branch b = Sample(p_of, 0.01, 40);
-  const auto g = EstimateGrazing(b.p, b.rate, b.z);
+  const auto g = EstimateGrazing(b.p, b.rate);
   ASSERT_TRUE(g.has_value());
   EXPECT_NEAR(g->parameter, 1.0, 1e-14);
   EXPECT_EQ(g->node[0], 39);  // the last gait first, then those at rates 0.02, 0.03, 0.04
   EXPECT_EQ(g->node[3], 36);
   EXPECT_NEAR(g->last_fraction, 1.0 / 40, 1e-15);
-  ASSERT_EQ(g->z.size(), 2);
-  EXPECT_NEAR(g->z[0], 1.0, 1e-14);
-  EXPECT_NEAR(g->z[1], 0.0, 1e-14);
+  const SectionVector z = g->Extrapolate([&](int i) { return b.z[i]; });
+  ASSERT_EQ(z.size(), 2);
+  EXPECT_NEAR(z[0], 1.0, 1e-14);
+  EXPECT_NEAR(z[1], 0.0, 1e-14);
   // The quadratic through three gaits misses the cubic term: -0.1 r1 r2 r3 at r = 0 (nodes
   // at 0.01, 0.02, 0.03), which is the reported error.
   EXPECT_NEAR(g->error, 0.1 * 0.01 * 0.02 * 0.03, 1e-15);
@@ -77,7 +78,7 @@ TEST(GrazingTest, TheErrorBoundsASmoothCurve) {
   const auto p_of = [](double r) { return 1.0 - std::sin(r) / (1.0 + r); };
   for (double r_last : {0.01, 0.003}) {
     const Branch b = Sample(p_of, r_last, 60);
-    const auto g = EstimateGrazing(b.p, b.rate, b.z);
+    const auto g = EstimateGrazing(b.p, b.rate);
     ASSERT_TRUE(g.has_value()) << r_last;
     EXPECT_LE(std::abs(g->parameter - 1.0), g->error) << r_last;
     EXPECT_LT(g->error, 1e-5) << r_last;
@@ -97,7 +98,7 @@ TEST(GrazingTest, NodesAreChosenByRateNotByPosition) {
     z << p_of(r), 2.0 * r;
     b.z.push_back(z);
   }
-  const auto g = EstimateGrazing(b.p, b.rate, b.z);
+  const auto g = EstimateGrazing(b.p, b.rate);
   ASSERT_TRUE(g.has_value());
   EXPECT_NEAR(g->parameter, 1.0, 1e-13);
 }
@@ -107,38 +108,38 @@ TEST(GrazingTest, NoEstimateWithoutAGrazingAhead) {
   // The strike still fast: the last rate is 1/10 of the fastest, not below 1/20.
   {
     const Branch b = Sample(p_of, 0.1, 10);
-    EXPECT_FALSE(EstimateGrazing(b.p, b.rate, b.z).has_value());
+    EXPECT_FALSE(EstimateGrazing(b.p, b.rate).has_value());
   }
   // Too few gaits for four nodes.
   {
     const Branch b = Sample(p_of, 0.01, 3);
-    EXPECT_FALSE(EstimateGrazing(b.p, b.rate, b.z).has_value());
+    EXPECT_FALSE(EstimateGrazing(b.p, b.rate).has_value());
   }
   // The rate rising again towards the end: no approach to 0.
   {
     Branch b = Sample(p_of, 0.01, 40);
     b.rate.back() = 0.05;
-    EXPECT_FALSE(EstimateGrazing(b.p, b.rate, b.z).has_value());
+    EXPECT_FALSE(EstimateGrazing(b.p, b.rate).has_value());
   }
   // The branch turning back in p among the nodes (a fold between them).
   {
     Branch b = Sample([](double r) { return 1.0 - 0.3 * (r - 0.025) * (r - 0.025); }, 0.01, 40);
-    EXPECT_FALSE(EstimateGrazing(b.p, b.rate, b.z).has_value());
+    EXPECT_FALSE(EstimateGrazing(b.p, b.rate).has_value());
   }
   // A sign change of the rate (the strike crossing the other way) and non-finite input.
   {
     Branch b = Sample(p_of, 0.01, 40);
     b.rate[b.rate.size() - 3] *= -1.0;
-    EXPECT_FALSE(EstimateGrazing(b.p, b.rate, b.z).has_value());
+    EXPECT_FALSE(EstimateGrazing(b.p, b.rate).has_value());
     Branch c = Sample(p_of, 0.01, 40);
     c.p[5] = std::nan("");
-    EXPECT_FALSE(EstimateGrazing(c.p, c.rate, c.z).has_value());
+    EXPECT_FALSE(EstimateGrazing(c.p, c.rate).has_value());
   }
   // Sizes that disagree.
   {
     Branch b = Sample(p_of, 0.01, 40);
-    b.z.pop_back();
-    EXPECT_FALSE(EstimateGrazing(b.p, b.rate, b.z).has_value());
+    b.rate.pop_back();
+    EXPECT_FALSE(EstimateGrazing(b.p, b.rate).has_value());
   }
 }
 
@@ -173,28 +174,29 @@ TEST(GrazingEndTest, ABranchWhoseStrikeTurnsTangentialEndsAtTheGrazing) {
   EXPECT_THAT(b.message, HasSubstr("the branch ends by grazing at p = "));
 }
 
-TEST(GrazingEndTest, AGrazingBeyondTheIntervalIsNotReported) {
-  // The interval ends at p = 0.99, before the grazing at 1: the branch ends where its steps
-  // start to fail (p = 0.9866), named by their failure.
-  const auto map = testing::GrazingMap(2.0);
-  const BranchSummary b = ContinueBranch(map, Options(0.0, 0.99));
-  ASSERT_FALSE(b.events.empty());
-  const BranchEvent& end = b.events.back();
-  EXPECT_EQ(EventName(end), "fall") << b.FullReport();
-  EXPECT_NEAR(end.parameter, GrazingMapFailureStart(), kLocationTolerance);
-  for (const BranchEvent& e : b.events) EXPECT_LE(e.parameter, 0.99);
-}
-
-TEST(GrazingEndTest, AFailureBeforeTheStrikeIsNoGrazing) {
-  // The same branch, its failing steps failing at t = 0.5, before the strike (period 1): the
-  // end is the failure's, located by bisection, though the strike rate is small there.
-  const auto map = testing::GrazingMap(0.5);
-  const BranchSummary b = ContinueBranch(map, Options(0.0, 2.0));
-  ASSERT_FALSE(b.events.empty());
+// GrazingMap(failure_time) continued on [0, to]: the branch, whose end must be a fall where
+// its steps start to fail (p = 0.9866), located by bisection.
+BranchSummary ExpectAFallWhereTheStepsStartToFail(double failure_time, double to) {
+  BranchSummary b = ContinueBranch(testing::GrazingMap(failure_time), Options(0.0, to));
+  EXPECT_FALSE(b.events.empty());
+  if (b.events.empty()) return b;
   const BranchEvent& end = b.events.back();
   EXPECT_EQ(EventName(end), "fall") << b.FullReport();
   EXPECT_NEAR(end.parameter, GrazingMapFailureStart(), kLocationTolerance);
   EXPECT_LE(end.bracket, 1e-10);
+  return b;
+}
+
+TEST(GrazingEndTest, AGrazingBeyondTheIntervalIsNotReported) {
+  // The interval ends at p = 0.99, before the grazing at 1: the end is the failing steps'.
+  const BranchSummary b = ExpectAFallWhereTheStepsStartToFail(2.0, 0.99);
+  for (const BranchEvent& e : b.events) EXPECT_LE(e.parameter, 0.99);
+}
+
+TEST(GrazingEndTest, AFailureBeforeTheStrikeIsNoGrazing) {
+  // The failing steps fail at t = 0.5, before the strike (period 1): the end is the failure's,
+  // though the strike rate is small there.
+  ExpectAFallWhereTheStepsStartToFail(0.5, 2.0);
 }
 
 }  // namespace

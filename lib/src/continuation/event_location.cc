@@ -219,22 +219,19 @@ bool Continuer::EndGrazing(Leg* leg, const Point& start, const Point& last, cons
     return false;
   }
   std::vector<double> p, rate;
-  std::vector<SectionVector> z;
   std::vector<const Point*> points;
   const std::size_t n = leg->points.size() + 1;
   p.reserve(n);
   rate.reserve(n);
-  z.reserve(n);
   points.reserve(n);
   auto add = [&](const Point& pt) {
     p.push_back(pt.p);
     rate.push_back(pt.record.strike_rate);
-    z.push_back(pt.y.head(n_));
     points.push_back(&pt);
   };
   add(start);
   for (const Point& pt : leg->points) add(pt);
-  const std::optional<GrazingEstimate> g = EstimateGrazing(p, rate, z);
+  const std::optional<GrazingEstimate> g = EstimateGrazing(p, rate);
   if (!g) return false;
   const double q = g->parameter / sigma_;
   if (!(q >= qlo_ && q <= qhi_) || !info_.Admits(g->parameter)) return false;
@@ -244,7 +241,7 @@ bool Continuer::EndGrazing(Leg* leg, const Point& start, const Point& last, cons
   BranchEvent e = EventAt(BranchEventType::kPhysicalEnd, last);
   const GaitFigures last_figures = e.figures;
   e.parameter = g->parameter;
-  e.z = g->z;
+  e.z = g->Extrapolate([&](int i) { return SectionVector(points[i]->y.head(n_)); });
   e.figures = ExtrapolatedFigures(*g, points);
   e.bracket = g->error;
   e.located = g->error <= (o_.end_tolerance > 0 ? o_.end_tolerance : o_.event_tolerance);

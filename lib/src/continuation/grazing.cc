@@ -27,18 +27,15 @@ double Dot(const double* w, const double* y, int n) {
 }  // namespace
 
 std::optional<GrazingEstimate> EstimateGrazing(const std::vector<double>& p,
-                                               const std::vector<double>& rate,
-                                               const std::vector<SectionVector>& z) {
+                                               const std::vector<double>& rate) {
   constexpr int kNodes = GrazingEstimate::kNodes;
   const std::size_t n = p.size();
-  if (n < kNodes || rate.size() != n || z.size() != n) return std::nullopt;
+  if (n < kNodes || rate.size() != n) return std::nullopt;
   const std::size_t last = n - 1;
   const double r_last = std::abs(rate[last]);
   double r_max = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    if (!std::isfinite(rate[i]) || !std::isfinite(p[i]) || z[i].size() != z[last].size()) {
-      return std::nullopt;
-    }
+    if (!std::isfinite(rate[i]) || !std::isfinite(p[i])) return std::nullopt;
     r_max = std::max(r_max, std::abs(rate[i]));
   }
   if (!(r_last > 0.0) || !(r_last < kGrazingFraction * r_max)) return std::nullopt;
@@ -79,8 +76,6 @@ std::optional<GrazingEstimate> EstimateGrazing(const std::vector<double>& p,
   g.error = error;
   g.last_fraction = r_last / r_max;
   for (int k = 0; k < kNodes; ++k) g.node[k] = static_cast<int>(node[k]);
-  g.z = SectionVector::Zero(z[last].size());
-  for (int k = 0; k < kNodes; ++k) g.z += g.weight[k] * z[node[k]];
   return g;
 }
 

@@ -20,6 +20,7 @@
 #pragma once
 
 #include <optional>
+#include <type_traits>
 #include <vector>
 
 #include "gaitcont/model/step_record.h"
@@ -37,21 +38,29 @@ struct GrazingEstimate {
   static constexpr int kNodes = 4;
   double parameter = 0.0;      // where the strike rate extrapolates to 0
   double error = 0.0;          // |cubic - quadratic| estimate of parameter
-  SectionVector z;             // the gait extrapolated to parameter
   double last_fraction = 0.0;  // the last gait's |strike rate| / the fastest strike's
   // The cubic's nodes (indices into the sequence, the last gait first) and its weights at
-  // rate 0: any quantity q smooth along the branch extrapolates to sum_k weight[k] q[node[k]].
+  // rate 0.
   int node[kNodes] = {0, 0, 0, 0};
   double weight[kNodes] = {0, 0, 0, 0};
+
+  // A quantity smooth along the branch (z, a gait figure) extrapolated to the grazing, from
+  // its values at(i) at the sequence's gaits i.
+  template <class At>
+  auto Extrapolate(At&& at) const {
+    using T = std::decay_t<decltype(at(node[0]))>;
+    T sum = weight[0] * at(node[0]);
+    for (int k = 1; k < kNodes; ++k) sum += weight[k] * at(node[k]);
+    return sum;
+  }
 };
 
 // The grazing of a branch whose gaits, in order along it up to the last one computed, have
-// parameters p, strike rates `rate` and section states z (all of one size). nullopt unless the
-// last gait's |rate| is below kGrazingFraction of the largest, the stretch of four gaits used
-// is monotone in p and in |rate| (one sign), the grazing lies beyond the last gait in the
-// branch's direction, and the two estimates agree to kGrazingAgreement of the extrapolation.
+// parameters p and strike rates `rate` (of one size). nullopt unless the last gait's |rate| is
+// below kGrazingFraction of the largest, the stretch of four gaits used is monotone in p and
+// in |rate| (one sign), the grazing lies beyond the last gait in the branch's direction, and
+// the two estimates agree to kGrazingAgreement of the extrapolation.
 std::optional<GrazingEstimate> EstimateGrazing(const std::vector<double>& p,
-                                               const std::vector<double>& rate,
-                                               const std::vector<SectionVector>& z);
+                                               const std::vector<double>& rate);
 
 }  // namespace gaitcont
