@@ -196,7 +196,8 @@ TEST(GrazingEndTest, AGrazingBeyondTheIntervalIsNotReported) {
 TEST(GrazingEndTest, AFailureBeforeTheStrikeIsNoGrazing) {
   // The failing steps fail at t = 0.5, before the strike (period 1): the end is the failure's,
   // though the strike rate is small there.
-  ExpectAFallWhereTheStepsStartToFail(0.5, 2.0);
+  const BranchSummary b = ExpectAFallWhereTheStepsStartToFail(0.5, 2.0);
+  EXPECT_EQ(b.termination, BranchTermination::kPhysicalEnd) << b.FullReport();
 }
 
 }  // namespace
