@@ -264,6 +264,43 @@ TEST(ScanTest, ResumedRunEqualsAnUninterruptedOneAndDoesNotRecompute) {
   EXPECT_EQ(fresh.lines_computed, 1);
 }
 
+TEST(ScanTest, ACheckpointOfAScanWithTheSensitivitiesInTheErrorNormIsNotResumed) {
+  // Scans control the step by the state's error alone; a checkpoint written by a version that
+  // kept the sensitivities in the norm has DP (and the multipliers) in other last digits, and
+  // resuming it would mix two computations in one file.
+  auto map = SeedMap();
+  const std::string dir = TempDir("scan_resume_sensitivity");
+  ScanOptions o;
+  o.grid = SmallGrid();
+  o.threads = 1;
+  o.checkpoint = dir + "/map.csv.partial";
+  o.stop_after_lines = 1;
+  (void)RunScan(*map, o);
+  const std::string signature = ScanSetup(*map, o).Signature();
+  const std::string named = " sensitivity_error_control=0";
+  const std::size_t at = signature.find(named);
+  ASSERT_NE(at, std::string::npos) << signature;
+  // The header as a version without the setting in its signature wrote it.
+  std::string older = signature;
+  older.erase(at, named.size());
+  std::string content = ReadFile(o.checkpoint);
+  const std::string hash = fmt::format("{:016x}", ScanSetup(*map, o).SignatureHash());
+  const std::size_t h = content.find(hash);
+  ASSERT_NE(h, std::string::npos);
+  content.replace(h, hash.size(), fmt::format("{:016x}", Fnv1a64(older)));
+  {
+    std::ofstream out(o.checkpoint, std::ios::trunc | std::ios::binary);
+    out << content;
+  }
+  o.stop_after_lines = 0;
+  try {
+    (void)RunScan(*map, o);
+    ADD_FAILURE() << "a checkpoint signed without the error control was resumed";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("other arguments"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ScanTest, BasinCountsStepsToTheGaitAndIsThreadIndependent) {
   auto map = SeedMap();
   GaitFinderOptions cold;
