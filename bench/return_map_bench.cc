@@ -3,6 +3,9 @@
 #include <benchmark/benchmark.h>
 #include <ceres/jet.h>
 
+#include <cmath>
+
+#include "gaitcont/internal/sincos.h"
 #include "gaitcont/model/torso_biped_model.h"
 #include "gaitcont/models.h"
 #include "gaitcont/poincare/gait.h"
@@ -41,6 +44,27 @@ void BM_StanceFlowJet(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_StanceFlowJet);
+
+// The stance flow's two half-angle sincos, each pair waiting for the last (as the flow's
+// stages wait for their sines): /0 the C library's sin and cos, /1 internal::SinCos's
+// inlined kernels.
+void BM_SinCosHalfAngles(benchmark::State& state) {
+  const bool kernel = state.range(0) == 1;
+  double a = 0.3, b = -0.2;
+  for (auto _ : state) {
+    double sa, ca, sb, cb;
+    if (kernel) {
+      internal::SinCos(a, &sa, &ca);
+      internal::SinCos(b, &sb, &cb);
+    } else {
+      sa = std::sin(a), ca = std::cos(a), sb = std::sin(b), cb = std::cos(b);
+    }
+    a = 0.5 * (sa * cb + ca * sb) + 0.1;  // stays within pi/4
+    b = 0.5 * (ca * cb - sa * sb) - 0.4;
+    benchmark::DoNotOptimize(a);
+  }
+}
+BENCHMARK(BM_SinCosHalfAngles)->Arg(0)->Arg(1);
 
 void ReturnMapAt(benchmark::State& state, IntegrationMethod method, double rtol) {
   auto map = MakeReturnMap("torso_biped");

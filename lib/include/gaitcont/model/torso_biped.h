@@ -27,6 +27,7 @@
 #include <cmath>
 
 #include "gaitcont/internal/eigen.h"
+#include "gaitcont/internal/sincos.h"
 #include "gaitcont/model/torso_biped_params.h"
 
 namespace gaitcont::torso_biped {
@@ -253,13 +254,14 @@ struct StanceConstants {
 // the half angles, which give theta1 and theta2 by the double angle and
 // theta3 = (theta1 + theta2)/2 + psi (Eq. 3) by the sum of the half angles turned by the
 // constant psi. |theta_i| < pi/2 keeps each formula well conditioned (the half angles within
-// pi/4); the results agree with sin/cos of the angles to a few ulp.
+// pi/4, where internal::SinCos is an inlined kernel); the results agree with sin/cos of the
+// angles to a few ulp.
 template <class T>
 struct StanceAngles {
   StanceAngles(const StanceConstants& k, const T& th1, const T& th2) {
-    using std::cos;
-    using std::sin;
-    const T sa = sin(0.5 * th1), ca = cos(0.5 * th1), sb = sin(0.5 * th2), cb = cos(0.5 * th2);
+    T sa, ca, sb, cb;
+    internal::SinCos(T(0.5 * th1), &sa, &ca);
+    internal::SinCos(T(0.5 * th2), &sb, &cb);
     s1 = 2.0 * sa * ca, c1 = (ca - sa) * (ca + sa);
     s2 = 2.0 * sb * cb, c2 = (cb - sb) * (cb + sb);
     const T sh = sa * cb + ca * sb, ch = ca * cb - sa * sb;  // of (theta1 + theta2)/2
