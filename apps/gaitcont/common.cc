@@ -218,6 +218,11 @@ void SetStrategies(const std::string& text, GaitFinderOptions* o) {
   }
   if (!any) throw std::invalid_argument("--strategies: the list is empty");
   if (!guess) o->gait.fixed_point.initial_guess.reset();
+  if (!o->homotopy && !o->warmup && !o->multistart && !o->gait.fixed_point.initial_guess) {
+    throw std::invalid_argument(
+        "--strategies: 'guess' alone needs --guess (the initial guess it solves from); allowed: "
+        "--guess with it, or homotopy, warmup or multistart in the list");
+  }
 }
 
 }  // namespace gaitcont::cli

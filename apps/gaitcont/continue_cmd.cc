@@ -120,6 +120,7 @@ Command AddContinueCommand(CLI::App& app) {
   sub->add_option("--max-points", args->max_points, "Most points per direction of a branch")
       ->capture_default_str();
   sub->add_option("--threads", args->threads, "Threads (0: the machine's cores)")
+      ->check(IntegerIn(0, 1024, " (0: all cores)"))
       ->capture_default_str();
   sub->add_option("--csv", args->csv, "Write every point and event as CSV");
   sub->add_option("--json", args->json, "Write the branches as JSON");

@@ -2,6 +2,8 @@
 // from the event a one-parameter continuation locates (or from a gait near it).
 #include <fmt/format.h>
 
+#include <filesystem>
+
 #include <cmath>
 #include <iostream>
 
@@ -71,12 +73,27 @@ Command AddCurveCommand(CLI::App& app) {
             o.from2 = a.from2;
             o.to2 = a.to2;
             o.initial_step = a.step;
-            o.max_step = std::max(a.max_step, a.step);
+            // The default largest step grows to a larger --step; one given is kept (and
+            // checked below).
+            o.max_step = sub->count("--max-step") > 0 ? a.max_step : std::max(a.max_step, a.step);
             o.max_points = a.max_points;
             WithFlag("--param", [&] { return map->GetParameter(a.param); });
             WithFlag("--param2", [&] { return map->GetParameter(a.param2); });
             std::string why;
-            if (!o.IsValid(&why)) throw std::invalid_argument("curve: " + why);
+            if (!o.IsValid(&why)) {
+              throw std::invalid_argument(NameFlag(
+                  why, {{"steps", "--step <= --max-step"}, {"max_points", "--max-points"}}));
+            }
+            if (!a.figures.empty()) {
+              // Made before the work, so that a directory that cannot be made is bad input.
+              std::error_code ec;
+              std::filesystem::create_directories(a.figures, ec);
+              if (!std::filesystem::is_directory(a.figures)) {
+                throw std::invalid_argument(
+                    fmt::format("--figures: cannot create the directory '{}'{}", a.figures,
+                                ec ? " (" + ec.message() + ")" : ""));
+              }
+            }
             const bool at = std::isfinite(a.start_at);
             if (!at && !(std::isfinite(a.from) && std::isfinite(a.to))) {
               throw std::invalid_argument(

@@ -54,14 +54,17 @@ int Main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     const std::vector<std::string> args(argv + 1, argv + argc);
-    std::cerr << "gaitcont: " << ParseErrorMessage(app, e, args) << "\n";
+    std::cerr << "gaitcont: error: " << ParseErrorMessage(app, e, args) << "\n";
     return kExitBadInput;
   }
   for (const auto& path : plugins) {
     WithFlag("--plugin", [&] { return gaitcont::LoadPlugin(path); });
   }
   for (const auto& c : commands) {
-    if (c.app->parsed()) return c.run();
+    if (c.app->parsed()) {
+      RefuseEmptyValues(*c.app);
+      return c.run();
+    }
   }
   return kExitBadInput;
 }

@@ -6,10 +6,13 @@
 #include <array>
 #include <cmath>
 #include <iostream>
+#include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "common.h"
+#include "gaitcont/common/printable.h"
 #include "gaitcont/models.h"
 
 namespace gaitcont::cli {
@@ -17,8 +20,19 @@ namespace gaitcont::cli {
 Command AddModelsCommand(CLI::App& app) {
   auto* sub =
       app.add_subcommand("models", "List the models with their parameters, units and defaults");
-  return {sub, []() {
-            for (const auto& m : ListModels()) {
+  auto name = std::make_shared<std::string>();
+  sub->add_option("model", *name, "Only this model (default: all)");
+  return {sub, [name]() {
+            const auto models = ListModels();
+            if (!name->empty() && std::none_of(models.begin(), models.end(),
+                                               [&](const auto& m) { return m.name == *name; })) {
+              std::string known;
+              for (const auto& m : models) known += (known.empty() ? "" : ", ") + m.name;
+              throw std::invalid_argument(
+                  fmt::format("model: unknown model '{}': allowed {}", Printable(*name), known));
+            }
+            for (const auto& m : models) {
+              if (!name->empty() && m.name != *name) continue;
               std::cout << fmt::format("{}\n  {}\n", m.name, m.description);
               if (m.origin != "built-in") std::cout << fmt::format("  plugin: {}\n", m.origin);
               std::cout << fmt::format("  section: {}\n  parameters:\n", m.section);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <iostream>
+#include <limits>
 
 #include "common.h"
 #include "gaitcont/common/output_file.h"
@@ -64,6 +65,7 @@ Command AddOptimizeCommand(CLI::App& app) {
                   "Local search stops at steps below this fraction of the bound widths")
       ->capture_default_str();
   sub->add_option("--seed", o.optimizer.seed, "Seed of the stochastic algorithms")
+      ->check(IntegerIn(0, std::numeric_limits<long>::max()))
       ->capture_default_str();
   sub->add_option("--max-seconds", o.optimizer.max_seconds, "Wall-clock limit (0: none)")
       ->capture_default_str();
@@ -82,8 +84,9 @@ Command AddOptimizeCommand(CLI::App& app) {
                               {"--params", a.model.params_file, FileUse::kInput}});
             auto map = a.model.Build();
             GaitOptimizationOptions options = a.options;
-            const std::vector<std::string> names =
-                a.vars.empty() ? std::vector<std::string>{} : ParseNameList(a.vars, "--vars");
+            const std::vector<std::string> names = sub->count("--vars") == 0
+                                                       ? std::vector<std::string>{}
+                                                       : ParseNameList(a.vars, "--vars");
             CheckParameterNames(*map, names, "--vars");
             options.min_monitor = a.min_monitor;
             options.variables =

@@ -2,6 +2,8 @@
 // section states against the parameter), on all cores, as CSV, JSON and a figure.
 #include <fmt/format.h>
 
+#include <filesystem>
+
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -51,6 +53,7 @@ Command AddOrbitCommand(CLI::App& app) {
                   "Relative tolerance of the period detection")
       ->capture_default_str();
   sub->add_option("--threads", args->threads, "Threads (0: all cores)")
+      ->check(IntegerIn(0, 1024, " (0: all cores)"))
       ->capture_default_str()
       ->check(IntegerIn(0, 1024, " (0: all cores)"));
   sub->add_option("--csv", args->csv, "Write the kept states as CSV (one row per state)");
@@ -71,6 +74,13 @@ Command AddOrbitCommand(CLI::App& app) {
                           {"--json", a.json, FileUse::kOutput},
                           {"--figure", a.figure, FileUse::kOutput},
                           {"--params", a.model.params_file, FileUse::kInput}});
+        if (!a.figure.empty()) {
+          const std::string ext = std::filesystem::path(a.figure).extension().string();
+          if (ext != ".svg" && ext != ".png") {
+            throw std::invalid_argument(
+                fmt::format("--figure: '{}' must end in .svg or .png", a.figure));
+          }
+        }
         auto map = a.model.Build();
         OrbitDiagramOptions o;
         o.parameter = a.param;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <stdexcept>
 
 #include "gaitcont/common/printable.h"
 
@@ -103,6 +104,26 @@ std::string ParseErrorMessage(const CLI::App& app, const CLI::ParseError& error,
                          Printable(name), Suggestion(NearestName(name, flags)), sub->get_name());
     }
   }
+  if (dynamic_cast<const CLI::ConversionError*>(&error) != nullptr) {
+    // "Could not convert: NAME = VALUE": the flag, the value and what its type allows.
+    const std::string marker = "Could not convert: ";
+    const auto at = what.find(marker);
+    const auto eq = what.find(" = ", at == std::string::npos ? 0 : at);
+    if (at != std::string::npos && eq != std::string::npos) {
+      const std::string name = what.substr(at + marker.size(), eq - at - marker.size());
+      const std::string value = what.substr(eq + 3);
+      std::string type;
+      if (sub != nullptr) {
+        for (const CLI::Option* opt : sub->get_options()) {
+          if (opt->check_name(name)) type = opt->get_type_name();
+        }
+      }
+      const std::string flag = name.rfind("-", 0) == 0 ? name : "--" + name;
+      const bool integer = type.rfind("INT", 0) == 0 || type.rfind("UINT", 0) == 0;
+      return fmt::format("{}: '{}' is not allowed: {}", flag, Printable(value),
+                         integer ? "an integer" : "a number");
+    }
+  }
   if (dynamic_cast<const CLI::ArgumentMismatch*>(&error) != nullptr) {
     // "NAME: At Most 1 required but received 2"
     const std::string marker = ": At Most ";
@@ -119,6 +140,24 @@ std::string ParseErrorMessage(const CLI::App& app, const CLI::ParseError& error,
     }
   }
   return what;
+}
+
+void RefuseEmptyValues(const CLI::App& sub) {
+  for (const CLI::Option* opt : sub.get_options()) {
+    if (opt->get_type_size() == 0 || opt->count() == 0) continue;  // a flag, or not given
+    // Numbers only: an empty path or list is refused by its command, which knows its use.
+    const std::string type = opt->get_type_name();
+    const bool number = type.find("FLOAT") != std::string::npos ||
+                        type.find("INT") != std::string::npos ||
+                        type.find("NUMBER") != std::string::npos;
+    if (!number) continue;
+    for (const auto& r : opt->results()) {
+      if (r.empty()) {
+        throw std::invalid_argument(
+            fmt::format("{}: an empty value is not allowed: give a number", opt->get_name()));
+      }
+    }
+  }
 }
 
 }  // namespace gaitcont::cli

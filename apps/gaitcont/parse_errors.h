@@ -20,4 +20,9 @@ std::string NearestName(const std::string& word, const std::vector<std::string>&
 std::string ParseErrorMessage(const CLI::App& app, const CLI::ParseError& error,
                               const std::vector<std::string>& args);
 
+// Throws std::invalid_argument naming the option when a numeric option of the parsed
+// subcommand `sub` was given an empty value (`--from ''`, `--rtol=`), which CLI11 would read
+// as 0.
+void RefuseEmptyValues(const CLI::App& sub);
+
 }  // namespace gaitcont::cli

@@ -131,6 +131,12 @@ Command AddScanCommand(CLI::App& app) {
               if (a.csv.empty()) {
                 throw std::invalid_argument("--figures: needs --csv (the figures draw the file)");
               }
+              const std::size_t axes = ParseGrid(a.grid, "--grid").axes.size();
+              if (axes != 2) {
+                throw std::invalid_argument(fmt::format(
+                    "--figures: the grid has {} axes: heat maps need 2 (--grid P1=...,P2=...)",
+                    axes));
+              }
               std::error_code ec;
               if (root) std::filesystem::create_directories(a.figures, ec);
               if (root && !std::filesystem::is_directory(a.figures)) {
@@ -164,7 +170,9 @@ Command AddScanCommand(CLI::App& app) {
             o.threads = a.threads >= 0 ? a.threads : (world.active ? 1 : 0);
             o.fresh = a.fresh;
             o.stop_after_lines = a.stop_after_lines;
-            if (!a.csv.empty()) o.checkpoint = a.csv + ".partial";
+            // A device or FIFO (--csv /dev/stdout) is written in place, with no checkpoint
+            // beside it.
+            if (!a.csv.empty() && ReplacesAFile(a.csv)) o.checkpoint = a.csv + ".partial";
             setup = std::make_unique<ScanSetup>(*map, o);
             // Rank 0 reads the checkpoint (a file of other arguments is bad input too).
             if (root && setup->usable() && !o.checkpoint.empty()) {

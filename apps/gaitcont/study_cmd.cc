@@ -68,7 +68,12 @@ int RunStability(const std::string& out, const std::vector<std::string>& plane_s
   o.threads = threads;
   auto map = MakeReturnMap(std::string(kDefaultModel));  // Table I
   std::string why;
-  if (!o.IsValid(*map, &why)) throw std::invalid_argument(why);
+  if (!o.IsValid(*map, &why)) {
+    throw std::invalid_argument(NameFlag(why, {{"max_step_time", "--max-step-time"},
+                                               {"threads", "--threads"},
+                                               {"plane", "--plane"},
+                                               {"planes", "--plane"}}));
+  }
   MakeOutputDirectory(out);
   std::vector<std::string> scan_paths;
   for (const auto& p : o.planes) {
@@ -144,27 +149,32 @@ Command AddStudyCommand(CLI::App& app) {
       "Exit status: 0 done (fig10: every branch started; stability: every scan complete), 3 not, 2 "
       "bad input, "
       "130 interrupted.\nDraw the CSVs with `gaitcont figures fig10|stability --study DIR`.");
-  return {sub, [args]() {
+  return {sub, [args, sub]() {
             const Args& a = *args;
             if (a.name != "fig10" && a.name != "stability") {
               throw std::invalid_argument(
                   fmt::format("study '{}' is not allowed: fig10 or stability", a.name));
             }
             if (a.name == "stability") {
-              if (!a.radii.empty()) throw std::invalid_argument("--R: only for fig10");
+              if (sub->count("--R") > 0) throw std::invalid_argument("--R: only for fig10");
               if (a.step_scale != 1.0) throw std::invalid_argument("--step-scale: only for fig10");
               if (a.past_folds) throw std::invalid_argument("--past-folds: only for fig10");
               return RunStability(a.out, a.planes, a.max_step_time, a.threads, a.quiet);
             }
             if (!a.planes.empty()) throw std::invalid_argument("--plane: only for stability");
             Fig10Options o;
-            if (!a.radii.empty()) o.foot_radii = ParseNumberList(a.radii, "--R");
+            if (sub->count("--R") > 0) o.foot_radii = ParseNumberList(a.radii, "--R");
             o.step_scale = a.step_scale;
             o.max_step_time = a.max_step_time;
             o.continue_past_folds = a.past_folds;
             o.threads = a.threads;
             std::string why;
-            if (!o.IsValid(&why)) throw std::invalid_argument(why);
+            if (!o.IsValid(&why)) {
+              throw std::invalid_argument(NameFlag(why, {{"step_scale", "--step-scale"},
+                                                         {"max_step_time", "--max-step-time"},
+                                                         {"threads", "--threads"},
+                                                         {"foot", "--R"}}));
+            }
             MakeOutputDirectory(a.out);
             std::vector<std::string> paths;
             for (const auto& s : o.sweeps) {

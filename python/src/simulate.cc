@@ -19,7 +19,7 @@ std::vector<std::string> StepColumns(const ReturnMap& map) {
       "period",      "step_length",         "contact_step_length",  "speed",
       "input_work",  "specific_resistance", "energy_before_impact", "energy_after_impact",
       "alpha",       "strike_rate",         "impact_energy_loss",   "invariant_drift",
-      "monitor_min", "rhs_evaluations"};
+      "monitor_min", "rhs_evaluations",     "failure_time"};
   for (auto& c : columns) {
     if (c == "monitor_min") c = std::string(map.monitor().name) + "_min";
   }
@@ -61,7 +61,8 @@ void BindSimulate(py::module_& m) {
         py::list outcomes, messages;
         for (const StepRecord& r : w.steps) {
           const bool ok = r.ok();
-          const double values[] = {r.duration,
+          const bool ran = ok || r.rhs_evaluations > 0;
+          const double values[] = {ok ? r.duration : nan,
                                    ok ? r.figures.step_length : nan,
                                    ok ? r.figures.contact_step_length : nan,
                                    ok ? r.speed() : nan,
@@ -72,9 +73,10 @@ void BindSimulate(py::module_& m) {
                                    ok ? r.figures.alpha : nan,
                                    ok ? r.strike_rate : nan,
                                    ok ? r.impact_energy_loss() : nan,
-                                   r.invariant_drift,
-                                   r.min_monitor,
-                                   static_cast<double>(r.rhs_evaluations)};
+                                   ran ? r.invariant_drift : nan,
+                                   ran ? r.min_monitor : nan,
+                                   static_cast<double>(r.rhs_evaluations),
+                                   ok ? nan : r.duration};
           table.insert(table.end(), std::begin(values), std::end(values));
           for (std::size_t i = 0; i < dim; ++i) {
             before.push_back(r.z_start[static_cast<Eigen::Index>(i)]);
@@ -118,11 +120,12 @@ trajectory's sampling interval (s). trajectory=False skips the dense trajectory.
 
 Returns a gaitcont.Walk: completed (all steps ended in a heel strike), total_time, initial
 (dim,), outcomes / messages (one str per step record: the completed steps, then the failed one
-if any), z_before / z_after ((s, dim); NaN after a failed step), steps (gaitcont.Table (s, 14):
+if any), z_before / z_after ((s, dim); NaN after a failed step), steps (gaitcont.Table (s, 15):
 period, step_length, contact_step_length, speed, input_work, specific_resistance,
 energy_before_impact, energy_after_impact, alpha, strike_rate (d/dt of the guard at the heel
-strike), impact_energy_loss, invariant_drift, thetaH_dot_min, rhs_evaluations; NaN where a
-failed step has no value), trajectory
+strike), impact_energy_loss, invariant_drift, thetaH_dot_min, rhs_evaluations, failure_time
+(the time into a failed step at which it failed); NaN where a step has no value: a failed
+step has no period, a completed one no failure_time), trajectory
 (gaitcont.Trajectory (n, 12) for torso_biped: t, theta1, theta2, theta3, dtheta1, dtheta2,
 dtheta3, u1, u2, E, Xg, Zg, time continuous and Xg absolute across steps; or None), section,
 params, report (the command line's per-step table). A failing walker is not an error.

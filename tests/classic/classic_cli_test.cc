@@ -72,6 +72,18 @@ TEST(ClassicCli, ModelsListsTheModelsWithParametersAndUnits) {
   EXPECT_THAT(Block(r.out, "simplest_walker"), HasSubstr("design variables: none proposed"));
 }
 
+TEST(ClassicCli, ModelsNamedListsThatModelOnly) {
+  const CliResult all = RunCli("models");
+  const CliResult one = RunCli("models rimless_wheel");
+  ASSERT_EQ(one.exit_code, 0) << one.out;
+  EXPECT_EQ(Block(one.out, "rimless_wheel"), Block(all.out, "rimless_wheel"));
+  EXPECT_TRUE(Block(one.out, "torso_biped").empty()) << one.out;
+  const CliResult bad = RunCli("models rimless_whee");
+  EXPECT_EQ(bad.exit_code, 2) << bad.out;
+  EXPECT_NE(bad.out.find("unknown model 'rimless_whee': allowed torso_biped"), std::string::npos)
+      << bad.out;
+}
+
 TEST(ClassicCli, SimplestWalkerGaitIsBhounsules) {
   const std::string dir = TempDir("classic_simplest");
   const CliResult r =

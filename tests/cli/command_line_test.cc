@@ -40,6 +40,36 @@ TEST(CommandLine, AMistypedOptionIsNamedWithTheNearestOne) {
   EXPECT_THAT(eq.out, HasSubstr("unknown option '--parm' (did you mean '--param'?)"));
 }
 
+TEST(CommandLine, ValuesThatAreNotNumbersOrEmptyAreRefusedNamingTheFlag) {
+  // Every refusal is one "gaitcont: error: FLAG: ..." line with exit 2; an empty number is
+  // not read as 0, a negative seed not wrapped to a huge one.
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"continue", "--param", "l_T", "--from", "abc", "--to", "1"},
+       "--from: 'abc' is not allowed: a number"},
+      {{"continue", "--param", "l_T", "--from", "0.2", "--to", "0.4", "--threads", "1.5"},
+       "--threads: '1.5' is not allowed: an integer"},
+      {{"continue", "--param", "l_T", "--from", "", "--to", "1"},
+       "--from: an empty value is not allowed: give a number"},
+      {{"floor-steps", "--max-height", ""}, "--max-height: an empty value is not allowed"},
+      {{"study", "fig10", "--R", ""}, "--R: '' is not a finite number"},
+      {{"optimize", "--vars", ""}, "--vars: '' has an empty name"},
+      {{"optimize", "--seed", "-1"}, "--seed: '-1' is not allowed: an integer 0.."},
+      {{"gait", "--strategies", "guess"}, "--strategies: 'guess' alone needs --guess"},
+      {{"gait", "--sample-dt", "0"}, "--sample-dt: sample_dt = 0 is out of range"},
+      {{"study", "fig10", "--step-scale", "0"}, "--step-scale: step_scale = 0"},
+      {{"continue", "--param", "control", "--from", "0", "--to", "1"},
+       "parameter 'control' is a choice (uvpdw, uvpdw_u2 or passive), not a number"},
+  };
+  for (const auto& [args, message] : cases) {
+    const CliResult r = RunCliArgs(args);
+    std::string line;
+    for (const auto& a : args) line += a + " ";
+    EXPECT_EQ(r.exit_code, 2) << line << "\n" << r.out;
+    EXPECT_EQ(r.out.rfind("gaitcont: error: ", 0), 0u) << line << "\n" << r.out;
+    EXPECT_THAT(r.out, HasSubstr(message)) << line;
+  }
+}
+
 TEST(CommandLine, AFlagGivenTwiceIsNamed) {
   const CliResult r = RunCliArgs({"continue", "--param", "l_T", "--from", "0", "--to", "1", "--for",
                                   "R=0.1", "--for", "R=0.2"});

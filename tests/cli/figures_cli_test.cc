@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -248,6 +249,25 @@ TEST(FiguresCliTest, PlotDrawsAnyCsvAndRefusesUnknownColumns) {
   EXPECT_NE(bad.out.find("nosuch"), std::string::npos);
   EXPECT_EQ(RunCli("plot " + dir + "/w.csv --x t --y E --out " + dir + "/q.pdf").exit_code, 2);
   EXPECT_EQ(RunCli("figures fig8 --out " + dir + " --width 5").exit_code, 2);
+}
+
+TEST(FiguresCliTest, PlotRefusesAHeaderOnlyCsvAndEscapesTheFilesBytes) {
+  const std::string dir = TempDir("plot_bad_csv");
+  {
+    std::ofstream(dir + "/header.csv") << "a,b\n";
+    std::ofstream(dir + "/escape.csv") << "a\x1b[31mRED\x07,b\n1,2\n";
+  }
+  const CliResult empty = RunCli("plot " + dir + "/header.csv --x a --y b --out " + dir + "/p.svg");
+  EXPECT_EQ(empty.exit_code, 2) << empty.out;
+  EXPECT_NE(empty.out.find("has no data rows"), std::string::npos) << empty.out;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/p.svg"));
+  // A column name with ESC and BEL in it: echoed as escapes, never as the raw bytes.
+  const CliResult esc =
+      RunCli("plot " + dir + "/escape.csv --x nosuch --y b --out " + dir + "/p.svg");
+  EXPECT_EQ(esc.exit_code, 2) << esc.out;
+  EXPECT_EQ(esc.out.find('\x1b'), std::string::npos) << esc.out;
+  EXPECT_EQ(esc.out.find('\x07'), std::string::npos) << esc.out;
+  EXPECT_NE(esc.out.find("a\\x1b[31mRED\\x07"), std::string::npos) << esc.out;
 }
 
 // A continuation CSV: one curve per branch, the period-2 branch named as such, the continued

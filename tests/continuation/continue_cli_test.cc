@@ -293,6 +293,10 @@ TEST(ContinueCli, NoGaitAtTheStartExitsThree) {
   EXPECT_EQ(r.exit_code, 3) << r.out;
   EXPECT_NE(r.out.find("start_failed"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("fold at psi = 0.0832"), std::string::npos) << r.out;
+  // No solver ran at the start: no solver summary, no residual (it would read "nan").
+  EXPECT_NE(r.out.find("no gait to start from"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("nan"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("after 0 iterations"), std::string::npos) << r.out;
 }
 
 TEST(StudyCli, Fig10MakesAMissingOutputDirectory) {

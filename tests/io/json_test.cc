@@ -202,10 +202,21 @@ TEST(JsonTest, WalkWritesAFailedStepWithoutItsFigures) {
   EXPECT_EQ(s1["message"], "the hip touched the ground");
   EXPECT_TRUE(s1["z_after"].is_null());
   EXPECT_FALSE(s1.contains("speed"));
-  EXPECT_EQ(Keys(s1),
-            (std::vector<std::string>{"outcome", "message", "z_before", "z_after", "period",
-                                      "invariant_drift", "thetaH_dot_min", "rhs_evaluations"}));
+  EXPECT_EQ(Keys(s1), (std::vector<std::string>{"outcome", "message", "z_before", "z_after",
+                                                "period", "failure_time", "invariant_drift",
+                                                "thetaH_dot_min", "rhs_evaluations"}));
+  // A failed step has no period, the time it failed at instead; a step that failed before
+  // its stance was integrated (no right-hand side) has no drift or minimum either.
+  EXPECT_TRUE(s1["period"].is_null());
+  EXPECT_EQ(s1["failure_time"].get<double>(), 0.5);
+  EXPECT_TRUE(s1["invariant_drift"].is_null());
+  EXPECT_TRUE(s1["thetaH_dot_min"].is_null());
   EXPECT_FALSE(HasNonFinite(j)) << j.dump(2);
+  w.steps[1].rhs_evaluations = 40;
+  w.steps[1].min_monitor = 0.01;
+  const OrderedJson ran = WithMonitorNames(WalkView{*map, z0, w}, *map);
+  EXPECT_EQ(ran["steps"][1]["thetaH_dot_min"].get<double>(), 0.01);
+  EXPECT_EQ(ran["steps"][1]["rhs_evaluations"].get<int>(), 40);
 }
 
 TEST(JsonTest, BranchWithAFold) {

@@ -12,7 +12,7 @@ from conftest import json_of, same
 
 STEP_KEYS = ["period", "step_length", "contact_step_length", "speed", "input_work",
              "specific_resistance", "energy_before_impact", "energy_after_impact", "alpha",
-             "strike_rate", "invariant_drift", "thetaH_dot_min", "rhs_evaluations"]
+             "strike_rate", "invariant_drift", "thetaH_dot_min", "rhs_evaluations", "failure_time"]
 
 
 def assert_walk_equals_json(w, j):
@@ -44,9 +44,9 @@ def test_walk_equals_the_command_line(run_cli, table1):
     assert tuple(rows[0]) == w.trajectory.columns
     expected = np.array([[float(x) for x in r] for r in rows[1:]])
     assert np.array_equal(w.trajectory.data, expected)
-    # Shapes: (s, dim) section states, (s, 14) step table, (n, 12) trajectory.
+    # Shapes: (s, dim) section states, (s, 15) step table, (n, 12) trajectory.
     assert w.z_before.shape == (4, 3) and w.z_after.shape == (4, 3)
-    assert w.steps.shape == (4, 14)
+    assert w.steps.shape == (4, 15)
     assert w.trajectory.shape[1] == 12 and len(w.trajectory) > 100
     assert np.all(np.diff(w.trajectory["t"]) > 0)
     assert "All 4 steps completed" in w.report
@@ -69,6 +69,9 @@ def test_a_failing_walker_is_reported_not_raised(run_cli):
     assert_walk_equals_json(w, json_of(out["--json"]))
     assert not w.completed and w.outcomes[-1] != "heel_strike" and w.messages[-1]
     assert math.isnan(w.steps["speed"][-1]) and np.all(np.isnan(w.z_after[-1]))
+    # A failed step has no period; the time of its failure is its own column.
+    assert math.isnan(w.steps["period"][-1]) and w.steps["failure_time"][-1] > 0
+    assert np.all(np.isnan(w.steps["failure_time"][:-1]))
     assert "FAILED" in w.report
 
 

@@ -5,9 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
+#include <pthread.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -15,6 +19,7 @@
 #include <thread>
 
 #include "cli/cli_test_util.h"
+#include "gaitcont/common/interrupt.h"
 #include "gaitcont/common/output_file.h"
 
 namespace gaitcont {
@@ -127,6 +132,54 @@ TEST(OutputFile, CheckOutputPathLeavesNothing) {
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(), "--json: the path is empty");
   }
+}
+
+TEST(OutputFile, WaitingForAFifosReaderEndsOnAnInterrupt) {
+  // A FIFO's open waits for a reader. Ctrl-C (a signal without SA_RESTART, as the command
+  // line installs it) ends the wait as an interrupt, not as a failed write.
+  const std::string dir = TempDir("output_fifo_no_reader");
+  const std::string fifo = dir + "/pipe";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  struct sigaction sa {
+  }, old{};
+  sa.sa_handler = [](int) {};
+  sigemptyset(&sa.sa_mask);
+  ASSERT_EQ(::sigaction(SIGUSR1, &sa, &old), 0);
+  const pthread_t writer = ::pthread_self();
+  std::atomic<bool> done{false};
+  std::thread ctrl_c([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the writer waits in open
+    RequestInterrupt();
+    while (!done.load()) {  // until the writer has left open (a signal could come early)
+      ::pthread_kill(writer, SIGUSR1);
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  });
+  EXPECT_THROW(WriteFileAtomically(fifo, "a,b\n"), Interrupted);
+  done.store(true);
+  ctrl_c.join();
+  ClearInterrupt();
+  ::sigaction(SIGUSR1, &old, nullptr);
+  struct stat st {};
+  ASSERT_EQ(::lstat(fifo.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISFIFO(st.st_mode));
+}
+
+TEST(OutputFile, ReplacesAFileOnlyForRegularFilesAndNewPaths) {
+  const std::string dir = TempDir("output_replaces");
+  EXPECT_TRUE(ReplacesAFile(dir + "/new.csv"));
+  { std::ofstream(dir + "/old.csv") << "x"; }
+  EXPECT_TRUE(ReplacesAFile(dir + "/old.csv"));
+  fs::create_symlink(dir + "/old.csv", dir + "/to_file");
+  EXPECT_TRUE(ReplacesAFile(dir + "/to_file"));
+  fs::create_symlink("/dev/null", dir + "/to_null");
+  EXPECT_FALSE(ReplacesAFile(dir + "/to_null"));
+  EXPECT_FALSE(ReplacesAFile("/dev/null"));
+  EXPECT_FALSE(ReplacesAFile("/dev/stdout"));
+  ASSERT_EQ(::mkfifo((dir + "/pipe").c_str(), 0600), 0);
+  EXPECT_FALSE(ReplacesAFile(dir + "/pipe"));
+  EXPECT_FALSE(ReplacesAFile(dir));
+  EXPECT_FALSE(ReplacesAFile(""));
 }
 
 // The command line writes through /dev/null too (it replaced the device when run as root).

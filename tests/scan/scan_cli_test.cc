@@ -127,6 +127,8 @@ TEST(ScanCliTest, BadInputExitsTwoNamingTheField) {
       {"--grid R=-1:0.1:3", "--grid: axis R: parameter R = -1 is out of range"},
       {"--grid psi=0:0.1:3 --max-steps 0 --what basin", "--max-steps: 0 is out of range"},
       {"--grid psi=0:0.1:3 --figures " + dir + "/none", "--figures: needs --csv"},
+      {"--grid psi=0:0.1:3 --csv " + dir + "/m.csv --figures " + dir + "/f",
+       "--figures: the grid has 1 axes: heat maps need 2"},
   };
   for (const auto& [args, message] : cases) {
     const CliResult r = RunCli(p + args);
@@ -135,6 +137,20 @@ TEST(ScanCliTest, BadInputExitsTwoNamingTheField) {
     EXPECT_NE(r.out.find(message), std::string::npos) << args << "\n" << r.out;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << args << "\n" << r.out;
   }
+}
+
+TEST(ScanCliTest, ACsvOnADeviceHasNoCheckpointBesideIt) {
+  // --csv through a link to /dev/full: the device is written in place (the write fails: exit
+  // 1, naming the reason), and no checkpoint is made beside the link (or in /dev).
+  const std::string dir = TempDir("scan_device");
+  std::filesystem::create_symlink("/dev/full", dir + "/full.csv");
+  const CliResult r =
+      RunCli("scan --quiet --grid psi=0:0.1:2 --max-step-time 2 --csv " + dir + "/full.csv");
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_NE(r.out.find("No space left on device"), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/full.csv.partial"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/full.csv.partial.lock"));
+  EXPECT_FALSE(std::filesystem::exists("/dev/full.partial"));
 }
 
 TEST(ScanCliTest, BasinWithFiguresWritesTheCsvAndHeatMap) {

@@ -123,6 +123,20 @@ void CheckOutputPath(const std::string& path, std::string_view option) {
   ::unlink(tmp.c_str());
 }
 
+bool ReplacesAFile(const std::string& path) {
+  if (path.empty()) return false;
+  std::string target;
+  try {
+    target = FinalTarget(path);
+  } catch (const std::runtime_error&) {
+    return false;
+  }
+  if (IsDescriptorLink(target)) return false;
+  struct stat st {};
+  if (::stat(target.c_str(), &st) != 0) return errno == ENOENT;
+  return S_ISREG(st.st_mode);
+}
+
 void ThrowIfInterrupted() {
   if (InterruptRequested()) throw Interrupted();
 }
@@ -139,7 +153,11 @@ AtomicFile::AtomicFile(const std::string& path) : path_(path) {
   if (exists && (!S_ISREG(st.st_mode) || IsDescriptorLink(target_))) {
     // A device, FIFO or socket (or an open file named by /dev/stdout): written in place,
     // never replaced by a regular file.
-    fd_ = ::open(target_.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY);
+    // A FIFO's open waits for its reader; Ctrl-C ends the wait as an interrupt.
+    do {
+      fd_ = ::open(target_.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY);
+    } while (fd_ < 0 && errno == EINTR && !InterruptRequested());
+    if (fd_ < 0 && InterruptRequested()) throw Interrupted();
     if (fd_ < 0)
       throw std::runtime_error(fmt::format("cannot write '{}' ({})", path, Reason(errno)));
     return;

@@ -119,8 +119,10 @@ std::string BranchSummary::FullReport() const {
   for (const auto& [name, value] : settings) {
     out += fmt::format("  setting       {} = {}\n", name, FormatDouble(value));
   }
+  // A start with no solve (no gait to start from) has no solver summary to show.
   out += fmt::format("  start         {} = {}: {}\n", parameter, FormatDouble(start),
-                     start_solve.BriefReport());
+                     start_solve.map_evaluations > 0 ? start_solve.BriefReport()
+                                                     : std::string("no gait to start from"));
   out += fmt::format("  points        {} ({} rejected steps)\n", points.size(), rejected_steps);
   for (const auto& e : events) {
     out += fmt::format("  {:<15} {} = {:.12g} (bracket {:.1e}){}{}\n", EventName(e), parameter,
@@ -130,8 +132,10 @@ std::string BranchSummary::FullReport() const {
                                              : "",
                        e.message.empty() ? "" : ": " + e.message);
   }
-  out += fmt::format("  toward to     {}: {}\n", ToString(termination), message);
-  out += fmt::format("  toward from   {}: {}\n", ToString(backward_termination), backward_message);
+  out += fmt::format("  toward to     {}{}\n", ToString(termination),
+                     message.empty() ? "" : ": " + message);
+  out += fmt::format("  toward from   {}{}\n", ToString(backward_termination),
+                     backward_message.empty() ? "" : ": " + backward_message);
   out += fmt::format("  evaluations   {} of P, {} of P with DP; {:.3f} s\n", map_evaluations,
                      jacobian_evaluations, seconds);
   return out;

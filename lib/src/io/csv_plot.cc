@@ -10,6 +10,7 @@
 #include "csv_record.h"
 #include "gaitcont/common/input_file.h"
 #include "gaitcont/common/output_file.h"
+#include "gaitcont/common/printable.h"
 #include "gaitcont/io/figures.h"
 #include "gaitcont/models.h"
 #include "gnuplot_script.h"
@@ -73,14 +74,15 @@ std::vector<std::string> RenderCsvPlot(const std::string& csv, const std::string
     while (std::getline(hs, c, ',')) cols.push_back(c);
   }
   if (header.empty() || cols.empty())
-    throw std::invalid_argument(fmt::format("{}: the CSV file has no header", csv));
+    throw std::invalid_argument(fmt::format("{}: the CSV file has no header", Printable(csv)));
   auto index = [&](const std::string& name, const char* opt) {
     const int i = internal::ColumnIndex(cols, name);
     if (i < 0) {
       std::string known;
       for (const auto& c : cols) known += (known.empty() ? "" : ", ") + c;
-      throw std::invalid_argument(
-          fmt::format("{} '{}' is not a column of {}: columns are {}", opt, name, csv, known));
+      // The file's bytes reach the terminal only with their control characters escaped.
+      throw std::invalid_argument(fmt::format("{} '{}' is not a column of {}: columns are {}", opt,
+                                              Printable(name), Printable(csv), Printable(known)));
     }
     return i + 1;
   };
@@ -100,8 +102,10 @@ std::vector<std::string> RenderCsvPlot(const std::string& csv, const std::string
   };
   std::vector<Branch> branches;
   std::string x_name = x;
+  long rows = 0;
   for (std::string line; std::getline(in, line);) {
     if (line.empty()) continue;
+    ++rows;
     const auto f = internal::SplitCsvRecord(line);
     if (x == "value" && ni >= 0 && ni < static_cast<int>(f.size()) && x_name == x) x_name = f[ni];
     if (bi < 0 || bi >= static_cast<int>(f.size())) continue;
@@ -111,6 +115,10 @@ std::vector<std::string> RenderCsvPlot(const std::string& csv, const std::string
       if (pi >= 0 && pi < static_cast<int>(f.size())) b.period = std::atoi(f[pi].c_str());
       branches.push_back(std::move(b));
     }
+  }
+  if (rows == 0) {
+    throw std::invalid_argument(fmt::format(
+        "{}: the CSV file has no data rows (a header only): nothing to plot", Printable(csv)));
   }
   // Paths in the script are absolute, so that it re-runs from any directory.
   const std::string data = fs::absolute(csv).lexically_normal().string();

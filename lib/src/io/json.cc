@@ -179,7 +179,9 @@ void to_json(OrderedJson& j, const StepRecord& r) {
   if (!ok) j["message"] = r.message;
   j["z_before"] = JsonArray(r.z_start);
   j["z_after"] = ok ? JsonArray(r.z_next) : OrderedJson(nullptr);
-  j["period"] = JsonNumber(r.duration);
+  // A failed step has no period: the time into the step at which it failed instead.
+  j["period"] = ok ? JsonNumber(r.duration) : OrderedJson(nullptr);
+  if (!ok) j["failure_time"] = JsonNumber(r.duration);
   if (ok) {
     j["step_length"] = JsonNumber(r.figures.step_length);
     j["contact_step_length"] = JsonNumber(r.figures.contact_step_length);
@@ -191,8 +193,11 @@ void to_json(OrderedJson& j, const StepRecord& r) {
     j["alpha"] = JsonNumber(r.figures.alpha);
     j["strike_rate"] = JsonNumber(r.strike_rate);
   }
-  j["invariant_drift"] = JsonNumber(r.invariant_drift);
-  j["monitor_min"] = JsonNumber(r.min_monitor);
+  // The drift and the monitor's minimum over the stance up to its end or failure; none for a
+  // step that failed before its stance was integrated (an invalid start).
+  const bool ran = ok || r.rhs_evaluations > 0;
+  j["invariant_drift"] = ran ? JsonNumber(r.invariant_drift) : OrderedJson(nullptr);
+  j["monitor_min"] = ran ? JsonNumber(r.min_monitor) : OrderedJson(nullptr);
   j["rhs_evaluations"] = r.rhs_evaluations;
 }
 

@@ -123,9 +123,9 @@ std::string WalkReportText(const ReturnMap& map, const WalkResult& w) {
           r.duration, r.figures.step_length, r.speed(), r.specific_resistance(), r.min_monitor,
           r.impact_energy_loss(), r.invariant_drift, ToString(r.outcome));
     } else {
-      out +=
-          fmt::format("{:>4} {:>12.9f} {:>10} {:>10} {:>12} {:>11} {:>10} {:>9}  {}: {}\n", k + 1,
-                      r.duration, "-", "-", "-", "-", "-", "-", ToString(r.outcome), r.message);
+      // No period: the step did not end (its message gives the time of the failure).
+      out += fmt::format("{:>4} {:>12} {:>10} {:>10} {:>12} {:>11} {:>10} {:>9}  {}: {}\n", k + 1,
+                         "-", "-", "-", "-", "-", "-", "-", ToString(r.outcome), r.message);
     }
   }
   if (!w.steps.empty() && w.steps.back().ok()) {

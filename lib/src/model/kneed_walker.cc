@@ -13,6 +13,11 @@ namespace gaitcont {
 namespace {
 
 [[noreturn]] void Unknown(std::string_view name) {
+  if (name == "knee") {
+    throw std::invalid_argument(
+        "parameter 'knee' is a choice (free or locked), not a number: it is set by name "
+        "(--set knee=locked) and cannot be continued, scanned or optimised");
+  }
   std::string known;
   for (const auto& p : KneedWalkerParams::Info()) known += (known.empty() ? "" : ", ") + p.name;
   throw std::invalid_argument(fmt::format(

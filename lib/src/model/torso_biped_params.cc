@@ -158,9 +158,23 @@ void TorsoBipedParams::Validate() const {
   // because m > 0 and a, b > 0 give the two legs kinetic energy in both angles.
 }
 
+namespace {
+
+// A number asked for by the name of the choice.
+void RefuseTheChoice(std::string_view name) {
+  if (name == "control") {
+    throw std::invalid_argument(
+        "parameter 'control' is a choice (uvpdw, uvpdw_u2 or passive), not a number: it is "
+        "set by name (--set control=passive) and cannot be continued, scanned or optimised");
+  }
+}
+
+}  // namespace
+
 double TorsoBipedParams::Get(std::string_view name) const {
   auto field = FieldOf(name);
   if (field == nullptr) {
+    RefuseTheChoice(name);
     throw std::invalid_argument(fmt::format(
         "unknown parameter '{}' for model torso_biped: known are {}", name, KnownNames()));
   }
@@ -170,6 +184,7 @@ double TorsoBipedParams::Get(std::string_view name) const {
 void TorsoBipedParams::Set(std::string_view name, double value) {
   auto field = FieldOf(name);
   if (field == nullptr) {
+    RefuseTheChoice(name);
     throw std::invalid_argument(fmt::format(
         "unknown parameter '{}' for model torso_biped: known are {}", name, KnownNames()));
   }

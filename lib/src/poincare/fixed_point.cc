@@ -307,11 +307,12 @@ FixedPointSummary FindFixedPoint(const ReturnMap& map, const FixedPointOptions& 
 }
 
 std::string FixedPointSummary::BriefReport() const {
-  return fmt::format(
-      "{} ({}): {} after {} iterations, ||P(z) - z|| = {:.2e}, {} map evaluations, "
-      "{:.3g} ms",
-      ToString(solver), ToString(jacobian), ToString(termination), iterations, residual,
-      map_evaluations, seconds * 1e3);
+  // A residual that was never evaluated (the first map failed) is not printed as a number.
+  const std::string r = std::isfinite(residual) ? fmt::format("||P(z) - z|| = {:.2e}", residual)
+                                                : std::string("no residual evaluated");
+  return fmt::format("{} ({}): {} after {} iterations, {}, {} map evaluations, {:.3g} ms",
+                     ToString(solver), ToString(jacobian), ToString(termination), iterations, r,
+                     map_evaluations, seconds * 1e3);
 }
 
 std::string FixedPointSummary::FullReport() const {

@@ -20,6 +20,10 @@ namespace gaitcont {
 // mkstemp and removed).
 void CheckOutputPath(const std::string& path, std::string_view option);
 
+// Whether a write to `path` makes or replaces a regular file (the final target of its links
+// is one, or does not exist yet), rather than writing a device, FIFO or socket in place.
+bool ReplacesAFile(const std::string& path);
+
 // Thrown instead of writing a result once an interrupt was requested.
 class Interrupted : public std::runtime_error {
  public:
