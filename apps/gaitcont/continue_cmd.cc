@@ -181,6 +181,11 @@ Command AddContinueCommand(CLI::App& app) {
           std::string name;
           std::vector<double> values;
           ParseFamily(a.family, &name, &values);
+          if (name == a.param) {
+            throw std::invalid_argument(fmt::format(
+                "--for: the family parameter '{}' must differ from --param (the continued one)",
+                name));
+          }
           jobs = FamilyJobs(o, name, values, a.period2);
         } else {
           BranchJob job;

@@ -123,6 +123,10 @@ Command AddOrbitCommand(CLI::App& app) {
                                      std::chrono::duration<double>(now - t0).count(), done, total);
           };
         }
+        // The interval's ends within the model's range, named by their flags.
+        for (const auto& [flag, value] : {std::pair{"--from", a.from}, std::pair{"--to", a.to}}) {
+          WithFlag(flag, [&, v = value] { map->Clone()->SetParameter(a.param, v); });
+        }
         const OrbitDiagram d = ComputeOrbitDiagram(*map, o);
         ThrowIfInterrupted();
         std::cout << fmt::format("gaitcont {} — orbit diagram of model {} over {}\n\n",

@@ -3,7 +3,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cmath>
 #include <cstddef>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "gaitcont/common/printable.h"
@@ -155,6 +158,15 @@ void RefuseEmptyValues(const CLI::App& sub) {
       if (r.empty()) {
         throw std::invalid_argument(
             fmt::format("{}: an empty value is not allowed: give a number", opt->get_name()));
+      }
+      // A value beyond double's range, which CLI11 would read as inf or 0.
+      errno = 0;
+      char* end = nullptr;
+      const double v = std::strtod(r.c_str(), &end);
+      if (errno == ERANGE && end != r.c_str()) {
+        throw std::invalid_argument(
+            fmt::format("{}: '{}' {}: allowed 0 or a magnitude within 2.2e-308 .. 1.8e308",
+                        opt->get_name(), Printable(r), std::isinf(v) ? "overflows" : "underflows"));
       }
     }
   }

@@ -79,6 +79,15 @@ TEST(AnalysisCliTest, FailuresAndBadInput) {
   r = RunCliArgs({"orbit", "--param", "slope", "--from", "0.05", "--to", "0.06"});
   EXPECT_EQ(r.exit_code, 2) << r.out;
   EXPECT_NE(r.out.find("--param"), std::string::npos) << r.out;
+  // An end beyond the model's range is named by its flag, before any walk.
+  r = RunCliArgs({"orbit", "--param", "gamma", "--from", "0.05", "--to", "2"});
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("--to: parameter gamma = 2 is out of range"), std::string::npos) << r.out;
+  r = RunCliArgs(
+      {"orbit", "--param", "gamma", "--from", "0.05", "--to", "0.06", "--figure", "diagram.txt"});
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("--figure: 'diagram.txt' must end in .svg or .png"), std::string::npos)
+      << r.out;
   r = RunCliArgs({"floor-steps", "--model", "simplest_walker"});
   EXPECT_EQ(r.exit_code, 2) << r.out;
   r = RunCliArgs({"floor-steps", "--max-height", "-1"});

@@ -181,6 +181,9 @@ TEST(StabilityStudyOptionsTest, BadPlanesAreRefusedNamingWhatIsWrong) {
   p = good;
   p.from2 = 0.35;  // Table I has R = 0.3
   ExpectRefused(p, "the model's R = 0.3 must lie in [0.35, 0.45]");
+  p = good;
+  p.to2 = 1.2;  // the model's own constraint R < l = a + b, beyond the table's R >= 0
+  ExpectRefused(p, "parameter R = 1.2 is out of range: allowed 0 <= R < l");
 }
 
 }  // namespace

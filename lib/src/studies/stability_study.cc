@@ -174,6 +174,17 @@ bool StabilityStudyOptions::IsValid(const ReturnMap& map, std::string* why) cons
       *why = fmt::format("plane: the two parameters must differ (both {})", p.parameter);
       return false;
     }
+    // The ends against the model's own constraints too (R < a + b, ...).
+    for (const auto& [name, value] :
+         {std::pair{p.parameter, p.from}, std::pair{p.parameter, p.to},
+          std::pair{p.parameter2, p.from2}, std::pair{p.parameter2, p.to2}}) {
+      try {
+        map.Clone()->SetParameter(name, value);
+      } catch (const std::invalid_argument& e) {
+        *why = fmt::format("plane {}: {}", p.Name(), e.what());
+        return false;
+      }
+    }
     const double p2 = map.GetParameter(p.parameter2);
     if (p2 < p.from2 || p2 > p.to2) {
       *why = fmt::format(
