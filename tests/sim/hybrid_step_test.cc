@@ -211,7 +211,8 @@ TEST(HybridStep, SingularityIsLocated) {
 // The same start with the anticipation of the zero (the default, sim/failure_approach.h): the
 // collapse is recognised while thetadot_H is still ~2e-3, a few microseconds before the
 // zero, with the same outcome and the value in the message. Measured (DOP853, DOPRI5):
-// 1397 and 1513 right-hand sides, against 2259 and 3002 to the step-size underflow.
+// 923 and 1513 right-hand sides, against 1269 and 3002 to the step-size underflow (DOP853's
+// predictive control reaches the underflow with few rejections: 2259 with the standard one).
 TEST(HybridStep, AnticipatesTheSingularityOfACollapsingStep) {
   const TorsoBiped model(WithControl(Control::kUvpdw));
   const Section z(-0.2, 0.1, -0.1);
@@ -225,7 +226,7 @@ TEST(HybridStep, AnticipatesTheSingularityOfACollapsingStep) {
     EXPECT_GT(thH_dot, 0.0) << ToString(m);
     EXPECT_LT(thH_dot, 1e-2) << ToString(m);
     EXPECT_NEAR(r.duration, full.duration, 1e-5) << ToString(m);
-    EXPECT_LT(r.rhs_evaluations, 0.7 * full.rhs_evaluations) << ToString(m);
+    EXPECT_LT(r.rhs_evaluations, 0.8 * full.rhs_evaluations) << ToString(m);
     EXPECT_NE(r.message.find("thetadot_H"), std::string::npos) << r.message;
     EXPECT_NE(r.message.find(fmt::format("{:.6g}", r.duration)), std::string::npos) << r.message;
     EXPECT_NE(r.message.find(fmt::format("anticipated: the failure function at {:.3g}", thH_dot)),

@@ -190,10 +190,10 @@ std::string ScanSetup::Signature() const {
                    io.rtol, io.atol, io.max_time, io.event_time_tolerance);
   // Named only when off, so that checkpoints written before the switch existed still resume.
   if (!io.anticipate_failures) s += " anticipate_failures=0";
-  // Scans always ride the sensitivities on the state's steps; signed so that a checkpoint
-  // written by a version that kept them in the error norm (DP to other last digits) is not
-  // resumed into this one.
+  // How the steps are made (other last digits otherwise): signed so that no checkpoint of
+  // another step control is resumed into this one.
   if (!io.sensitivity_error_control) s += " sensitivity_error_control=0";
+  if (io.method == IntegrationMethod::kDop853) s += " step_control=predictive";
   s += '\n';
   const FixedPointOptions& f = options_.gait.fixed_point;
   s += fmt::format(

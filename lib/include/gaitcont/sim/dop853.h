@@ -31,6 +31,7 @@
 #include <limits>
 
 #include "gaitcont/internal/dop853_tableau.h"
+#include "gaitcont/sim/step_size_control.h"
 
 namespace gaitcont::sim {
 
@@ -45,6 +46,9 @@ struct Dop853Options {
   double min_factor = 0.333;  // Hairer's fac1: hnew/h >= min_factor
   double max_factor = 6.0;    // Hairer's fac2: hnew/h <= max_factor
   double beta = 0.0;          // Lund stabilization exponent (Hairer's beta)
+  // Gustafsson's predictive step-size control too (sim/step_size_control.h); Hairer's
+  // dopcor has only the standard one.
+  bool predictive = false;
   // Only the first error_components components enter the error norms of the step-size
   // control and of the initial step (0 or more than N: all). The rest ride on their steps:
   // for the variational equations, the sensitivities on the state's (CVODES' errconS off).
@@ -61,10 +65,12 @@ class Dop853 {
   // Step() gives up after this many rejections in a row.
   static constexpr int kMaxConsecutiveRejections = 100;
 
-  explicit Dop853(const Dop853Options& options = {}) : opt_(options) {
-    // Hairer's expo1 = 1/8 - 0.2*beta: the step-size exponent of an 8th
-    // order method, reduced by the Lund (PI) stabilization.
-    expo1_ = 0.125 - 0.2 * opt_.beta;
+  // Hairer's expo1 = 1/8 - 0.2*beta: the step-size exponent of an 8th order method, reduced
+  // by the Lund (PI) stabilization.
+  explicit Dop853(const Dop853Options& options = {})
+      : opt_(options),
+        control_(opt_.safety, opt_.min_factor, opt_.max_factor, opt_.beta, 0.125 - 0.2 * opt_.beta,
+                 opt_.predictive) {
     ne_ = opt_.error_components > 0 && opt_.error_components < N ? opt_.error_components : N;
   }
 
@@ -79,7 +85,7 @@ class Dop853 {
     rhs_evaluations_ = accepted_steps_ = rejected_steps_ = 0;
     dense_ready_ = false;
     stages_valid_ = true;
-    facold_ = 1e-4;
+    control_.Reset();
     f(x_, f_, t_);
     ++rhs_evaluations_;
     direction_ = opt_.initial_step < 0.0 ? -1.0 : 1.0;
@@ -95,9 +101,6 @@ class Dop853 {
   bool Step(F& f) {
     using T = dop853_detail::Tableau;
     if (!initialized_) return false;
-    const double safe = opt_.safety;
-    const double facc1 = 1.0 / opt_.min_factor;  // bound for h / hnew
-    const double facc2 = 1.0 / opt_.max_factor;  // bound for h / hnew
     double h = h_;
     bool reject = false;  // was the previous trial of this step rejected?
     int consecutive_rejections = 0;
@@ -150,15 +153,6 @@ class Dop853 {
         continue;
       }
 
-      // Step-size proposal: hnew = h / fac with fac = err^expo1 /
-      // facold^beta / safe, clamped so that min_factor <= hnew/h <=
-      // max_factor.
-      const double fac11 = Pow(err, expo1_);
-      double fac = fac11;
-      if (opt_.beta != 0.0) fac /= std::pow(facold_, opt_.beta);
-      fac = std::max(facc2, std::min(facc1, fac / safe));
-      double hnew = h / fac;
-
       if (err <= 1.0) {
         // Accepted: evaluate the FSAL stage k13 = f(t+h, y1) for next step.
         State f_new;
@@ -168,7 +162,8 @@ class Dop853 {
           h_ = h;
           return false;
         }
-        facold_ = std::max(err, 1e-4);
+        // The next step's size (clamped so that min_factor <= hnew/h <= max_factor).
+        double hnew = control_.AfterAccept(h, err);
         k1_ = f_;
         f_ = f_new;
         x_prev_ = x_;
@@ -189,14 +184,14 @@ class Dop853 {
         return true;
       }
 
-      // Rejected: shrink (Hairer uses fac11 without the Lund factor here).
+      // Rejected: shrink.
       ++rejected_steps_;
       if (++consecutive_rejections > kMaxConsecutiveRejections) {
         h_ = h;
         return false;
       }
       reject = true;
-      h = h / std::min(facc1, fac11 / safe);
+      h = control_.AfterReject(h, err);
     }
   }
 
@@ -264,13 +259,6 @@ class Dop853 {
   // used by RkStages (k1 is passed separately, FSAL) and k[3] is reused for
   // the weighted increment sum_j b_j k_j once stage 4 is no longer needed.
   using Stages = std::array<State, 12>;
-
-  // exp(expo * log(x)), with the default beta == 0 (expo = 1/8) done by three
-  // square roots, which is exact to rounding and much cheaper than pow.
-  static double Pow(double x, double expo) {
-    if (expo == 0.125) return std::sqrt(std::sqrt(std::sqrt(x)));
-    return std::pow(x, expo);
-  }
 
   static bool AllFinite(const State& v) {
     for (double vi : v) {
@@ -467,14 +455,13 @@ class Dop853 {
   }
 
   Dop853Options opt_;
-  double expo1_ = 0.125;
   double direction_ = 1.0;  // +1 forward, -1 backward in time
   double t_ = 0.0;
   double t_prev_ = 0.0;
-  double h_ = 0.0;        // next proposed step
-  double h_last_ = 0.0;   // size of the last accepted step
-  double facold_ = 1e-4;  // previous accepted err (Lund stabilization)
-  int ne_ = N;            // components in the error norms (Dop853Options::error_components)
+  double h_ = 0.0;       // next proposed step
+  double h_last_ = 0.0;  // size of the last accepted step
+  StepSizeControl control_;
+  int ne_ = N;  // components in the error norms (Dop853Options::error_components)
   State x_{};
   State x_prev_{};
   State f_{};   // f(t, x): FSAL stage k13 of the last step, k1 of the next

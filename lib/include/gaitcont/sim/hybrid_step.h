@@ -113,6 +113,9 @@ struct Steppers {
     d.rtol = o.rtol;
     d.atol = o.atol;
     d.error_components = error_components;
+    // Gustafsson's predictive control: the late stance's shrinking steps without most of the
+    // rejected trials that find each shrink (docs/performance.md).
+    d.predictive = true;
     return sim::Dop853<Dim>(d);
   }
   static sim::OdeintDopri5<Dim> MakeDopri5(const IntegratorOptions& o) {
