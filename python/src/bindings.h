@@ -104,6 +104,8 @@ py::object GaitObject(const ReturnMap& map, const GaitResult& g, const std::stri
 // (Python's and numpy's: True is not 1 here), strings, arrays, anything without __float__,
 // and ints beyond the range of double.
 bool AsNumber(const py::handle& value, double* out, std::string* why);
+// The same, throwing std::invalid_argument "FIELD: must be a number, not ..." otherwise.
+double Number(const py::handle& value, const char* field);
 
 // The section coordinates of a Python sequence of the map's dimension, named `field`.
 SectionVector ToSection(const py::object& seq, const ReturnMap& map, const char* field);

@@ -240,14 +240,16 @@ py::object RunContinuation(const ContinueArgs& a, bool single) {
   o.from = a.from;
   o.to = a.to;
   if (!a.start.is_none()) {
-    if (py::isinstance<py::str>(a.start) || !py::hasattr(a.start, "__float__")) {
-      throw std::invalid_argument("start: must be a number");
-    }
-    o.start = a.start.cast<double>();
+    o.start = Number(a.start, "start");
   }
   o.method = ContinuationMethodFromString(a.method);
   // As the command line: `step` is the initial and largest step, max_step overrides the largest.
   o.initial_step = a.step;
+  if (!(std::isfinite(a.max_step) && a.max_step >= 0)) {
+    throw std::invalid_argument(fmt::format(
+        "max_step: {} is out of range: allowed 0 (the default: step) or a finite number > 0",
+        a.max_step));
+  }
   o.max_step = a.max_step > 0 ? a.max_step : a.step;
   if (a.max_step > 0 && a.step > a.max_step) o.initial_step = a.max_step;
   o.min_step = a.min_step;

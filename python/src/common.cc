@@ -182,9 +182,11 @@ bool AsNumber(const py::handle& value, double* out, std::string* why) {
   };
   if (py::isinstance<py::str>(value) || py::isinstance<py::bytes>(value)) return fail("a " + type);
   if (py::isinstance<py::bool_>(value)) return fail("a bool");
-  if (py::hasattr(value, "dtype") && py::hasattr(value.attr("dtype"), "kind") &&
-      std::string(py::str(value.attr("dtype").attr("kind"))) == "b") {
-    return fail(fmt::format("a bool ({})", type));
+  if (py::hasattr(value, "dtype") && py::hasattr(value.attr("dtype"), "kind")) {
+    const std::string kind = py::str(value.attr("dtype").attr("kind"));
+    if (kind == "b") return fail(fmt::format("a bool ({})", type));
+    // numpy's complex scalars convert to float by dropping the imaginary part.
+    if (kind == "c") return fail(fmt::format("a complex number ({})", type));
   }
   if (py::hasattr(value, "shape") && py::isinstance<py::tuple>(value.attr("shape")) &&
       py::len(value.attr("shape")) > 0) {
@@ -201,6 +203,15 @@ bool AsNumber(const py::handle& value, double* out, std::string* why) {
   *out = PyFloat_AsDouble(f);
   Py_DECREF(f);
   return true;
+}
+
+double Number(const py::handle& value, const char* field) {
+  double x = 0.0;
+  std::string why;
+  if (!AsNumber(value, &x, &why)) {
+    throw std::invalid_argument(fmt::format("{}: must be a number, not {}", field, why));
+  }
+  return x;
 }
 
 SectionVector ToSection(const py::object& seq, const ReturnMap& map, const char* field) {

@@ -13,18 +13,6 @@
 
 namespace gaitcont::python {
 
-namespace {
-
-double Number(const py::object& o, const char* field) {
-  if (o.is_none() || py::isinstance<py::str>(o) || py::isinstance<py::bool_>(o) ||
-      !py::hasattr(o, "__float__")) {
-    throw std::invalid_argument(fmt::format("{}: must be a number", field));
-  }
-  return o.cast<double>();
-}
-
-}  // namespace
-
 void BindCurve(py::module_& m) {
   const IntegratorOptions io;
   const CurveOptions co;
@@ -45,12 +33,15 @@ void BindCurve(py::module_& m) {
         o.from2 = from2;
         o.to2 = to2;
         o.initial_step = step;
-        o.max_step = std::max(max_step, step);
+        // The default largest step grows to a larger step; one given is kept (and checked).
+        o.max_step = max_step == CurveOptions{}.max_step ? std::max(max_step, step) : max_step;
         o.max_points = max_points;
         o.residual_tolerance = residual_tolerance;
         (void)map.GetParameter(param2);
         std::string why;
-        if (!o.IsValid(&why)) throw std::invalid_argument(why);
+        if (!o.IsValid(&why)) {
+          throw std::invalid_argument(why.rfind("steps", 0) == 0 ? "step, max_step: " + why : why);
+        }
         std::optional<double> at;
         double lo = std::nan(""), hi = std::nan("");
         if (!start_at.is_none()) {

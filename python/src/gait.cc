@@ -118,7 +118,14 @@ void BindGait(py::module_& m) {
           bool guess_listed = false;
           fo.homotopy = fo.warmup = fo.multistart = false;
           int n = 0;
-          for (const auto& item : py::iterable(strategies)) {
+          // A string is the command line's comma-separated list, not a sequence of letters.
+          py::object list = strategies;
+          if (py::isinstance<py::str>(strategies)) list = strategies.attr("split")(",");
+          if (!py::isinstance<py::iterable>(list)) {
+            throw std::invalid_argument(
+                "strategies: a sequence of strategy names (guess, homotopy, warmup, multistart)");
+          }
+          for (const auto& item : py::iterable(list)) {
             if (!py::isinstance<py::str>(item)) {
               throw std::invalid_argument("strategies: a sequence of strategy names");
             }
@@ -139,6 +146,11 @@ void BindGait(py::module_& m) {
           }
           if (n == 0) throw std::invalid_argument("strategies: the list is empty");
           if (!guess_listed) o.fixed_point.initial_guess.reset();
+          if (!fo.homotopy && !fo.warmup && !fo.multistart && !o.fixed_point.initial_guess) {
+            throw std::invalid_argument(
+                "strategies: 'guess' alone needs guess= (the initial guess it solves from); "
+                "allowed: a guess with it, or homotopy, warmup or multistart in the list");
+          }
         }
         const GaitResult g = RunInterruptible<GaitResult>([&] {
           GaitResult r = FindGait(map, fo);

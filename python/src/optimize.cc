@@ -93,7 +93,7 @@ void BindOptimize(py::module_& m) {
         o.optimizer.algorithm = OptimizationAlgorithmFromString(algorithm);
         o.optimizer.polish = polish;
         o.margin = margin;
-        if (!min_monitor.is_none()) o.min_monitor = min_monitor.cast<double>();
+        if (!min_monitor.is_none()) o.min_monitor = Number(min_monitor, "min_monitor");
         o.objective = GaitObjectiveFromString(objective);
         o.target_speed = target_speed;
         o.speed_tolerance = speed_tolerance;

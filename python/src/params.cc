@@ -165,7 +165,9 @@ Params ResolveParams(const py::object& source, const py::object& model,
       throw std::invalid_argument(
           fmt::format("set: expected a dict of parameter overrides, not {}", Repr(overrides)));
     }
-    ApplyDict(overrides.cast<py::dict>(), p.map.get(), "");
+    const py::dict d = overrides.cast<py::dict>();
+    CheckSameModel(d, *p.map);  // `set` changes values, not the model
+    ApplyDict(d, p.map.get(), "");
   }
   return p;
 }
@@ -221,8 +223,15 @@ p.replace(**overrides) returns a modified copy; p.to_dict() gives {name: value}.
           },
           "Names of the numeric parameters, then of the choices.")
       .def(
-          "to_dict", [](const Params& p) { return ParamsDict(*p.map); },
-          "The parameters as {name: value} (a plain dict; Params(d) reads it back).")
+          "to_dict",
+          [](const Params& p) {
+            py::dict d;
+            d["model"] = std::string(p.map->model_name());
+            for (const auto& [k, v] : ParamsDict(*p.map)) d[k] = v;
+            return d;
+          },
+          "The parameters as {'model': name, name: value, ...} (a plain dict; Params(d) reads it "
+          "back, for any model).")
       .def("keys", [](const Params& p) { return ParamsDict(*p.map).attr("keys")(); })
       .def(
           "info",

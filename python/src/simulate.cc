@@ -1,5 +1,7 @@
 // gaitcont.simulate: walk N steps with the dense trajectory, as `gaitcont simulate`
 // (apps/gaitcont/simulate.cc).
+#include <fmt/format.h>
+
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -46,8 +48,28 @@ void BindSimulate(py::module_& m) {
         o.sample_dt = sample_dt;
         std::string why;
         if (!o.IsValid(&why)) throw std::invalid_argument(why);
+        // At most kMaxTrajectoryRows rows, as `gaitcont simulate --csv` (about 1 GB here),
+        // estimated from the first step before the walk and counted during it.
+        constexpr double kMaxTrajectoryRows = 1e7;
+        auto too_many = [&](double n, const std::string& detail) {
+          return std::invalid_argument(fmt::format(
+              "sample_dt: {} with steps {} gives {:.3g} trajectory rows{}: allowed at most "
+              "{:.0e} (raise sample_dt, lower steps, or trajectory=False)",
+              o.sample_dt, o.steps, n, detail, kMaxTrajectoryRows));
+        };
+        if (trajectory) {
+          WalkOptions one = o;
+          one.steps = 1;
+          const WalkResult first = Walk(map, z0, one);
+          const double step = first.steps.empty() ? 0.0 : first.steps.front().duration;
+          const double n = static_cast<double>(o.steps) * step / o.sample_dt;
+          if (n > kMaxTrajectoryRows)
+            throw too_many(n, fmt::format(" (a step lasts about {:.3g} s)", step));
+        }
         std::vector<double> rows;
-        const TrajectorySink sink = [&rows](double t, const std::vector<double>& row) {
+        double count = 0;
+        const TrajectorySink sink = [&](double t, const std::vector<double>& row) {
+          if (++count > kMaxTrajectoryRows) throw too_many(count, " at least");
           rows.push_back(t);
           rows.insert(rows.end(), row.begin(), row.end());
         };

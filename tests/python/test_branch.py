@@ -105,6 +105,10 @@ def test_family_equals_the_command_line(run_cli):
     (dict(param="psi", from_=0.0, to=0.1, for_={"R": []}), "for_"),
     (dict(param="psi", from_=0.0, to=0.1, for_="R"), "for_"),
     (dict(param="psi", from_=0.0, to=0.1, guess=[1.0]), "guess"),
+    (dict(param="psi", from_=0.0, to=0.1, max_step=-1.0), "max_step: -1"),
+    (dict(param="psi", from_=0.0, to=0.1, max_step=float("nan")), "max_step: nan"),
+    (dict(param="psi", from_=0.0, to=0.1, start=10 ** 400), "start: must be a number"),
+    (dict(param="psi", from_=0.0, to=0.1, start=True), "start: must be a number, not a bool"),
 ])
 def test_bad_options_raise_value_error(kwargs, field):
     with pytest.raises(ValueError, match=field):

@@ -43,3 +43,10 @@ def test_no_event_is_a_result_without_points_and_bad_input_is_value_error():
                        from2=0.0, to2=0.45)
     with pytest.raises(ValueError, match="from_, to"):
         gaitcont.curve(from_event="pd", param="l_T", param2="R", from2=0.0, to2=0.45)
+    # A largest step given below the first one is refused, not raised to it.
+    with pytest.raises(ValueError, match="step, max_step"):
+        gaitcont.curve(from_event="pd", param="l_T", from_=0.2, to=0.4, param2="R",
+                       from2=0.0, to2=0.45, step=0.02, max_step=0.01)
+    with pytest.raises(ValueError, match="from_: must be a number"):
+        gaitcont.curve(from_event="pd", param="l_T", from_=10 ** 400, to=1.0, param2="R",
+                       from2=0.0, to2=0.45)

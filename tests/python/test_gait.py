@@ -144,3 +144,12 @@ def test_finder_reaches_gaits_the_warmup_walk_misses():
 def test_bad_options_raise_value_error(kwargs, field):
     with pytest.raises(ValueError, match=field):
         gaitcont.gait(**kwargs)
+
+
+def test_strategies_as_the_command_lines_list_and_guess_alone_needs_a_guess():
+    assert gaitcont.gait(strategies="homotopy").found_by == "homotopy"
+    assert gaitcont.gait(strategies="guess,homotopy").found_by == "homotopy"
+    with pytest.raises(ValueError, match="strategies: 'guess' alone needs guess="):
+        gaitcont.gait(strategies=["guess"])
+    with pytest.raises(ValueError, match="strategies: 'h' is not allowed|strategies"):
+        gaitcont.gait(strategies="h")

@@ -162,3 +162,21 @@ def test_numpy_bools_huge_ints_and_arrays_are_value_errors_naming_the_field():
         gaitcont.gait(guess=[np.bool_(True), 0.8, 0.7])
     with pytest.raises(ValueError, match="guess"):
         gaitcont.gait(guess=[10 ** 400, 0.8, 0.7])
+
+
+def test_numpy_complex_is_refused_not_truncated_to_its_real_part():
+    np = pytest.importorskip("numpy")
+    with pytest.raises(ValueError, match="parameter psi must be a number.*complex"):
+        gaitcont.Params(psi=np.complex128(0.05 + 0.3j))
+    with pytest.raises(ValueError, match="initial"):
+        gaitcont.simulate(initial=[np.complex128(-0.2 + 5j), 1.0, -0.9], steps=1)
+
+
+def test_set_cannot_change_the_model_and_to_dict_reads_back_for_any_model():
+    with pytest.raises(ValueError, match="model"):
+        gaitcont.simulate(set={"model": "rimless_wheel"}, steps=1)
+    for model in ("torso_biped", "rimless_wheel", "kneed_walker"):
+        p = gaitcont.Params(model=model)
+        d = p.to_dict()
+        assert d["model"] == model and list(d)[0] == "model"
+        assert gaitcont.Params(d) == p

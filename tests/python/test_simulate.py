@@ -99,3 +99,10 @@ def test_anticipation_switched_off_equals_the_command_line(run_cli):
 def test_bad_options_raise_value_error(kwargs, field):
     with pytest.raises(ValueError, match=field):
         gaitcont.simulate(**kwargs)
+
+
+def test_a_trajectory_beyond_the_command_lines_row_limit_is_refused_before_the_walk():
+    # 40 steps of about 0.77 s sampled every 1 us: 3e7 rows (the limit is 1e7, as --csv's).
+    with pytest.raises(ValueError, match="sample_dt: 1e-06 with steps 40 gives .* trajectory rows"):
+        gaitcont.simulate(steps=40, sample_dt=1e-6)
+    assert gaitcont.simulate(steps=40, sample_dt=1e-6, trajectory=False).completed
