@@ -237,7 +237,8 @@ first_period_doubling (None when none is seen).
       R"doc(
 The largest single step down and step up of the floor the gait recovers from, as `gaitcont
 floor-steps`. Returns a gaitcont.FloorSteps: fixed_point, step_down / step_up ({height,
-bracketed, failed_height, failure, recovery_steps}), walks.
+bracketed, failed_height, failure, recovery_steps}), walks. RuntimeError when no gait is
+found (there is none to disturb).
 )doc");
 }
 

@@ -262,6 +262,12 @@ TEST(JsonTest, BranchWithAFold) {
     } else {
       ++ends;
       EXPECT_TRUE(e.contains("termination") && e.contains("outcome"));
+      // No step failed at an end that is not physical: no outcome (not "heel_strike").
+      if (b.events[k].outcome == StepOutcome::kHeelStrike) {
+        EXPECT_TRUE(e["outcome"].is_null()) << e.dump();
+      } else {
+        EXPECT_EQ(e["outcome"], std::string(ToString(b.events[k].outcome)));
+      }
       EXPECT_FALSE(e.contains("critical"));
     }
   }

@@ -40,7 +40,11 @@ void to_json(OrderedJson& j, const BranchEvent& e) {
   // The ends of a branch (a fold that natural continuation cannot pass is one).
   if (!IsBifurcation(e.type) || e.termination != BranchTermination::kNotRun) {
     j["termination"] = std::string(ToString(e.termination));
-    j["outcome"] = std::string(ToString(e.outcome));
+    // The failing step's outcome beyond a physical end; none (null) where no step failed
+    // (an interval's end, a fold, a start with no gait).
+    j["outcome"] = e.outcome == StepOutcome::kHeelStrike
+                       ? OrderedJson(nullptr)
+                       : OrderedJson(std::string(ToString(e.outcome)));
   }
   j["message"] = e.message;
 }
