@@ -69,21 +69,18 @@ void BindCurve(py::module_& m) {
         d["model"] = std::string(map.model_name());
         d["params"] = ParamsDict(map);
         d["section"] = map.section_names();
+        // No start: the summary of a curve that did not start (the same fields as one that
+        // did, with no points), its message saying why.
+        CurveSummary none;
         if (!out.start) {
-          d["usable"] = false;
-          d["kind"] = std::string(ToString(o.kind));
-          d["parameter"] = param;
-          d["parameter2"] = param2;
-          d["termination"] = std::string(ToString(CurveTermination::kStartFailed));
-          d["message"] = out.why;
-          d["points"] = MakeTable("Table", {param, param2}, {});
-          d["z"] = Array2(0, static_cast<std::size_t>(map.dim()), {});
-          d["critical"] = ComplexArray({});
-          d["labels"] = py::list();
-          d["report"] = "curve: " + out.why;
-          return MakeResult("Curve", d);
+          none.kind = o.kind;
+          none.parameter = param;
+          none.parameter2 = param2;
+          none.termination = none.backward.termination = none.forward.termination =
+              CurveTermination::kStartFailed;
+          none.message = none.backward.message = none.forward.message = out.why;
         }
-        const CurveSummary& c = out.curve;
+        const CurveSummary& c = out.start ? out.curve : none;
         const OrderedJson j = c;
         py::dict from_json = ToPythonDict(j);
         for (auto item : from_json) {

@@ -303,7 +303,7 @@ TEST(JsonTest, OptimizationWithoutAFeasiblePoint) {
   EXPECT_TRUE(j["optimum"].is_null());
   EXPECT_TRUE(j["speed"].is_null());
   EXPECT_TRUE(j["fixed_point"].is_null());
-  EXPECT_FALSE(j["stable"].get<bool>());
+  EXPECT_TRUE(j["stable"].is_null());  // no gait: neither stable nor unstable
   EXPECT_EQ(j["bounds"].dump(), R"({"psi":[-0.1,0.1]})");
   EXPECT_EQ(j["start"].dump(), R"({"psi":0.0})");
   EXPECT_EQ(Keys(j["phases"][0]),

@@ -178,7 +178,7 @@ TEST(OptimizeCliTest, NoFeasiblePointExitsThreeWithNullOptimum) {
   const auto j = nlohmann::json::parse(ReadFile(dir + "/o.json"));
   EXPECT_TRUE(j["optimum"].is_null());
   EXPECT_TRUE(j["speed"].is_null());
-  EXPECT_FALSE(j["stable"].get<bool>());
+  EXPECT_TRUE(j["stable"].is_null());  // no gait: neither stable nor unstable
   EXPECT_EQ(j["termination"], "no_feasible_point");
 }
 

@@ -38,6 +38,10 @@ def test_no_event_is_a_result_without_points_and_bad_input_is_value_error():
                        from2=0.0, to2=0.45)
     assert not c.usable and len(c.points) == 0
     assert "no period_doubling" in c.message
+    # The same fields as a curve that started: the columns, both ends, the counts.
+    assert c.points.shape == (0, 7) and c.termination == "start_failed"
+    assert c.backward["termination"] == c.forward["termination"] == "start_failed"
+    assert c.map_evaluations == 0 and "no period_doubling" in c.brief
     with pytest.raises(ValueError, match="from_event"):
         gaitcont.curve(from_event="flip", param="l_T", from_=0.0, to=1.0, param2="R",
                        from2=0.0, to2=0.45)

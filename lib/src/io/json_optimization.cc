@@ -71,7 +71,7 @@ void to_json(OrderedJson& j, const GaitOptimizationSummary& s) {
   j["on_bounds"] = s.OnBounds();
   j["speed"] = if_ok(s.gait.figures.speed);
   j["max_multiplier_abs"] = have ? JsonNumber(s.gait.max_multiplier_abs()) : OrderedJson(nullptr);
-  j["stable"] = ok && s.gait.stable();
+  j["stable"] = have ? OrderedJson(s.gait.stable()) : OrderedJson(nullptr);  // as a gait's
   j["multipliers"] = have ? OrderedJson(*s.gait.floquet()) : OrderedJson::array();
   j["monitor_min"] = if_ok(s.gait.figures.monitor_min);
   j["period"] = if_ok(s.gait.figures.period);
