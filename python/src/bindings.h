@@ -107,6 +107,12 @@ bool AsNumber(const py::handle& value, double* out, std::string* why);
 // The same, throwing std::invalid_argument "FIELD: must be a number, not ..." otherwise.
 double Number(const py::handle& value, const char* field);
 
+// An options check's reason ("height_tolerance = 0 is out of range: ...") with the keyword
+// argument of its field in front ("tolerance: height_tolerance = 0 ..."), from (field,
+// keyword) pairs; the reason as it is when no field matches.
+std::string NameKeyword(const std::string& why,
+                        const std::vector<std::pair<std::string, std::string>>& fields);
+
 // The section coordinates of a Python sequence of the map's dimension, named `field`.
 SectionVector ToSection(const py::object& seq, const ReturnMap& map, const char* field);
 

@@ -25,8 +25,12 @@ void ApplyIntegrator(ReturnMap* map, double rtol, double atol, const std::string
   io.rtol = rtol;
   io.atol = atol;
   io.max_time = max_time;
-  io.method = IntegrationMethodFromString(integrator);  // throws naming the allowed methods
-  map->set_integrator(io);                              // validates, names the field
+  try {
+    io.method = IntegrationMethodFromString(integrator);  // names the allowed methods
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("integrator: ") + e.what());
+  }
+  map->set_integrator(io);  // validates, names the field
 }
 
 void RunInterruptible(const std::function<void()>& work) {
@@ -203,6 +207,15 @@ bool AsNumber(const py::handle& value, double* out, std::string* why) {
   *out = PyFloat_AsDouble(f);
   Py_DECREF(f);
   return true;
+}
+
+std::string NameKeyword(const std::string& why,
+                        const std::vector<std::pair<std::string, std::string>>& fields) {
+  const std::string lead = why.substr(0, why.find_first_of(" :"));
+  for (const auto& [field, keyword] : fields) {
+    if (lead == field) return keyword + ": " + why;
+  }
+  return why;
 }
 
 double Number(const py::handle& value, const char* field) {

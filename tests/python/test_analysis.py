@@ -73,3 +73,14 @@ def test_floor_steps_and_bad_input():
         gaitcont.orbit(COMPASS, param="gamma", from_=0.07, to=0.08, points=1)
     with pytest.raises(ValueError, match="max_height"):
         gaitcont.floor_steps(max_height=-1.0)
+
+
+@pytest.mark.parametrize("call, keyword", [
+    (lambda: gaitcont.optimize(max_evaluations=0), "max_evaluations: "),
+    (lambda: gaitcont.floor_steps(tolerance=0), "tolerance: "),
+    (lambda: gaitcont.gait(integrator="rk4"), "integrator: "),
+])
+def test_messages_name_the_keyword_argument(call, keyword):
+    with pytest.raises(ValueError) as e:
+        call()
+    assert str(e.value).startswith(keyword), str(e.value)
