@@ -9,7 +9,8 @@ import types
 import numpy as np
 
 __all__ = ["Result", "Table", "Trajectory", "Gait", "Walk", "Branch", "BranchEvent",
-           "Continuation", "Optimization"]
+           "Continuation", "Curve", "Optimization", "Sensitivity", "Lyapunov", "OrbitDiagram",
+           "FloorSteps"]
 
 
 class Result(types.SimpleNamespace):

@@ -125,7 +125,9 @@ found.
         py::dict d = Header(map);
         Merge(&d, OrderedJson(l));
         d["exponents"] = Array(l.exponents);
+        if (l.ok) d["z_end"] = Array(l.z_end);  // an array where the JSON has a list
         d["start"] = Array(z0);
+        d["transient"] = transient;
         return MakeResult("Lyapunov", d);
       },
       GAITCONT_COMMON_ARGS, py::arg("initial") = py::none(),

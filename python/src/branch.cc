@@ -325,7 +325,8 @@ located events (fold, period_doubling, neimark_sacker, singularity, fall, no_hee
 grazing, end), as `gaitcont continue` (same numbers as its --json to the last digit).
 
 param: the continued parameter; from_, to: its interval; start: where the first gait is
-solved (default from_; inside the interval the branch goes both ways). params, model, set,
+solved (default: the parameter set's own value clamped into the interval; inside the interval
+the branch goes both ways). params, model, set,
 rtol, atol, integrator, max_time: as for gaitcont.gait. for_: one branch per value of another
 parameter, {"R": [0.2, 0.3]} or "R=0.2,0.3" (continue_ only). step (initial and largest step,
 parameter units), min_step, max_step (0: defaults), method ('arclength' | 'natural'), guess

@@ -187,7 +187,8 @@ params: None (Table I), a gaitcont.Params, a dict or a YAML file path; model: a 
 set: {name: value} overrides (as --set). rtol, atol, integrator ('dop853' | 'dopri5'),
 max_time: the stance integration; anticipate_failures=False integrates a failing step on to
 the failure itself (as --no-anticipation). guess: initial fixed point (sequence of the section's
-dimension; default: walk warmup_steps steps from the model's start first). solver: 'newton' |
+dimension; default: the gait finder's strategies, homotopy from the model's reference gait,
+then walking warmup_steps steps from its start, then a multi-start). solver: 'newton' |
 'ceres'; floquet: 'fd' | 'exact' | 'both'; jacobian ('fd' | 'exact'), warmup_steps,
 warmup_tolerance, max_iterations, residual_tolerance, fd_relative_step: FixedPointOptions.
 trajectory: also sample one step of the gait every sample_dt s (a period-k gait: k steps).

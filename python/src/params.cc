@@ -137,6 +137,14 @@ Params FromDict(const py::dict& d, const std::string& model) {
   return p;
 }
 
+// {'model': name, name: value, ...}: what to_dict gives and Params(d) reads back.
+py::dict WithModel(const Params& p) {
+  py::dict d;
+  d["model"] = std::string(p.map->model_name());
+  for (const auto& [k, v] : ParamsDict(*p.map)) d[k] = v;
+  return d;
+}
+
 }  // namespace
 
 Params ResolveParams(const py::object& source, const py::object& model,
@@ -223,16 +231,13 @@ p.replace(**overrides) returns a modified copy; p.to_dict() gives {name: value}.
           },
           "Names of the numeric parameters, then of the choices.")
       .def(
-          "to_dict",
-          [](const Params& p) {
-            py::dict d;
-            d["model"] = std::string(p.map->model_name());
-            for (const auto& [k, v] : ParamsDict(*p.map)) d[k] = v;
-            return d;
-          },
+          "to_dict", [](const Params& p) { return WithModel(p); },
           "The parameters as {'model': name, name: value, ...} (a plain dict; Params(d) reads it "
           "back, for any model).")
       .def("keys", [](const Params& p) { return ParamsDict(*p.map).attr("keys")(); })
+      // Pickled as its dict (multiprocessing sends Params to its workers this way).
+      .def(py::pickle([](const Params& p) { return WithModel(p); },
+                      [](const py::dict& d) { return ResolveParams(d, py::none(), py::none()); }))
       .def(
           "info",
           [](const Params& p) {

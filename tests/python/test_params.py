@@ -180,3 +180,10 @@ def test_set_cannot_change_the_model_and_to_dict_reads_back_for_any_model():
         d = p.to_dict()
         assert d["model"] == model and list(d)[0] == "model"
         assert gaitcont.Params(d) == p
+
+
+def test_params_pickle_for_multiprocessing():
+    import pickle
+    for p in (gaitcont.Params(psi=0.05), gaitcont.Params(model="kneed_walker")):
+        q = pickle.loads(pickle.dumps(p))
+        assert q == p and q.model == p.model
