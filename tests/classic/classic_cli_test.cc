@@ -178,6 +178,18 @@ TEST(ClassicCli, RimlessWheelGaitIsTheClosedForm) {
       kCliTolerance);
 }
 
+// Spokes that close up (alpha -> 0): any rolling rate maps to itself (|mu| = 1), with steps
+// of no length in no time. A fixed point of the map, but no gait: not reported as one.
+TEST(ClassicCli, ARimlessWheelWithoutStepsHasNoGait) {
+  const CliResult r = RunCli("gait --model rimless_wheel --set alpha=1e-300");
+  EXPECT_EQ(r.exit_code, 3) << r.out;
+  EXPECT_NE(r.out.find("converged to a degenerate gait"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("period T"), std::string::npos) << r.out;  // no figures of a gait
+  // Small spokes still walk: alpha = 0.01 (314 spokes) has its closed-form gait.
+  const CliResult small = RunCli("gait --model rimless_wheel --set alpha=0.01");
+  EXPECT_EQ(small.exit_code, 0) << small.out;
+}
+
 TEST(ClassicCli, ModelParametersAreTheModelsOwn) {
   // --set takes each model's names: a torso-biped name is unknown to the simplest walker, and
   // an out-of-range slope is bad input (exit 2) naming the field.

@@ -194,6 +194,17 @@ class Finder {
       last_ = std::move(s);
       return false;
     }
+    // A step that takes no time (below 1e-9 of the step-time limit, the map's own time
+    // scale): the walker rolls or slides on without steps (a rimless wheel whose spokes
+    // close up, alpha -> 0), a fixed point of the map but no gait.
+    if (s.record.ok() && !(s.record.duration > 1e-9 * work_->integrator().max_time)) {
+      *why = fmt::format(
+          "{}{}converged to a degenerate gait, not a walking one: its step takes {:.3g} (below "
+          "1e-9 of the step-time limit {})",
+          what, *what ? ": " : "", s.record.duration, work_->integrator().max_time);
+      last_ = std::move(s);
+      return false;
+    }
     if (o_.period > 1 && IsLowerPeriod(map_, s.z)) {
       *why = fmt::format("converged to a period-1 gait, not a period-{} one", o_.period);
       return false;

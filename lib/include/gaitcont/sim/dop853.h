@@ -21,6 +21,8 @@
 //  * rejected_steps() counts every rejection (Hairer does not count the ones
 //    before the first accepted step).
 //  * a negative Dop853Options::initial_step integrates backwards in time.
+//  * Dop853Options::predictive adds Gustafsson's predictive step-size proposal
+//    (sim/step_size_control.h); off by default, as in dopcor.
 
 #ifndef GAITCONT_SIM_DOP853_H_
 #define GAITCONT_SIM_DOP853_H_
