@@ -57,8 +57,10 @@ void SinCos(const T& x, T* s, T* c) {
                 }) {
     double sa, ca;
     SinCos(x.a, &sa, &ca);
-    *s = T(sa, ca * x.v);
-    *c = T(ca, -sa * x.v);
+    s->a = sa;
+    s->v = ca * x.v;
+    c->a = ca;
+    c->v = -sa * x.v;
   } else {
     using std::cos;
     using std::sin;

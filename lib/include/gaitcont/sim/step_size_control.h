@@ -27,7 +27,8 @@ class StepSizeControl {
         facc2_(1.0 / max_factor),
         beta_(beta),
         expo_(expo),
-        predictive_(predictive) {}
+        predictive_(predictive),
+        eacc_floor_(Pow(1e-2, expo)) {}
 
   // Forgets the history (a new integration).
   void Reset() {
@@ -37,16 +38,20 @@ class StepSizeControl {
 
   // The next trial's size after an accepted trial of size h with error err <= 1.
   double AfterAccept(double h, double err) {
-    double fac = Pow(err, expo_);
+    const double e = Pow(err, expo_);  // err^expo, once: the predictive factor reuses it
+    double fac = e;
     if (beta_ != 0.0) fac /= std::pow(facold_, beta_);
     fac = std::clamp(fac / safety_, facc2_, facc1_);  // fac = h / hnew
     if (predictive_) {
+      // (err^2 / err_prev)^expo = e^2 / err_prev^expo, with err_prev^expo kept from the last
+      // accepted step.
       if (accepted_ > 0) {
-        const double gus = (hacc_ / h) * Pow(err * err / erracc_, expo_) / safety_;
+        const double gus = (hacc_ / h) * (e * e / eacc_) / safety_;
         fac = std::max(fac, std::clamp(gus, facc2_, facc1_));
       }
       hacc_ = h;
-      erracc_ = std::max(1e-2, err);  // radau5's floor: a tiny error proposes no wild growth
+      // radau5's floor on err_prev (1e-2): a tiny error proposes no wild growth.
+      eacc_ = std::max(eacc_floor_, e);
     }
     facold_ = std::max(err, 1e-4);
     ++accepted_;
@@ -69,8 +74,9 @@ class StepSizeControl {
  private:
   double safety_, facc1_, facc2_, beta_, expo_;
   bool predictive_;
-  double facold_ = 1e-4;               // the last accepted error (Lund)
-  double hacc_ = 0.0, erracc_ = 1e-2;  // the last accepted step and its error (Gustafsson)
+  double facold_ = 1e-4;  // the last accepted error (Lund)
+  double eacc_floor_;
+  double hacc_ = 0.0, eacc_ = 0.0;  // the last accepted step, its error^expo (Gustafsson)
   long accepted_ = 0;
 };
 
