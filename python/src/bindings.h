@@ -87,6 +87,10 @@ py::array_t<double> Array2(std::size_t rows, std::size_t cols, const std::vector
 // Multipliers as a complex array (re, im copied) and their moduli as computed in C++.
 py::array_t<std::complex<double>> ComplexArray(const std::vector<Multiplier>& ms);
 py::array_t<double> AbsArray(const std::vector<Multiplier>& ms);
+// The multipliers of n points as a complex (n, dim) array and their moduli as (n, dim), NaN
+// where a point has fewer than dim.
+std::pair<py::array_t<std::complex<double>>, py::array_t<double>> MultiplierArrays(
+    const std::vector<const std::vector<Multiplier>*>& rows, std::size_t dim);
 // A JSON value as Python objects: null -> None, booleans -> bool, integers -> int, other
 // numbers -> float, strings -> str, arrays -> list, objects -> dict (keys in order).
 py::object ToPython(const OrderedJson& j);

@@ -75,8 +75,8 @@ py::object EventObject(const OrderedJson& je, const BranchEvent& e, const Return
 py::object BranchObject(const OrderedJson& jb, const BranchSummary& b, const ReturnMap& map) {
   const std::size_t dim = static_cast<std::size_t>(map.dim());
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  std::vector<double> table, z, abs;
-  std::vector<std::complex<double>> mu;
+  std::vector<double> table, z;
+  std::vector<const std::vector<Multiplier>*> mus;
   for (const BranchPoint& p : b.points) {
     const GaitFigures& f = p.figures;
     const double row[] = {p.parameter,
@@ -97,22 +97,11 @@ py::object BranchObject(const OrderedJson& jb, const BranchSummary& b, const Ret
     for (std::size_t i = 0; i < dim; ++i) {
       const auto k = static_cast<Eigen::Index>(i);
       z.push_back(k < p.z.size() ? p.z[k] : nan);
-      if (i < p.multipliers.size()) {
-        mu.emplace_back(p.multipliers[i].re, p.multipliers[i].im);
-        abs.push_back(p.multipliers[i].abs);
-      } else {
-        mu.emplace_back(nan, nan);
-        abs.push_back(nan);
-      }
     }
+    mus.push_back(&p.multipliers);
   }
   const std::size_t n = b.points.size();
-  py::array_t<std::complex<double>> mu_array(
-      {static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(dim)});
-  auto r = mu_array.mutable_unchecked<2>();
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = 0; j < dim; ++j)
-      r(static_cast<py::ssize_t>(i), static_cast<py::ssize_t>(j)) = mu[i * dim + j];
+  auto [mu_array, abs_array] = MultiplierArrays(mus, dim);
 
   py::dict d = ToPythonDict(jb);
   // `from` is a Python keyword; the start solve's two fields as attributes of their own.
@@ -124,7 +113,7 @@ py::object BranchObject(const OrderedJson& jb, const BranchSummary& b, const Ret
   d["points"] = MakeTable("Table", PointColumns(map), table);
   d["z"] = Array2(n, dim, z);
   d["multipliers"] = mu_array;
-  d["multipliers_abs"] = Array2(n, dim, abs);
+  d["multipliers_abs"] = abs_array;
   py::list events;
   const OrderedJson& je = jb.at("events");
   for (std::size_t i = 0; i < b.events.size(); ++i) {

@@ -119,6 +119,27 @@ py::array_t<double> Array2(std::size_t rows, std::size_t cols, const std::vector
   return a;
 }
 
+std::pair<py::array_t<std::complex<double>>, py::array_t<double>> MultiplierArrays(
+    const std::vector<const std::vector<Multiplier>*>& rows, std::size_t dim) {
+  const auto n = static_cast<py::ssize_t>(rows.size());
+  const auto d = static_cast<py::ssize_t>(dim);
+  py::array_t<std::complex<double>> mu({n, d});
+  py::array_t<double> abs({n, d});
+  auto m = mu.mutable_unchecked<2>();
+  auto a = abs.mutable_unchecked<2>();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (py::ssize_t i = 0; i < n; ++i) {
+    const std::vector<Multiplier>& row = *rows[static_cast<std::size_t>(i)];
+    for (py::ssize_t j = 0; j < d; ++j) {
+      const bool have = static_cast<std::size_t>(j) < row.size();
+      const Multiplier* x = have ? &row[static_cast<std::size_t>(j)] : nullptr;
+      m(i, j) = have ? std::complex<double>(x->re, x->im) : std::complex<double>(nan, nan);
+      a(i, j) = have ? x->abs : nan;
+    }
+  }
+  return {mu, abs};
+}
+
 py::array_t<std::complex<double>> ComplexArray(const std::vector<Multiplier>& ms) {
   py::array_t<std::complex<double>> a(static_cast<py::ssize_t>(ms.size()));
   auto r = a.mutable_unchecked<1>();

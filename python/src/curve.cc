@@ -92,6 +92,7 @@ void BindCurve(py::module_& m) {
             param, param2, "speed", "period", "step_length", "critical_abs", "arclength"};
         std::vector<double> table, z;
         std::vector<Multiplier> critical;
+        std::vector<const std::vector<Multiplier>*> mus;
         py::list labels;
         const auto nan = std::nan("");
         for (const CurvePoint& pt : c.points) {
@@ -105,11 +106,15 @@ void BindCurve(py::module_& m) {
           for (double v : row) table.push_back(std::isfinite(v) ? v : nan);
           for (Eigen::Index k = 0; k < pt.z.size(); ++k) z.push_back(pt.z[k]);
           critical.push_back(pt.critical);
+          mus.push_back(&pt.multipliers);
           labels.append(pt.label);
         }
         d["points"] = MakeTable("Table", columns, table);
         d["z"] = Array2(c.points.size(), static_cast<std::size_t>(map.dim()), z);
         d["critical"] = ComplexArray(critical);
+        auto [mu, mu_abs] = MultiplierArrays(mus, static_cast<std::size_t>(map.dim()));
+        d["multipliers"] = mu;  // the JSON's per-point multipliers, as for a branch
+        d["multipliers_abs"] = mu_abs;
         d["labels"] = labels;
         d["seconds"] = c.seconds;
         d["brief"] = c.BriefReport();
@@ -134,7 +139,8 @@ integrator, max_time: as for gaitcont.gait.
 Returns a gaitcont.Curve: kind, parameter, parameter2, usable, termination, message, backward /
 forward ({termination, message, [outcome]}), points (gaitcont.Table: param, param2, speed,
 period, step_length, critical_abs, arclength), z (n, dim), critical (complex (n,): the
-multiplier at +1 / -1 or the pair's upper one), labels (codimension-two labels, '' for none),
+multiplier at +1 / -1 or the pair's upper one), multipliers / multipliers_abs (complex (n, dim),
+(n, dim): each point's, largest first), labels (codimension-two labels, '' for none),
 map_evaluations, seconds, brief / report.
 )doc");
 }

@@ -31,6 +31,12 @@ def test_period_doubling_curve_matches_the_command_line():
     assert [p["p1"] for p in j["points"]] == c.points["l_T"].tolist()
     assert [p["p2"] for p in j["points"]] == c.points["R"].tolist()
     assert j["termination"] == c.termination
+    # Each point's multipliers, as the JSON's (largest modulus first).
+    assert c.multipliers.shape == (len(j["points"]), 3) == c.multipliers_abs.shape
+    for i, p in enumerate(j["points"]):
+        assert [(m.real, m.imag) for m in c.multipliers[i]] == [
+            (m["re"], m["im"]) for m in p["multipliers"]]
+        assert c.multipliers_abs[i].tolist() == [m["abs"] for m in p["multipliers"]]
 
 
 def test_no_event_is_a_result_without_points_and_bad_input_is_value_error():
