@@ -55,17 +55,17 @@ void BindAnalysis(py::module_& m) {
       "sensitivity",
       [](const py::object& params, const py::object& model, const py::object& set, double rtol,
          double atol, const std::string& integrator, double max_time, bool anticipate_failures,
-         const py::object& guess, const std::vector<std::string>& disturbances,
-         const std::vector<std::string>& indicators, double fd_step) {
+         const py::object& guess, const py::object& disturbances, const py::object& indicators,
+         double fd_step) {
         Params p = ResolveParams(params, model, set);
         ReturnMap& map = *p.map;
         ApplyIntegrator(&map, rtol, atol, integrator, max_time, anticipate_failures);
         SensitivityOptions o;
         o.fd_step = fd_step;
         o.indicators.clear();
-        for (const auto& i : indicators)
+        for (const auto& i : NameList(indicators, "indicators"))
           o.indicators.push_back(IndicatorFromString(i, "indicators"));
-        for (const auto& d : disturbances) {
+        for (const auto& d : NameList(disturbances, "disturbances")) {
           o.disturbances.push_back(ParseDisturbance(map, d, "disturbances"));
         }
         std::string why;

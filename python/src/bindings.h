@@ -111,6 +111,10 @@ bool AsNumber(const py::handle& value, double* out, std::string* why);
 // The same, throwing std::invalid_argument "FIELD: must be a number, not ..." otherwise.
 double Number(const py::handle& value, const char* field);
 
+// A list of names from a sequence of str or from one comma-separated str (the command line's
+// form); std::invalid_argument naming the field otherwise.
+std::vector<std::string> NameList(const py::object& value, const char* field);
+
 // An options check's reason ("height_tolerance = 0 is out of range: ...") with the keyword
 // argument of its field in front ("tolerance: height_tolerance = 0 ..."), from (field,
 // keyword) pairs; the reason as it is when no field matches.

@@ -185,6 +185,18 @@ void Family(const py::object& family, std::string* name, std::vector<double>* va
   for (const auto& [k, v] : family.cast<py::dict>()) {
     if (!py::isinstance<py::str>(k)) throw std::invalid_argument("for_: the name must be a string");
     *name = k.cast<std::string>();
+    // One number is a list of one ({"R": 0.2}); anything else must be a sequence of numbers.
+    double one = 0.0;
+    std::string ignored;
+    if (AsNumber(v, &one, &ignored)) {
+      values->push_back(one);
+      continue;
+    }
+    if (py::isinstance<py::str>(v) || !py::isinstance<py::iterable>(v)) {
+      throw std::invalid_argument(
+          fmt::format("for_: the values of {} must be a number or a sequence of numbers, not {}",
+                      *name, std::string(py::str(py::type::of(v).attr("__name__")))));
+    }
     for (const py::handle x : v) {
       double value = 0.0;
       std::string why;

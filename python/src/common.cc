@@ -230,6 +230,33 @@ bool AsNumber(const py::handle& value, double* out, std::string* why) {
   return true;
 }
 
+std::vector<std::string> NameList(const py::object& value, const char* field) {
+  std::vector<std::string> out;
+  if (py::isinstance<py::str>(value)) {
+    const std::string text = value.cast<std::string>();
+    std::size_t begin = 0;
+    while (begin <= text.size()) {
+      const std::size_t end = std::min(text.find(',', begin), text.size());
+      out.push_back(text.substr(begin, end - begin));
+      begin = end + 1;
+    }
+    return out;
+  }
+  if (!py::isinstance<py::iterable>(value)) {
+    throw std::invalid_argument(
+        fmt::format("{}: a list of names or a comma-separated str, not {}", field,
+                    std::string(py::str(py::type::of(value).attr("__name__")))));
+  }
+  for (const py::handle item : value) {
+    if (!py::isinstance<py::str>(item)) {
+      throw std::invalid_argument(
+          fmt::format("{}: the names must be str, not {}", field, std::string(py::repr(item))));
+    }
+    out.push_back(item.cast<std::string>());
+  }
+  return out;
+}
+
 std::string NameKeyword(const std::string& why,
                         const std::vector<std::pair<std::string, std::string>>& fields) {
   const std::string lead = why.substr(0, why.find_first_of(" :"));

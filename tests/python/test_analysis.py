@@ -84,3 +84,17 @@ def test_messages_name_the_keyword_argument(call, keyword):
     with pytest.raises(ValueError) as e:
         call()
     assert str(e.value).startswith(keyword), str(e.value)
+
+
+def test_name_lists_as_the_command_lines_strings_and_one_family_value():
+    # A comma-separated str is the command line's form of a list of names.
+    a = gaitcont.sensitivity(disturbances="floor,push:thetadot1", indicators="speed")
+    b = gaitcont.sensitivity(disturbances=["floor", "push:thetadot1"], indicators=["speed"])
+    assert a.norms == b.norms and list(a.norms) == ["floor", "push:thetadot1"]
+    with pytest.raises(ValueError, match="disturbances: a list of names"):
+        gaitcont.sensitivity(disturbances=5)
+    # One value of the family parameter is a family of one branch.
+    c = gaitcont.continue_(param="psi", from_=0.0, to=0.01, for_={"R": 0.3})
+    assert len(c.branches) == 1 and c.branches[0].settings == {"R": 0.3}
+    with pytest.raises(ValueError, match="for_: the values of R must be a number or a sequence"):
+        gaitcont.continue_(param="psi", from_=0.0, to=0.01, for_={"R": "0.3"})
