@@ -14,6 +14,7 @@
 #include "gaitcont/common/printable.h"
 #include "gaitcont/continuation/gait_finder.h"
 #include "gaitcont/io/parameter_settings.h"
+#include "gaitcont/io/specs.h"
 #include "gaitcont/models.h"
 
 namespace gaitcont::cli {
@@ -82,13 +83,20 @@ void SetMaxStepTime(double seconds, ReturnMap* map) {
   map->set_integrator(io);
 }
 
-std::string NameFlag(const std::string& why,
-                     const std::vector<std::pair<std::string, std::string>>& fields) {
-  for (const auto& [field, flag] : fields) {
-    const std::string lead = why.substr(0, why.find_first_of(" :"));
-    if (lead == field) return flag + ": " + why;
+void MakeOutputDirectory(const std::string& path, const char* flag) {
+  if (!std::filesystem::exists(path)) {
+    std::error_code ec;
+    std::filesystem::path dir = std::filesystem::path(path).lexically_normal();
+    if (dir.filename().empty()) dir = dir.parent_path();  // "study/" -> "study"
+    const std::filesystem::path parent = dir.parent_path();
+    if (parent.empty() || std::filesystem::is_directory(parent)) {
+      std::filesystem::create_directory(path, ec);
+    }
   }
-  return why;
+  if (!std::filesystem::is_directory(path)) {
+    throw std::invalid_argument(
+        fmt::format("{}: '{}' is not a directory (nor one that can be made)", flag, path));
+  }
 }
 
 CLI::Validator IntegerIn(long lo, long hi, std::string note) {
@@ -193,36 +201,7 @@ TrajectorySink CsvTrajectory::Sink(const ReturnMap& map) {
 namespace gaitcont::cli {
 
 void SetStrategies(const std::string& text, GaitFinderOptions* o) {
-  o->homotopy = o->warmup = o->multistart = false;
-  bool guess = false, any = false;
-  std::size_t begin = 0;
-  while (begin <= text.size()) {
-    const std::size_t end = std::min(text.find(',', begin), text.size());
-    const std::string name = text.substr(begin, end - begin);
-    if (name == "guess") {
-      guess = true;
-    } else if (name == "homotopy") {
-      o->homotopy = true;
-    } else if (name == "warmup") {
-      o->warmup = true;
-    } else if (name == "multistart") {
-      o->multistart = true;
-    } else {
-      throw std::invalid_argument(fmt::format(
-          "--strategies: '{}' is not allowed: a comma-separated subset of guess, homotopy, "
-          "warmup, multistart",
-          name));
-    }
-    any = true;
-    begin = end + 1;
-  }
-  if (!any) throw std::invalid_argument("--strategies: the list is empty");
-  if (!guess) o->gait.fixed_point.initial_guess.reset();
-  if (!o->homotopy && !o->warmup && !o->multistart && !o->gait.fixed_point.initial_guess) {
-    throw std::invalid_argument(
-        "--strategies: 'guess' alone needs --guess (the initial guess it solves from); allowed: "
-        "--guess with it, or homotopy, warmup or multistart in the list");
-  }
+  SetGaitStrategies(ParseNameList(text, "--strategies"), "--strategies", "--guess", o);
 }
 
 }  // namespace gaitcont::cli

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "gaitcont/common/option_name.h"
 #include "gaitcont/poincare/return_map.h"
 #include "gaitcont/sim/integrator_options.h"
 
@@ -50,6 +51,11 @@ struct ModelOptions {
 // the flag for a value that is not finite and > 0.
 void SetMaxStepTime(double seconds, ReturnMap* map);
 
+// An output directory (`study --out`, `scan --figures`, `curve --figures`), made when it is
+// missing and its parent exists; std::invalid_argument naming `flag` when it is no directory
+// and cannot be made.
+void MakeOutputDirectory(const std::string& path, const char* flag);
+
 // Runs parse() and prefixes the message of an invalid_argument it throws with the flag's name,
 // e.g. "--solver: solver 'x' is not allowed: one of newton, ceres".
 template <class F>
@@ -60,12 +66,6 @@ auto WithFlag(const char* flag, F&& parse) -> decltype(parse()) {
     throw std::invalid_argument(std::string(flag) + ": " + e.what());
   }
 }
-
-// An options check's reason ("max_step = -1 is out of range: ...") with the command-line flag
-// of its field in front ("--max-step: max_step = -1 ..."), from (field, flag) pairs; the
-// reason as it is when no field matches.
-std::string NameFlag(const std::string& why,
-                     const std::vector<std::pair<std::string, std::string>>& fields);
 
 // Parses --strategies "guess,homotopy,warmup,multistart" (any subset, any order of the
 // names; the finder's order is fixed) into the finder's switches.

@@ -165,16 +165,16 @@ Command AddContinueCommand(CLI::App& app) {
         std::string why;
         if (!o.IsValid(&why)) {
           throw std::invalid_argument(
-              NameFlag(why, {{"from", "--from"},
-                             {"to", "--to"},
-                             {"start", "--start"},
-                             {"initial_step", "--step"},
-                             {"max_step", "--max-step"},
-                             {"min_step", "--min-step"},
-                             {"max_points", "--max-points"},
-                             {"threads", "--threads"},
-                             {"parameter", "--param"},
-                             {"steps", "--min-step <= --step <= --max-step"}}));
+              NameOption(why, {{"from", "--from"},
+                               {"to", "--to"},
+                               {"start", "--start"},
+                               {"initial_step", "--step"},
+                               {"max_step", "--max-step"},
+                               {"min_step", "--min-step"},
+                               {"max_points", "--max-points"},
+                               {"threads", "--threads"},
+                               {"parameter", "--param"},
+                               {"steps", "--min-step <= --step <= --max-step"}}));
         }
         std::vector<BranchJob> jobs;
         if (!a.family.empty()) {

@@ -2,8 +2,6 @@
 // from the event a one-parameter continuation locates (or from a gait near it).
 #include <fmt/format.h>
 
-#include <filesystem>
-
 #include <cmath>
 #include <iostream>
 
@@ -81,19 +79,11 @@ Command AddCurveCommand(CLI::App& app) {
             WithFlag("--param2", [&] { return map->GetParameter(a.param2); });
             std::string why;
             if (!o.IsValid(&why)) {
-              throw std::invalid_argument(NameFlag(
+              throw std::invalid_argument(NameOption(
                   why, {{"steps", "--step <= --max-step"}, {"max_points", "--max-points"}}));
             }
-            if (!a.figures.empty()) {
-              // Made before the work, so that a directory that cannot be made is bad input.
-              std::error_code ec;
-              std::filesystem::create_directories(a.figures, ec);
-              if (!std::filesystem::is_directory(a.figures)) {
-                throw std::invalid_argument(
-                    fmt::format("--figures: cannot create the directory '{}'{}", a.figures,
-                                ec ? " (" + ec.message() + ")" : ""));
-              }
-            }
+            // Made before the work, so that a directory that cannot be made is bad input.
+            if (!a.figures.empty()) MakeOutputDirectory(a.figures, "--figures");
             const bool at = std::isfinite(a.start_at);
             if (!at && !(std::isfinite(a.from) && std::isfinite(a.to))) {
               throw std::invalid_argument(

@@ -62,9 +62,9 @@ Command AddFloorStepsCommand(CLI::App& app) {
             std::string why;
             if (!a.o.IsValid(&why)) {
               throw std::invalid_argument(
-                  NameFlag(why, {{"max_height", "--max-height"},
-                                 {"height_tolerance", "--tolerance"},
-                                 {"recovery_tolerance", "--recovery-tolerance"}}));
+                  NameOption(why, {{"max_height", "--max-height"},
+                                   {"height_tolerance", "--tolerance"},
+                                   {"recovery_tolerance", "--recovery-tolerance"}}));
             }
             if (!map->has_floor_height()) {
               throw std::invalid_argument(fmt::format(

@@ -79,7 +79,7 @@ Command AddGaitCommand(CLI::App& app) {
             wo.sample_dt = a.sample_dt;
             std::string why;
             if (!wo.IsValid(&why))
-              throw std::invalid_argument(NameFlag(why, {{"sample_dt", "--sample-dt"}}));
+              throw std::invalid_argument(NameOption(why, {{"sample_dt", "--sample-dt"}}));
             const GaitResult g = FindGait(*map, fo);
             const GaitRunInfo info{a.solver, a.floquet};
             std::cout << GaitReportText(*map, g, info);

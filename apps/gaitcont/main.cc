@@ -62,7 +62,7 @@ int Main(int argc, char** argv) {
   }
   for (const auto& c : commands) {
     if (c.app->parsed()) {
-      RefuseEmptyValues(*c.app);
+      CheckNumberValues(*c.app);
       return c.run();
     }
   }

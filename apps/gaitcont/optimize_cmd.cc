@@ -108,15 +108,15 @@ Command AddOptimizeCommand(CLI::App& app) {
             std::string why;
             if (!options.IsValid(&why)) {
               throw std::invalid_argument(
-                  NameFlag(why, {{"optimizer.max_global_evaluations", "--max-evaluations"},
-                                 {"optimizer.max_local_evaluations", "--max-local-evaluations"},
-                                 {"optimizer.xtol", "--xtol"},
-                                 {"optimizer.max_seconds", "--max-seconds"},
-                                 {"margin", "--margin"},
-                                 {"min_monitor", "--min-monitor"},
-                                 {"variables", "--vars"},
-                                 {"target_speed", "--target-speed"},
-                                 {"speed_tolerance", "--speed-tolerance"}}));
+                  NameOption(why, {{"optimizer.max_global_evaluations", "--max-evaluations"},
+                                   {"optimizer.max_local_evaluations", "--max-local-evaluations"},
+                                   {"optimizer.xtol", "--xtol"},
+                                   {"optimizer.max_seconds", "--max-seconds"},
+                                   {"margin", "--margin"},
+                                   {"min_monitor", "--min-monitor"},
+                                   {"variables", "--vars"},
+                                   {"target_speed", "--target-speed"},
+                                   {"speed_tolerance", "--speed-tolerance"}}));
             }
             if (!a.quiet) {
               // Progress every 100 evaluations and at each change of phase.

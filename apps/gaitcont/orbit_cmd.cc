@@ -2,8 +2,6 @@
 // section states against the parameter), on all cores, as CSV, JSON and a figure.
 #include <fmt/format.h>
 
-#include <filesystem>
-
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -13,6 +11,7 @@
 #include "gaitcont/analysis/orbit_diagram.h"
 #include "gaitcont/common/output_file.h"
 #include "gaitcont/io/analysis_output.h"
+#include "gaitcont/io/figures.h"
 #include "gaitcont/version.h"
 
 namespace gaitcont::cli {
@@ -53,7 +52,6 @@ Command AddOrbitCommand(CLI::App& app) {
                   "Relative tolerance of the period detection")
       ->capture_default_str();
   sub->add_option("--threads", args->threads, "Threads (0: all cores)")
-      ->check(IntegerIn(0, 1024, " (0: all cores)"))
       ->capture_default_str()
       ->check(IntegerIn(0, 1024, " (0: all cores)"));
   sub->add_option("--csv", args->csv, "Write the kept states as CSV (one row per state)");
@@ -74,13 +72,7 @@ Command AddOrbitCommand(CLI::App& app) {
                           {"--json", a.json, FileUse::kOutput},
                           {"--figure", a.figure, FileUse::kOutput},
                           {"--params", a.model.params_file, FileUse::kInput}});
-        if (!a.figure.empty()) {
-          const std::string ext = std::filesystem::path(a.figure).extension().string();
-          if (ext != ".svg" && ext != ".png") {
-            throw std::invalid_argument(
-                fmt::format("--figure: '{}' must end in .svg or .png", a.figure));
-          }
-        }
+        if (!a.figure.empty()) CheckImagePath(a.figure, "--figure");
         auto map = a.model.Build();
         OrbitDiagramOptions o;
         o.parameter = a.param;
@@ -110,7 +102,7 @@ Command AddOrbitCommand(CLI::App& app) {
         std::string why;
         if (!o.IsValid(&why)) {
           throw std::invalid_argument(
-              NameFlag(why, {{"from", "--from"}, {"period_tolerance", "--period-tolerance"}}));
+              NameOption(why, {{"from", "--from"}, {"period_tolerance", "--period-tolerance"}}));
         }
         const auto t0 = std::chrono::steady_clock::now();
         if (!a.quiet) {

@@ -145,7 +145,7 @@ std::string ParseErrorMessage(const CLI::App& app, const CLI::ParseError& error,
   return what;
 }
 
-void RefuseEmptyValues(const CLI::App& sub) {
+void CheckNumberValues(const CLI::App& sub) {
   for (const CLI::Option* opt : sub.get_options()) {
     if (opt->get_type_size() == 0 || opt->count() == 0) continue;  // a flag, or not given
     // Numbers only: an empty path or list is refused by its command, which knows its use.

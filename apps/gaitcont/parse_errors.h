@@ -23,6 +23,6 @@ std::string ParseErrorMessage(const CLI::App& app, const CLI::ParseError& error,
 // Throws std::invalid_argument naming the option when a numeric option of the parsed
 // subcommand `sub` was given an empty value (`--from ''`, `--rtol=`), which CLI11 would read
 // as 0, or one beyond double's range (`1e400`, `1e-400`: read as inf or 0).
-void RefuseEmptyValues(const CLI::App& sub);
+void CheckNumberValues(const CLI::App& sub);
 
 }  // namespace gaitcont::cli

@@ -137,13 +137,7 @@ Command AddScanCommand(CLI::App& app) {
                     "--figures: the grid has {} axes: heat maps need 2 (--grid P1=...,P2=...)",
                     axes));
               }
-              std::error_code ec;
-              if (root) std::filesystem::create_directories(a.figures, ec);
-              if (root && !std::filesystem::is_directory(a.figures)) {
-                throw std::invalid_argument(
-                    fmt::format("--figures: cannot create the directory '{}'{}", a.figures,
-                                ec ? " (" + ec.message() + ")" : ""));
-              }
+              if (root) MakeOutputDirectory(a.figures, "--figures");
             }
             if (!(a.max_step_time > 0 && std::isfinite(a.max_step_time))) {
               throw std::invalid_argument(fmt::format(

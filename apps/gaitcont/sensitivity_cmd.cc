@@ -96,9 +96,9 @@ Command AddSensitivityCommand(CLI::App& app) {
             }
             std::string why;
             if (!o.IsValid(&why)) {
-              throw std::invalid_argument(NameFlag(why, {{"fd_step", "--fd-step"},
-                                                         {"indicators", "--indicators"},
-                                                         {"disturbances", "--disturbances"}}));
+              throw std::invalid_argument(NameOption(why, {{"fd_step", "--fd-step"},
+                                                           {"indicators", "--indicators"},
+                                                           {"disturbances", "--disturbances"}}));
             }
             const GaitResult g = FindAnalysisGait(*map, a.guess, "sensitivity");
             if (!g.converged) return kExitNumericalFailure;

@@ -107,7 +107,7 @@ Command AddSimulateCommand(CLI::App& app) {
             std::string why;
             if (!wo.IsValid(&why)) {
               throw std::invalid_argument(
-                  NameFlag(why, {{"steps", "--steps"}, {"sample_dt", "--sample-dt"}}));
+                  NameOption(why, {{"steps", "--steps"}, {"sample_dt", "--sample-dt"}}));
             }
             std::unique_ptr<CsvStream> csv;
             if (!a.csv.empty()) {

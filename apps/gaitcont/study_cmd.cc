@@ -20,23 +20,6 @@ namespace gaitcont::cli {
 
 namespace {
 
-// `--out`: a missing directory is made when its parent exists (as `scan --figures`).
-void MakeOutputDirectory(const std::string& out) {
-  if (!std::filesystem::exists(out)) {
-    std::error_code ec;
-    std::filesystem::path dir = std::filesystem::path(out).lexically_normal();
-    if (dir.filename().empty()) dir = dir.parent_path();  // "study/" -> "study"
-    const std::filesystem::path parent = dir.parent_path();
-    if (parent.empty() || std::filesystem::is_directory(parent)) {
-      std::filesystem::create_directory(out, ec);
-    }
-  }
-  if (!std::filesystem::is_directory(out)) {
-    throw std::invalid_argument(
-        fmt::format("--out: '{}' is not a directory (nor one that can be made)", out));
-  }
-}
-
 // "R=0:0.45:19,psi=-0.2:0.1:31": p2 (drawn up) first, p1 (across) last, as a scan grid.
 StabilityPlane ParsePlane(const std::string& spec) {
   const Grid g = ParseGrid(spec, "--plane");
@@ -69,12 +52,12 @@ int RunStability(const std::string& out, const std::vector<std::string>& plane_s
   auto map = MakeReturnMap(std::string(kDefaultModel));  // Table I
   std::string why;
   if (!o.IsValid(*map, &why)) {
-    throw std::invalid_argument(NameFlag(why, {{"max_step_time", "--max-step-time"},
-                                               {"threads", "--threads"},
-                                               {"plane", "--plane"},
-                                               {"planes", "--plane"}}));
+    throw std::invalid_argument(NameOption(why, {{"max_step_time", "--max-step-time"},
+                                                 {"threads", "--threads"},
+                                                 {"plane", "--plane"},
+                                                 {"planes", "--plane"}}));
   }
-  MakeOutputDirectory(out);
+  MakeOutputDirectory(out, "--out");
   std::vector<std::string> scan_paths;
   for (const auto& p : o.planes) {
     scan_paths.push_back((std::filesystem::path(out) / StabilityScanFile(p)).string());
@@ -170,12 +153,12 @@ Command AddStudyCommand(CLI::App& app) {
             o.threads = a.threads;
             std::string why;
             if (!o.IsValid(&why)) {
-              throw std::invalid_argument(NameFlag(why, {{"step_scale", "--step-scale"},
-                                                         {"max_step_time", "--max-step-time"},
-                                                         {"threads", "--threads"},
-                                                         {"foot", "--R"}}));
+              throw std::invalid_argument(NameOption(why, {{"step_scale", "--step-scale"},
+                                                           {"max_step_time", "--max-step-time"},
+                                                           {"threads", "--threads"},
+                                                           {"foot", "--R"}}));
             }
-            MakeOutputDirectory(a.out);
+            MakeOutputDirectory(a.out, "--out");
             std::vector<std::string> paths;
             for (const auto& s : o.sweeps) {
               paths.push_back(

@@ -217,7 +217,7 @@ first_period_doubling (None when none is seen).
         o.recovery_tolerance = recovery_tolerance;
         std::string why;
         if (!o.IsValid(&why))
-          throw std::invalid_argument(NameKeyword(why, {{"height_tolerance", "tolerance"}}));
+          throw std::invalid_argument(NameOption(why, {{"height_tolerance", "tolerance"}}));
         if (!map.has_floor_height()) {
           throw std::invalid_argument(fmt::format(
               "model: {} declares no floor-height hook (SwingFootHeight)", map.model_name()));

@@ -23,6 +23,7 @@
 #include <utility>
 #include <vector>
 
+#include "gaitcont/common/option_name.h"
 #include "gaitcont/io/json.h"
 #include "gaitcont/poincare/floquet.h"
 #include "gaitcont/poincare/gait.h"
@@ -114,12 +115,6 @@ double Number(const py::handle& value, const char* field);
 // A list of names from a sequence of str or from one comma-separated str (the command line's
 // form); std::invalid_argument naming the field otherwise.
 std::vector<std::string> NameList(const py::object& value, const char* field);
-
-// An options check's reason ("height_tolerance = 0 is out of range: ...") with the keyword
-// argument of its field in front ("tolerance: height_tolerance = 0 ..."), from (field,
-// keyword) pairs; the reason as it is when no field matches.
-std::string NameKeyword(const std::string& why,
-                        const std::vector<std::pair<std::string, std::string>>& fields);
 
 // The section coordinates of a Python sequence of the map's dimension, named `field`.
 SectionVector ToSection(const py::object& seq, const ReturnMap& map, const char* field);

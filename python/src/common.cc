@@ -15,6 +15,7 @@
 
 #include "bindings.h"
 #include "gaitcont/common/interrupt.h"
+#include "gaitcont/io/specs.h"
 
 namespace gaitcont::python {
 
@@ -232,16 +233,7 @@ bool AsNumber(const py::handle& value, double* out, std::string* why) {
 
 std::vector<std::string> NameList(const py::object& value, const char* field) {
   std::vector<std::string> out;
-  if (py::isinstance<py::str>(value)) {
-    const std::string text = value.cast<std::string>();
-    std::size_t begin = 0;
-    while (begin <= text.size()) {
-      const std::size_t end = std::min(text.find(',', begin), text.size());
-      out.push_back(text.substr(begin, end - begin));
-      begin = end + 1;
-    }
-    return out;
-  }
+  if (py::isinstance<py::str>(value)) return ParseNameList(value.cast<std::string>(), field);
   if (!py::isinstance<py::iterable>(value)) {
     throw std::invalid_argument(
         fmt::format("{}: a list of names or a comma-separated str, not {}", field,
@@ -255,15 +247,6 @@ std::vector<std::string> NameList(const py::object& value, const char* field) {
     out.push_back(item.cast<std::string>());
   }
   return out;
-}
-
-std::string NameKeyword(const std::string& why,
-                        const std::vector<std::pair<std::string, std::string>>& fields) {
-  const std::string lead = why.substr(0, why.find_first_of(" :"));
-  for (const auto& [field, keyword] : fields) {
-    if (lead == field) return keyword + ": " + why;
-  }
-  return why;
 }
 
 double Number(const py::handle& value, const char* field) {

@@ -114,44 +114,9 @@ void BindGait(py::module_& m) {
           return c;
         }();
         std::vector<double> rows;
-        if (!strategies.is_none()) {
-          bool guess_listed = false;
-          fo.homotopy = fo.warmup = fo.multistart = false;
-          int n = 0;
-          // A string is the command line's comma-separated list, not a sequence of letters.
-          py::object list = strategies;
-          if (py::isinstance<py::str>(strategies)) list = strategies.attr("split")(",");
-          if (!py::isinstance<py::iterable>(list)) {
-            throw std::invalid_argument(
-                "strategies: a sequence of strategy names (guess, homotopy, warmup, multistart)");
-          }
-          for (const auto& item : py::iterable(list)) {
-            if (!py::isinstance<py::str>(item)) {
-              throw std::invalid_argument("strategies: a sequence of strategy names");
-            }
-            const std::string name = py::str(item);
-            ++n;
-            if (name == "guess")
-              guess_listed = true;
-            else if (name == "homotopy")
-              fo.homotopy = true;
-            else if (name == "warmup")
-              fo.warmup = true;
-            else if (name == "multistart")
-              fo.multistart = true;
-            else {
-              throw std::invalid_argument(fmt::format(
-                  "strategies: '{}' is not allowed: guess, homotopy, warmup, multistart", name));
-            }
-          }
-          if (n == 0) throw std::invalid_argument("strategies: the list is empty");
-          if (!guess_listed) o.fixed_point.initial_guess.reset();
-          if (!fo.homotopy && !fo.warmup && !fo.multistart && !o.fixed_point.initial_guess) {
-            throw std::invalid_argument(
-                "strategies: 'guess' alone needs guess= (the initial guess it solves from); "
-                "allowed: a guess with it, or homotopy, warmup or multistart in the list");
-          }
-        }
+        // A list of names, or the command line's comma-separated string.
+        if (!strategies.is_none())
+          SetGaitStrategies(NameList(strategies, "strategies"), "strategies", "guess=", &fo);
         const GaitResult g = RunInterruptible<GaitResult>([&] {
           GaitResult r = FindGait(map, fo);
           if (trajectory && r.converged) {

@@ -113,11 +113,11 @@ void BindOptimize(py::module_& m) {
         std::string why;
         if (!o.IsValid(&why)) {
           throw std::invalid_argument(
-              NameKeyword(why, {{"optimizer.max_global_evaluations", "max_evaluations"},
-                                {"optimizer.max_local_evaluations", "max_local_evaluations"},
-                                {"optimizer.xtol", "xtol"},
-                                {"optimizer.max_seconds", "max_seconds"},
-                                {"variables", "vars"}}));
+              NameOption(why, {{"optimizer.max_global_evaluations", "max_evaluations"},
+                               {"optimizer.max_local_evaluations", "max_local_evaluations"},
+                               {"optimizer.xtol", "xtol"},
+                               {"optimizer.max_seconds", "max_seconds"},
+                               {"variables", "vars"}}));
         }
         // The optimiser does not watch the stop request itself: once it is set every gait
         // solve fails at once, but NLopt would go on through the whole evaluation budget

@@ -353,6 +353,34 @@ bool GaitFinderOptions::IsValid(std::string* why) const {
   return true;
 }
 
+void SetGaitStrategies(const std::vector<std::string>& names, std::string_view field,
+                       std::string_view guess_field, GaitFinderOptions* o) {
+  if (names.empty()) throw std::invalid_argument(fmt::format("{}: the list is empty", field));
+  o->homotopy = o->warmup = o->multistart = false;
+  bool guess = false;
+  for (const auto& name : names) {
+    if (name == "guess") {
+      guess = true;
+    } else if (name == "homotopy") {
+      o->homotopy = true;
+    } else if (name == "warmup") {
+      o->warmup = true;
+    } else if (name == "multistart") {
+      o->multistart = true;
+    } else {
+      throw std::invalid_argument(fmt::format(
+          "{}: '{}' is not allowed: a subset of guess, homotopy, warmup, multistart", field, name));
+    }
+  }
+  if (!guess) o->gait.fixed_point.initial_guess.reset();
+  if (!o->homotopy && !o->warmup && !o->multistart && !o->gait.fixed_point.initial_guess) {
+    throw std::invalid_argument(fmt::format(
+        "{}: 'guess' alone needs {} (the initial guess it solves from); allowed: {} with it, "
+        "or homotopy, warmup or multistart in the list",
+        field, guess_field, guess_field));
+  }
+}
+
 GaitResult FindGait(const ReturnMap& map, const GaitFinderOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("gait finder options: " + why);

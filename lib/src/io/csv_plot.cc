@@ -87,11 +87,8 @@ std::vector<std::string> RenderCsvPlot(const std::string& csv, const std::string
     return i + 1;
   };
   const int xi = index(x, "--x");
+  CheckImagePath(out, "--out");
   const std::string ext = fs::path(out).extension().string();
-  if (ext != ".svg" && ext != ".png") {
-    throw std::invalid_argument(fmt::format("--out: '{}' must end in .svg or .png", out));
-  }
-  CheckOutputPath(out, "--out");
   // A continuation CSV (continuation/branch_output.h): one curve per branch, labelled with its
   // label and period, and the continued parameter's name on the x axis for `value`.
   const int bi = internal::ColumnIndex(cols, "branch"), li = internal::ColumnIndex(cols, "label"),

@@ -82,6 +82,14 @@ bool FigureOptions::IsValid(std::string* why) const {
   return true;
 }
 
+void CheckImagePath(const std::string& path, std::string_view option) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext != ".svg" && ext != ".png") {
+    throw std::invalid_argument(fmt::format("{}: '{}' must end in .svg or .png", option, path));
+  }
+  CheckOutputPath(path, option);
+}
+
 void RunGnuplot(const std::string& gnuplot, const std::string& script) {
   // An absolute path: a script named "-e..." must not read as an option.
   const std::string file = fs::absolute(script).string();

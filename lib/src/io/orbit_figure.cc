@@ -6,6 +6,7 @@
 
 #include "gaitcont/common/output_file.h"
 #include "gaitcont/io/analysis_output.h"
+#include "gaitcont/io/figures.h"
 #include "gnuplot_script.h"
 
 namespace gaitcont {
@@ -35,11 +36,8 @@ std::vector<std::string> RenderOrbitDiagram(const std::string& csv, const std::s
                                             const std::string& coordinate, int column,
                                             const std::string& out, const std::string& title,
                                             const FigureOptions& o) {
+  CheckImagePath(out, "--figure");
   const std::string ext = std::filesystem::path(out).extension().string();
-  if (ext != ".svg" && ext != ".png") {
-    throw std::invalid_argument(fmt::format("--figure: '{}' must end in .svg or .png", out));
-  }
-  CheckOutputPath(out, "--figure");
   std::string s =
       ext == ".svg" ? fmt::format(
                           "set terminal svg size {},{} dynamic enhanced background "

@@ -23,6 +23,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -71,6 +72,14 @@ struct GaitFinderOptions {
 
   bool IsValid(std::string* why) const;
 };
+
+// Sets the finder's strategies from their names, "guess", "homotopy", "warmup" and
+// "multistart" (any subset, any order; the finder's order is fixed). Without "guess" the
+// user's initial guess is dropped. Throws std::invalid_argument "FIELD: ..." (`field`: how
+// the caller's user names the list) for an unknown name, an empty list, or "guess" alone with
+// no initial guess (`guess_field`: where it is given).
+void SetGaitStrategies(const std::vector<std::string>& names, std::string_view field,
+                       std::string_view guess_field, GaitFinderOptions* options);
 
 // Finds the gait of `map` at its current parameters. Bad options throw std::invalid_argument;
 // every numerical outcome is in the result: converged with the strategy that found it last in

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "gaitcont/poincare/gait.h"
@@ -51,6 +52,10 @@ std::vector<std::string> RenderCsvPlot(const std::string& csv, const std::string
 
 // Runs gnuplot on a script; throws std::runtime_error with gnuplot's message on failure.
 void RunGnuplot(const std::string& gnuplot, const std::string& script);
+
+// Throws std::invalid_argument naming `option` unless `path` ends in .svg or .png (the
+// terminals the figures have) and can be written (CheckOutputPath).
+void CheckImagePath(const std::string& path, std::string_view option);
 
 // The parameters as one line for titles, e.g. "m=5 m_T=5 ... phi=0.01".
 std::string ParameterLine(const ReturnMap& map);
