@@ -10,10 +10,11 @@ import pytest
 import gaitcont
 from independent_biped import Biped, step_map
 
-# The independent map at rtol 1e-13 reproduces its own step to about 1e-13 (tightening to
-# 1e-14 moves the step time by 4e-13); the toolkit at rtol 1e-13 likewise. Measured
-# agreement: section states 3e-13, step times 2e-13, step lengths 9e-14.
-AGREE = 5e-12
+# The independent map at rtol 1e-13 reproduces its own step to about 4e-13 (tightening to
+# 1e-14 moves the step time by 4e-13); the toolkit at rtol 1e-13 likewise, and its fixed point
+# is solved to a residual of 1e-12. Measured agreement: section states 3e-13, step times
+# 2e-13, step lengths 9e-14, the fixed point mapped to itself 3e-14.
+AGREE = 2e-12
 TIGHT = dict(rtol=1e-13, atol=1e-14)
 
 
@@ -51,9 +52,10 @@ def test_the_table1_gait_is_a_fixed_point_of_the_independent_map(table1_gait):
     assert abs(sr - math.tan(bp.phi)) < 1e-12
     assert abs(table1_gait.specific_resistance - math.tan(bp.phi)) < 1e-12
     # The multipliers from fourth-order central differences of the independent map (step
-    # 3e-5: truncation about h^4 f^(5) / 30, integration noise about 1e-13 / h, both below
-    # 1e-9) against the toolkit's exact ones (variational equations and saltation).
-    # Measured: 2.4e-11 (second-order differences with step 1e-5 are off by 1e-8).
+    # 3e-5, truncation about h^4 f^(5) / 30) against the toolkit's exact ones (variational
+    # equations and saltation). Measured: 2.4e-11. The integrations' errors are smooth in z
+    # here (the neighbouring starts take the same step sequences), else they could reach
+    # 1e-13 / h = 3e-9; second-order differences with step 1e-5 are off by 1e-8.
     h = 3e-5
     F = lambda x: step_map(bp, x, **TIGHT)["z"]  # noqa: E731
     J = np.zeros((3, 3))
@@ -63,5 +65,4 @@ def test_the_table1_gait_is_a_fixed_point_of_the_independent_map(table1_gait):
         J[:, i] = (-F(z + 2 * e) + 8 * F(z + e) - 8 * F(z - e) + F(z - 2 * e)) / (12 * h)
     mine = np.sort_complex(np.linalg.eigvals(J))
     theirs = np.sort_complex(np.asarray(table1_gait.multipliers))
-    print("multipliers: independent", mine, "toolkit", theirs)
-    assert np.max(np.abs(mine - theirs)) < 1e-9
+    assert np.max(np.abs(mine - theirs)) < 2e-10, (mine, theirs)
