@@ -14,9 +14,6 @@ namespace gaitcont::cli {
 
 namespace {
 
-// The most trajectory rows `simulate --csv` writes (about 2.7 GB of CSV for torso_biped).
-constexpr double kMaxTrajectoryRows = 1e7;
-
 std::invalid_argument TooManyRows(const WalkOptions& wo, double rows, const std::string& detail) {
   return std::invalid_argument(
       fmt::format("--sample-dt: {} with --steps {} gives {:.3g} trajectory rows{}: allowed at most "
@@ -89,46 +86,43 @@ Command AddSimulateCommand(CLI::App& app) {
   sub->add_option("--json", args->json, "Write the per-step records as JSON");
   sub->footer(
       "Exit status: 0 all steps completed, 3 the walker failed (outcome printed), 2 bad input.");
-  return {sub, [args, sub]() {
-            const Args& a = *args;
-            CheckFiles(*sub, {{"--csv", a.csv, FileUse::kOutput},
-                              {"--json", a.json, FileUse::kOutput},
-                              {"--params", a.model.params_file, FileUse::kInput}});
-            if (a.initial.empty() && sub->get_option("--initial")->count() > 0) {
-              throw std::invalid_argument(
-                  "--initial: the value is empty: allowed a section state A,B,...");
-            }
-            auto map = a.model.Build();
-            const SectionVector z0 = a.initial.empty() ? map->DefaultStart()
-                                                       : ParseSection(a.initial, *map, "--initial");
-            WalkOptions wo;
-            wo.steps = a.steps;
-            wo.sample_dt = a.sample_dt;
-            std::string why;
-            if (!wo.IsValid(&why)) {
-              throw std::invalid_argument(
-                  NameOption(why, {{"steps", "--steps"}, {"sample_dt", "--sample-dt"}}));
-            }
-            std::unique_ptr<CsvStream> csv;
-            if (!a.csv.empty()) {
-              // The rows to come, from the first step's duration, refused before the walk.
-              WalkOptions one = wo;
-              one.steps = 1;
-              const WalkResult first = Walk(*map, z0, one);
-              const double step = first.steps.empty() ? 0.0 : first.steps.front().duration;
-              const double rows = static_cast<double>(wo.steps) * step / wo.sample_dt;
-              if (rows > kMaxTrajectoryRows) {
-                throw TooManyRows(wo, rows, fmt::format(" (a step lasts about {:.3g} s)", step));
-              }
-              csv = std::make_unique<CsvStream>(a.csv, *map, wo);
-            }
-            const TrajectorySink sink = csv ? csv->Sink() : TrajectorySink();
-            const WalkResult w = Walk(*map, z0, wo, csv ? &sink : nullptr);
-            std::cout << WalkReportText(*map, w);
-            if (csv) csv->Commit();
-            if (!a.json.empty()) WriteFileAtomically(a.json, WalkReportJson(*map, z0, w));
-            return w.completed ? kExitOk : kExitNumericalFailure;
-          }};
+  return {
+      sub, [args, sub]() {
+        const Args& a = *args;
+        CheckFiles(*sub, {{"--csv", a.csv, FileUse::kOutput},
+                          {"--json", a.json, FileUse::kOutput},
+                          {"--params", a.model.params_file, FileUse::kInput}});
+        if (a.initial.empty() && sub->get_option("--initial")->count() > 0) {
+          throw std::invalid_argument(
+              "--initial: the value is empty: allowed a section state A,B,...");
+        }
+        auto map = a.model.Build();
+        const SectionVector z0 =
+            a.initial.empty() ? map->DefaultStart() : ParseSection(a.initial, *map, "--initial");
+        WalkOptions wo;
+        wo.steps = a.steps;
+        wo.sample_dt = a.sample_dt;
+        std::string why;
+        if (!wo.IsValid(&why)) {
+          throw std::invalid_argument(
+              NameOption(why, {{"steps", "--steps"}, {"sample_dt", "--sample-dt"}}));
+        }
+        std::unique_ptr<CsvStream> csv;
+        if (!a.csv.empty()) {
+          // The rows to come, refused before the walk.
+          if (const auto beyond = TrajectoryBeyondLimit(*map, z0, wo)) {
+            throw TooManyRows(wo, beyond->rows,
+                              fmt::format(" (a step lasts about {:.3g} s)", beyond->step_duration));
+          }
+          csv = std::make_unique<CsvStream>(a.csv, *map, wo);
+        }
+        const TrajectorySink sink = csv ? csv->Sink() : TrajectorySink();
+        const WalkResult w = Walk(*map, z0, wo, csv ? &sink : nullptr);
+        std::cout << WalkReportText(*map, w);
+        if (csv) csv->Commit();
+        if (!a.json.empty()) WriteFileAtomically(a.json, WalkReportJson(*map, z0, w));
+        return w.completed ? kExitOk : kExitNumericalFailure;
+      }};
 }
 
 }  // namespace gaitcont::cli

@@ -48,9 +48,8 @@ void BindSimulate(py::module_& m) {
         o.sample_dt = sample_dt;
         std::string why;
         if (!o.IsValid(&why)) throw std::invalid_argument(why);
-        // At most kMaxTrajectoryRows rows, as `gaitcont simulate --csv` (about 1 GB here),
-        // estimated from the first step before the walk and counted during it.
-        constexpr double kMaxTrajectoryRows = 1e7;
+        // At most kMaxTrajectoryRows rows, as `gaitcont simulate --csv`, estimated before the
+        // walk and counted during it.
         auto too_many = [&](double n, const std::string& detail) {
           return std::invalid_argument(fmt::format(
               "sample_dt: {} with steps {} gives {:.3g} trajectory rows{}: allowed at most "
@@ -58,13 +57,10 @@ void BindSimulate(py::module_& m) {
               o.sample_dt, o.steps, n, detail, kMaxTrajectoryRows));
         };
         if (trajectory) {
-          WalkOptions one = o;
-          one.steps = 1;
-          const WalkResult first = Walk(map, z0, one);
-          const double step = first.steps.empty() ? 0.0 : first.steps.front().duration;
-          const double n = static_cast<double>(o.steps) * step / o.sample_dt;
-          if (n > kMaxTrajectoryRows)
-            throw too_many(n, fmt::format(" (a step lasts about {:.3g} s)", step));
+          if (const auto beyond = TrajectoryBeyondLimit(map, z0, o)) {
+            throw too_many(beyond->rows,
+                           fmt::format(" (a step lasts about {:.3g} s)", beyond->step_duration));
+          }
         }
         std::vector<double> rows;
         double count = 0;

@@ -300,6 +300,23 @@ TEST(GaitTest, FiftyStepsFromTheFixedPointStayOnIt) {
   }
 }
 
+TEST(GaitTest, TrajectoriesBeyondTheRowLimitAreEstimatedFromTheFirstStep) {
+  auto map = TableOne();
+  const GaitResult g = Solve(*map);
+  ASSERT_TRUE(g.converged);
+  WalkOptions wo;
+  wo.steps = 20;  // 20 x 10 s (the step-time limit) / 0.01 s: 2e4 rows, no walk needed
+  EXPECT_FALSE(TrajectoryBeyondLimit(*map, g.fixed_point.z, wo));
+  wo.steps = 40;
+  wo.sample_dt = 1e-6;  // 40 steps of the period sampled every microsecond: 4.2e7 rows
+  const auto beyond = TrajectoryBeyondLimit(*map, g.fixed_point.z, wo);
+  ASSERT_TRUE(beyond);
+  EXPECT_NEAR(beyond->step_duration, g.figures.period, 1e-9);  // the first step: the period
+  EXPECT_DOUBLE_EQ(beyond->rows, 40 * beyond->step_duration / 1e-6);
+  wo.steps = 9;  // 9 periods every microsecond: 9.4e6 rows, within the limit after the walk
+  EXPECT_FALSE(TrajectoryBeyondLimit(*map, g.fixed_point.z, wo));
+}
+
 TEST(GaitTest, PerturbationShrinksAtTheRateOfTheLargestMultiplier) {
   auto map = TableOne();
   const GaitResult g = Solve(*map);

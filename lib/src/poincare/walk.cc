@@ -20,6 +20,22 @@ bool WalkOptions::IsValid(std::string* why) const {
   return true;
 }
 
+std::optional<TrajectoryRows> TrajectoryBeyondLimit(const ReturnMap& map, const SectionVector& z0,
+                                                    const WalkOptions& options) {
+  const double steps = static_cast<double>(options.steps);
+  if (steps * map.integrator().max_time / options.sample_dt <= kMaxTrajectoryRows) {
+    return std::nullopt;
+  }
+  WalkOptions one = options;
+  one.steps = 1;
+  const WalkResult first = Walk(map, z0, one);
+  TrajectoryRows r;
+  r.step_duration = first.steps.empty() ? 0.0 : first.steps.front().duration;
+  r.rows = steps * r.step_duration / options.sample_dt;
+  if (!(r.rows > kMaxTrajectoryRows)) return std::nullopt;
+  return r;
+}
+
 WalkResult Walk(const ReturnMap& map, const SectionVector& z0, const WalkOptions& options,
                 const TrajectorySink* sink) {
   std::string why;
