@@ -272,6 +272,29 @@ TEST(GaitTest, SpecificResistanceIsTanPhiAtTableOne) {
   EXPECT_NEAR(g.figures.input_work, g.figures.impact_energy_loss, 1e-9);
 }
 
+TEST(GaitTest, WithoutRecordExtrasTheSolversLastStepIsTheRecord) {
+  auto map = TableOne();
+  GaitOptions full;  // finite-difference Newton: its last map is the plain map at z*
+  const GaitResult a = SolveGait(*map, full);
+  GaitOptions lean = full;
+  lean.record_extras = false;
+  const GaitResult b = SolveGait(*map, lean);
+  ASSERT_TRUE(a.converged && b.converged);
+  ASSERT_EQ(a.fixed_point.z, b.fixed_point.z);
+  // The same step from the same z* by the same integrator: the same figures to the bit.
+  EXPECT_EQ(b.figures.period, a.figures.period);
+  EXPECT_EQ(b.figures.speed, a.figures.speed);
+  EXPECT_EQ(b.figures.step_length, a.figures.step_length);
+  EXPECT_EQ(b.figures.input_work, a.figures.input_work);
+  EXPECT_EQ(b.record.z_next, b.fixed_point.record.z_next);
+  // What only the extra step gives: the invariant's drift (tracked, nonzero at rtol 1e-11)
+  // and the monitor's minimum on the dense output, at or below the one at the steps.
+  EXPECT_GT(a.figures.invariant_drift, 0.0);
+  EXPECT_EQ(b.figures.invariant_drift, 0.0);
+  EXPECT_LE(a.figures.monitor_min, b.figures.monitor_min);
+  EXPECT_NEAR(a.figures.monitor_min, b.figures.monitor_min, 1e-3 * b.figures.monitor_min);
+}
+
 TEST(GaitTest, EquationFortyThreeTwinHasTheSameGaitAndMultipliers) {
   auto a = TableOne();
   auto b = TableOne();

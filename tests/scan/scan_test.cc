@@ -154,10 +154,12 @@ TEST(ScanTest, GaitMapIsTheSameBytesOnOneAndTwoThreadsAndMatchesIndependentSolve
     const std::string by = row[Col(h, "found_by")];
     if (!warm && (by == "warmup" || by == "multistart")) {
       // Found by walking in the scan's first pass: the finder's walk alone, on the scan's
-      // integrator (the sensitivities out of the error norm), is the same computation, hence
-      // the same digits (shortest round-trip printing).
+      // integrator (the sensitivities out of the error norm) and with the solver's last step
+      // as the record, is the same computation, hence the same digits (shortest round-trip
+      // printing).
       GaitFinderOptions walk = cold;
       walk.homotopy = false;
+      walk.gait.record_extras = false;
       auto ms = m->Clone();
       IntegratorOptions io = ms->integrator();
       io.sensitivity_error_control = false;

@@ -66,10 +66,14 @@ GaitResult CompleteGait(const ReturnMap& map, FixedPointSummary fixed_point,
   g.fixed_point = std::move(fixed_point);
   g.converged = g.fixed_point.IsSolutionUsable();
   if (!g.converged) return g;
-  StepExtras extras;
-  extras.track_invariant = true;
-  extras.refine_monitor_min = true;
-  g.record = map.Evaluate(g.fixed_point.z, extras);
+  if (!options.record_extras && g.fixed_point.record.ok()) {
+    g.record = g.fixed_point.record;  // the step from z* (FixedPointSummary::record)
+  } else {
+    StepExtras extras;
+    extras.track_invariant = true;
+    extras.refine_monitor_min = true;
+    g.record = map.Evaluate(g.fixed_point.z, extras);
+  }
   g.figures = FiguresOf(g.record);
   if (options.floquet_fd) {
     g.floquet_fd = ComputeFloquet(map, g.fixed_point.z, FloquetMethod::kFiniteDifference);

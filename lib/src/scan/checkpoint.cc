@@ -20,6 +20,15 @@
 
 namespace gaitcont {
 
+std::uint64_t Fnv1a64(std::string_view text) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
 namespace {
 
 constexpr std::string_view kMagic = "gaitcont-scan-checkpoint 1";

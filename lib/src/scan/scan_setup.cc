@@ -14,15 +14,6 @@
 
 namespace gaitcont {
 
-std::uint64_t Fnv1a64(std::string_view text) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return h;
-}
-
 namespace {
 
 // Numbers round-trip (continuation/branch_output.cc's convention); no value, no text.
@@ -99,6 +90,8 @@ ScanSetup::ScanSetup(const ReturnMap& map, const ScanOptions& options)
   IntegratorOptions io = map_->integrator();
   io.sensitivity_error_control = false;
   map_->set_integrator(io);
+  // The CSV has no invariant drift and no refined monitor minimum: no extra step per gait.
+  options_.gait.record_extras = false;
   std::string why;
   if (!options_.IsValid(&why)) throw std::invalid_argument(why);
   const Grid& g = options_.grid;
@@ -194,6 +187,7 @@ std::string ScanSetup::Signature() const {
   // another step control is resumed into this one.
   if (!io.sensitivity_error_control) s += " sensitivity_error_control=0";
   if (io.method == IntegrationMethod::kDop853) s += " step_control=predictive";
+  s += " record=solver_step";
   s += '\n';
   const FixedPointOptions& f = options_.gait.fixed_point;
   s += fmt::format(

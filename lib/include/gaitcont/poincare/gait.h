@@ -15,6 +15,12 @@ struct GaitOptions {
   FixedPointOptions fixed_point;
   bool floquet_fd = false;    // multipliers by finite differences
   bool floquet_exact = true;  // multipliers from the variational equations
+  // The gait's step walked once more from z* with the model's invariant tracked and the
+  // monitor's minimum located on the dense output (GaitFigures::invariant_drift and
+  // monitor_min). Off, the solver's own last step from z* is the record, one map fewer (a
+  // scan, which reports neither): the same figures otherwise, invariant_drift 0 and
+  // monitor_min the smallest value at the integrator's steps.
+  bool record_extras = true;
 };
 
 // The figures of a periodic gait (units of the model; seed walker in SI).
