@@ -5,13 +5,11 @@
 
 #include <cmath>
 
+#include "gaitcont/common/csv_number.h"
+
 namespace gaitcont {
 
 namespace {
-
-// Finite numbers in the shortest form that reads back to the same double; anything else as
-// an empty field.
-std::string Num(double v) { return std::isfinite(v) ? fmt::format("{}", v) : ""; }
 
 // RFC 4180 quoting where a field needs it.
 std::string Quote(const std::string& s) {
@@ -43,28 +41,29 @@ std::string CsvRow(int index, const BranchSummary& b, const Row& r, int n) {
   std::string for_param, for_value;
   if (!b.settings.empty()) {
     for_param = b.settings.front().first;
-    for_value = Num(b.settings.front().second);
+    for_value = CsvNumber(b.settings.front().second);
   }
   std::string out = fmt::format("{},{},{},{},{},{},{},{}", index, Quote(b.label), for_param,
-                                for_value, b.period, b.parameter, Num(r.value), r.event);
+                                for_value, b.period, b.parameter, CsvNumber(r.value), r.event);
   if (r.has_gait) {
     const GaitFigures& f = *r.figures;
-    out += fmt::format(",{},{},{},{},{},{}", Num(f.speed), Num(f.period), Num(f.step_length),
-                       Num(f.specific_resistance), Num(r.max_abs), r.stable ? 1 : 0);
+    out += fmt::format(",{},{},{},{},{},{}", CsvNumber(f.speed), CsvNumber(f.period),
+                       CsvNumber(f.step_length), CsvNumber(f.specific_resistance),
+                       CsvNumber(r.max_abs), r.stable ? 1 : 0);
     // (fmt::format rather than "," + std::string: g++ 12 warns falsely, -Wrestrict)
-    for (int i = 0; i < n; ++i) out += fmt::format(",{}", Num((*r.z)[i]));
+    for (int i = 0; i < n; ++i) out += fmt::format(",{}", CsvNumber((*r.z)[i]));
     for (int i = 0; i < n; ++i) {
       const bool have = i < static_cast<int>(r.multipliers->size());
-      out += fmt::format(",{},{}", have ? Num((*r.multipliers)[i].re) : std::string(),
-                         have ? Num((*r.multipliers)[i].im) : std::string());
+      out += fmt::format(",{},{}", have ? CsvNumber((*r.multipliers)[i].re) : std::string(),
+                         have ? CsvNumber((*r.multipliers)[i].im) : std::string());
     }
-    out += fmt::format(",{}", Num(f.monitor_min));
+    out += fmt::format(",{}", CsvNumber(f.monitor_min));
   } else {
     out += ",,,,,,";
     for (int i = 0; i < 3 * n + 1; ++i) out += ",";
   }
-  out += fmt::format(",{},{},{},{},{}\n", Num(r.residual), Num(r.arclength), Num(r.bracket),
-                     r.termination, Quote(r.message));
+  out += fmt::format(",{},{},{},{},{}\n", CsvNumber(r.residual), CsvNumber(r.arclength),
+                     CsvNumber(r.bracket), r.termination, Quote(r.message));
   return out;
 }
 

@@ -8,16 +8,13 @@
 #include <optional>
 #include <stdexcept>
 
-#include "gaitcont/common/demand.h"
+#include "gaitcont/common/csv_number.h"
 #include "gaitcont/common/interrupt.h"
 #include "gaitcont/continuation/gait_finder.h"
 
 namespace gaitcont {
 
 namespace {
-
-// Numbers round-trip (continuation/branch_output.cc's convention); no value, no text.
-std::string Num(double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string(); }
 
 std::vector<std::pair<std::string, double>> Settings(const Grid& grid,
                                                      const std::vector<double>& x) {
@@ -150,33 +147,12 @@ ScanSetup::ScanSetup(const ReturnMap& map, const ScanOptions& options)
   z_star_ = gr.fixed_point.z;
 }
 
-std::string ScanSetup::Header() const {
-  std::string h = "index";
-  for (const auto& a : grid().axes) {
-    h += ',';
-    h += a.name;
-  }
-  if (options_.kind == ScanKind::kGait) {
-    h += ",status,speed,period,step_length,max_multiplier_abs,stable";
-    for (const auto& n : map_->section_names()) {
-      h += ',';
-      h += n;
-    }
-    h += ",residual,iterations,warm_start,found_by,branch_switch";
-    if (options_.all_gaits) h += ",gaits,other_gaits";
-  } else {
-    h += ",status,steps,distance";
-  }
-  h += '\n';
-  return h;
-}
-
 std::string ScanSetup::Signature() const {
   const ReturnMap& m = *map_;
   std::string s = fmt::format("kind={}\nmodel={}\ngrid={}\n", ToString(options_.kind),
                               m.model_name(), grid().Spec());
   for (const auto& p : m.parameter_info())
-    s += fmt::format("{}={}\n", p.name, Num(m.GetParameter(p.name)));
+    s += fmt::format("{}={}\n", p.name, CsvNumber(m.GetParameter(p.name)));
   for (const auto& c : m.choice_info()) s += fmt::format("{}={}\n", c.name, m.GetChoice(c.name));
   const IntegratorOptions& io = m.integrator();
   s += fmt::format("integrator={} rtol={} atol={} max_time={} event_tol={}", ToString(io.method),
@@ -187,7 +163,7 @@ std::string ScanSetup::Signature() const {
   // another step control is resumed into this one.
   if (!io.sensitivity_error_control) s += " sensitivity_error_control=0";
   if (io.method == IntegrationMethod::kDop853) s += " step_control=predictive";
-  s += " record=solver_step";
+  s += " record=solver_step predictor=quadratic";
   s += '\n';
   const FixedPointOptions& f = options_.gait.fixed_point;
   s += fmt::format(
@@ -205,7 +181,7 @@ std::string ScanSetup::Signature() const {
 
 std::uint64_t ScanSetup::SignatureHash() const { return Fnv1a64(Signature()); }
 
-bool ScanSetup::WarmStart(ReturnMap* work, const ScanPoint& previous, const ScanPoint* before,
+bool ScanSetup::WarmStart(ReturnMap* work, const ScanPoint& previous, Behind behind,
                           GaitResult* out, ScanPoint* p) const {
   // Newton from the previous cell's gait, Broyden from its exact DP
   // (FixedPointOptions::initial_jacobian).
@@ -216,16 +192,27 @@ bool ScanSetup::WarmStart(ReturnMap* work, const ScanPoint& previous, const Scan
   go.fixed_point.initial_guess = previous.z;
   if (has_dp(previous)) go.fixed_point.initial_jacobian = previous.dp;
   GaitResult g;
-  if (before != nullptr) {
-    // The secant through the two cells before: z* and DP predicted to second order in the
-    // grid spacing, where the previous cell's are first order (3.9 maps a cell instead of 6).
-    GaitOptions secant = go;
-    secant.fixed_point.initial_guess = SectionVector(2.0 * previous.z - before->z);
-    if (has_dp(previous) && has_dp(*before))
-      secant.fixed_point.initial_jacobian = SectionMatrix(2.0 * previous.dp - before->dp);
-    g = SolveGait(*work, secant);
+  if (const ScanPoint* b1 = behind.one) {
+    // z* and DP extrapolated along the line, equally spaced cells: through two (the secant)
+    // to second order in the grid spacing, through three (the quadratic) to third, where the
+    // previous cell's are first order. Maps a cell on the 61 x 51 psi x R map: 6 from the
+    // previous cell, 3.9 from the secant, 3.0 from the quadratic (docs/performance.md).
+    const ScanPoint* b2 = behind.two;
+    GaitOptions predicted = go;
+    if (b2 != nullptr) {
+      predicted.fixed_point.initial_guess = SectionVector(3.0 * previous.z - 3.0 * b1->z + b2->z);
+    } else {
+      predicted.fixed_point.initial_guess = SectionVector(2.0 * previous.z - b1->z);
+    }
+    if (b2 != nullptr && has_dp(previous) && has_dp(*b1) && has_dp(*b2)) {
+      predicted.fixed_point.initial_jacobian =
+          SectionMatrix(3.0 * previous.dp - 3.0 * b1->dp + b2->dp);
+    } else if (has_dp(previous) && has_dp(*b1)) {
+      predicted.fixed_point.initial_jacobian = SectionMatrix(2.0 * previous.dp - b1->dp);
+    }
+    g = SolveGait(*work, predicted);
   }
-  if (before == nullptr || GaitFailure(g) != "ok") g = SolveGait(*work, go);
+  if (behind.one == nullptr || GaitFailure(g) != "ok") g = SolveGait(*work, go);
   p->warm_start = GaitFailure(g) == "ok";
   if (!p->warm_start) return false;
   // Newton from a neighbour can land on another gait where two coexist (near a fold): a
@@ -256,12 +243,12 @@ bool ScanSetup::WarmStart(ReturnMap* work, const ScanPoint& previous, const Scan
 }
 
 ScanPoint ScanSetup::SolveGaitPoint(ReturnMap* work, long index, const ScanPoint* previous,
-                                    const ScanPoint* before, bool* interrupted) const {
+                                    Behind behind, bool* interrupted) const {
   ScanPoint p;
   if (!StartCell(grid(), work, index, &p)) return p;
   const bool have_previous = previous != nullptr && previous->ok() && options_.warm_start;
   GaitResult g;
-  const bool solved = have_previous && WarmStart(work, *previous, before, &g, &p);
+  const bool solved = have_previous && WarmStart(work, *previous, behind, &g, &p);
   if (!solved) {
     // Cold, first pass: walking from the model's default start (and the multi-start). The
     // homotopies come in the second pass (FollowToPoint), from the nearest solved cell.
@@ -291,8 +278,8 @@ ScanPoint ScanSetup::SolveGaitPoint(ReturnMap* work, long index, const ScanPoint
       if (have && (f->fixed_point.z - g.fixed_point.z).lpNorm<Eigen::Infinity>() < 1e-7) continue;
       ++p.gaits;
       p.other_gaits +=
-          fmt::format("{}{}/{}/{}", p.other_gaits.empty() ? "" : ";", Num(f->figures.speed),
-                      Num(f->max_multiplier_abs()), f->stable() ? 1 : 0);
+          fmt::format("{}{}/{}/{}", p.other_gaits.empty() ? "" : ";", CsvNumber(f->figures.speed),
+                      CsvNumber(f->max_multiplier_abs()), f->stable() ? 1 : 0);
     }
     if (!have && all.converged) g = all;  // the finder's first gait is the cell's
   }
@@ -359,12 +346,18 @@ std::vector<ScanPoint> ScanSetup::SolveGaitLine(ReturnMap* work, long line,
   out.reserve(n);
   std::optional<ScanPoint> previous;  // the line's last solved cell
   for (int i = 0; i < n; ++i) {
-    // The secant through the two cells before this one: when both have gaits, the second
-    // reached from the first by Newton (the same branch). `out` is reserved: no reallocation.
-    const bool secant = i >= 2 && out[i - 1].ok() && out[i - 2].ok() && out[i - 1].warm_start &&
-                        !out[i - 1].branch_switch;
-    out.push_back(SolveGaitPoint(work, line * n + i, previous ? &*previous : nullptr,
-                                 secant ? &out[i - 2] : nullptr, interrupted));
+    // The cells behind this one extrapolated from: those with gaits, each reached from the
+    // one before it by Newton (the same branch). `out` is reserved: no reallocation.
+    const auto same_branch = [&](int k) {
+      return out[k].ok() && out[k - 1].ok() && out[k].warm_start && !out[k].branch_switch;
+    };
+    Behind behind;
+    if (i >= 2 && same_branch(i - 1)) {
+      behind.one = &out[i - 2];
+      if (i >= 3 && same_branch(i - 2)) behind.two = &out[i - 3];
+    }
+    out.push_back(
+        SolveGaitPoint(work, line * n + i, previous ? &*previous : nullptr, behind, interrupted));
     if (*interrupted) return {};
     if (out.back().ok()) previous = out.back();
   }
@@ -404,7 +397,7 @@ std::vector<ScanPoint> ScanSetup::SolveGaitLine(ReturnMap* work, long line,
     bool warm = false;
     if (best_source >= 0 && StartCell(grid(), work, line * n + best, &p)) {
       GaitResult g;
-      if (WarmStart(work, out[best_source], nullptr, &g, &p)) {
+      if (WarmStart(work, out[best_source], {}, &g, &p)) {
         FinishCell(g, &out[best_source], &p);
         warm = p.ok();
       }
@@ -440,55 +433,6 @@ std::vector<ScanPoint> ScanSetup::SolveLine(ReturnMap* work, long line, bool* in
     if (*interrupted) return {};
   }
   return out;
-}
-
-std::string ScanSetup::LineCsv(const std::vector<ScanPoint>& points) const {
-  std::string s;
-  const int dim = map_->dim();
-  for (const auto& p : points) {
-    s += fmt::format("{}", p.index);
-    for (double c : p.coordinates) {
-      s += ',';
-      s += Num(c);
-    }
-    s += ',';
-    s += p.status;
-    if (options_.kind == ScanKind::kGait) {
-      if (p.ok()) {
-        s += fmt::format(",{},{},{},{},{}", Num(p.figures.speed), Num(p.figures.period),
-                         Num(p.figures.step_length), Num(p.max_multiplier_abs), p.stable ? 1 : 0);
-        for (int i = 0; i < dim; ++i) {
-          s += ',';
-          s += Num(p.z[i]);
-        }
-        s += fmt::format(",{},{},{},{},{}", Num(p.residual), p.iterations, p.warm_start ? 1 : 0,
-                         p.found_by, p.branch_switch ? 1 : 0);
-        if (options_.all_gaits) s += fmt::format(",{},{}", p.gaits, p.other_gaits);
-      } else {
-        s += ",,,,,";
-        for (int i = 0; i < dim; ++i) s += ",";
-        s +=
-            fmt::format(",,{},{},,{}", p.iterations, p.warm_start ? 1 : 0, p.branch_switch ? 1 : 0);
-        if (options_.all_gaits) s += fmt::format(",{},{}", p.gaits, p.other_gaits);
-      }
-    } else {
-      s += fmt::format(",{},{}", p.ok() ? fmt::format("{}", p.steps) : std::string(),
-                       Num(p.distance));
-    }
-    s += "\n";
-  }
-  return s;
-}
-
-std::string ScanSetup::Csv(const std::map<long, std::string>& lines) const {
-  std::string s = Header();
-  const long n = grid().lines();
-  for (long k = 0; k < n; ++k) {
-    const auto it = lines.find(k);
-    GAITCONT_DEMAND(it != lines.end(), fmt::format("scan CSV: line {} is missing", k));
-    s += it->second;
-  }
-  return s;
 }
 
 }  // namespace gaitcont

@@ -78,17 +78,23 @@ class ScanSetup {
   std::string Csv(const std::map<long, std::string>& lines) const;
 
  private:
+  // The solved cells behind `previous` on its line, each one grid step further and reached
+  // from the next farther one by Newton (one branch): what z* and DP are extrapolated from.
+  struct Behind {
+    const ScanPoint* one = nullptr;  // the cell before `previous`
+    const ScanPoint* two = nullptr;  // the cell before `one` (only with `one`)
+  };
   // Newton (Broyden from its DP) from the solved cell `previous`, with `work` at the cell's
   // parameters; a change of stability or a jump of z* checked by homotopy from `previous`.
-  // With `before` (the solved cell before `previous`, one grid step further on the same
-  // line and branch), first from the secant through the two, then from `previous` alone if
-  // that fails. Sets p's warm_start, found_by and branch_switch; true with the gait in `out`.
-  bool WarmStart(ReturnMap* work, const ScanPoint& previous, const ScanPoint* before,
-                 GaitResult* out, ScanPoint* p) const;
-  // First pass of a line: Newton from the previous solved cell (`before`: see WarmStart),
+  // With cells `behind`, first from z* and DP extrapolated through them and `previous`, then
+  // from `previous` alone if that fails. Sets p's warm_start, found_by and branch_switch; true
+  // with the gait in `out`.
+  bool WarmStart(ReturnMap* work, const ScanPoint& previous, Behind behind, GaitResult* out,
+                 ScanPoint* p) const;
+  // First pass of a line: Newton from the previous solved cell (`behind`: see WarmStart),
   // else walking (cheap).
-  ScanPoint SolveGaitPoint(ReturnMap* work, long index, const ScanPoint* previous,
-                           const ScanPoint* before, bool* interrupted) const;
+  ScanPoint SolveGaitPoint(ReturnMap* work, long index, const ScanPoint* previous, Behind behind,
+                           bool* interrupted) const;
   // Second pass, where Newton from `source` fails: the solved cell `source` of the line
   // followed to cell `index` by homotopy;
   // with no source, the gait finder from the model's references. `end_located` is set when
