@@ -424,7 +424,8 @@ of gaitcont.BranchEvent: event, value, bracket, located, after_point, z, speed, 
 step_length, specific_resistance, alpha, monitor_min, multipliers, multipliers_abs, stable,
 critical, critical_abs, test_value (bifurcations), termination, outcome (ends), message);
 termination, message, backward_termination, backward_message, start_converged,
-start_message, map_evaluations, jacobian_evaluations, rejected_steps, seconds, usable,
+start_message, map_evaluations, jacobian_evaluations, start_search_evaluations (the gait
+finder's, with or without DP, in the search for the start), rejected_steps, seconds, usable,
 brief / report (BriefReport / FullReport).
 )doc");
 }

@@ -297,6 +297,12 @@ TEST(ContinueCli, NoGaitAtTheStartExitsThree) {
   EXPECT_NE(r.out.find("no gait to start from"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("nan"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("after 0 iterations"), std::string::npos) << r.out;
+  // The gait finder's search for the start is counted: "0 of P, 0 of P with DP, N in the
+  // search for the start".
+  const std::size_t at = r.out.find(" in the search for the start");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  const std::size_t comma = r.out.rfind(", ", at);
+  EXPECT_GT(std::stol(r.out.substr(comma + 2, at - comma - 2)), 0) << r.out;
 }
 
 TEST(StudyCli, Fig10MakesAMissingOutputDirectory) {

@@ -24,7 +24,8 @@ def assert_branch_equals_json(b, jb, section):
     assert b.start_converged == jb["start_solve"]["converged"]
     assert b.start_message == jb["start_solve"]["message"]
     for key in ("termination", "message", "backward_termination", "backward_message",
-                "map_evaluations", "jacobian_evaluations", "rejected_steps"):
+                "map_evaluations", "jacobian_evaluations", "start_search_evaluations",
+                "rejected_steps"):
         assert getattr(b, key) == jb[key], key
     n = len(jb["points"])
     assert b.points.shape == (n, 14) and b.z.shape == (n, len(section))
@@ -87,6 +88,9 @@ def test_family_equals_the_command_line(run_cli):
     assert [b.label for b in c] == ["phi=0.01", "phi=0"]
     assert c[0].termination == "stop_event" and c[0].usable
     assert not c.usable and not c[1].usable and c[1].termination == "start_failed"
+    # The search for a start that is not there costs maps too, and they are counted.
+    assert c[1].map_evaluations == c[1].jacobian_evaluations == 0
+    assert c[1].start_search_evaluations > 0 and c[0].start_search_evaluations > 0
     assert c[1].points.shape == (0, 14) and c[1].z.shape == (0, 3)
     assert c.params == j["parameters"] and c.section == j["section"]
     assert "continuation of model torso_biped in psi" in c.report

@@ -136,8 +136,12 @@ std::string BranchSummary::FullReport() const {
                      message.empty() ? "" : ": " + message);
   out += fmt::format("  toward from   {}{}\n", ToString(backward_termination),
                      backward_message.empty() ? "" : ": " + backward_message);
-  out += fmt::format("  evaluations   {} of P, {} of P with DP; {:.3f} s\n", map_evaluations,
-                     jacobian_evaluations, seconds);
+  out += fmt::format("  evaluations   {} of P, {} of P with DP{}; {:.3f} s\n", map_evaluations,
+                     jacobian_evaluations,
+                     start_search_evaluations > 0
+                         ? fmt::format(", {} in the search for the start", start_search_evaluations)
+                         : "",
+                     seconds);
   return out;
 }
 

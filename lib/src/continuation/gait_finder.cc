@@ -416,6 +416,17 @@ double DefaultBranchStart(const ReturnMap& map, const std::string& parameter, do
   return std::clamp(own, std::min(from, to), std::max(from, to));
 }
 
+StartSearch StartSearchOf(const GaitResult& result) {
+  StartSearch s;
+  if (result.converged) {
+    s.z = result.fixed_point.z;
+  } else {
+    s.why = result.fixed_point.message;
+  }
+  s.map_evaluations = result.fixed_point.map_evaluations;
+  return s;
+}
+
 void UseGaitFinder(const ReturnMap& map, const ContinuationOptions& options,
                    const std::optional<SectionVector>& guess, std::vector<BranchJob>* jobs) {
   auto base = map.Clone();
@@ -435,14 +446,10 @@ void UseGaitFinder(const ReturnMap& map, const ContinuationOptions& options,
     source = std::move(src);
   }
   for (auto& job : *jobs) {
-    job.find_start = [fo, source](const ReturnMap& m,
-                                  std::string* failure) -> std::optional<SectionVector> {
+    job.find_start = [fo, source](const ReturnMap& m) {
       GaitFinderOptions f = fo;
       f.source = source;
-      const GaitResult g = FindGait(m, f);
-      if (g.converged) return g.fixed_point.z;
-      *failure = g.fixed_point.message;
-      return std::nullopt;
+      return StartSearchOf(FindGait(m, f));
     };
   }
 }

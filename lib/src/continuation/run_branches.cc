@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -70,19 +71,20 @@ std::vector<BranchSummary> RunBranches(
         if (progress) progress(p);
       };
     }
-    std::string start_failure;
-    bool start_found = true;
+    StartSearch search;
+    const auto t0 = std::chrono::steady_clock::now();
     if (job.find_start) {
       auto at = m->Clone();
       at->SetParameter(o.parameter, std::isnan(o.start) ? o.from : o.start);
-      const std::optional<SectionVector> z = job.find_start(*at, &start_failure);
-      if (z) {
-        o.start_solver.initial_guess = *z;
-      } else {
-        start_found = false;
-      }
+      search = job.find_start(*at);
+      if (search.z) o.start_solver.initial_guess = *search.z;
     }
-    BranchSummary b = start_found ? ContinueBranch(*m, o) : NoStart(o, start_failure);
+    const bool start_found = !job.find_start || search.z.has_value();
+    BranchSummary b = start_found ? ContinueBranch(*m, o) : NoStart(o, search.why);
+    b.start_search_evaluations = search.map_evaluations;
+    if (job.find_start) {
+      b.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
     b.settings = job.settings;
     results[i].push_back(std::move(b));
     if (!job.switch_period_doubling) return;

@@ -70,6 +70,7 @@ void to_json(OrderedJson& j, const BranchSummary& b) {
   j["events"] = b.events;
   j["map_evaluations"] = b.map_evaluations;
   j["jacobian_evaluations"] = b.jacobian_evaluations;
+  j["start_search_evaluations"] = b.start_search_evaluations;
   j["rejected_steps"] = b.rejected_steps;  // (no timings: the file is reproducible)
 }
 

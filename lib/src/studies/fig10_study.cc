@@ -205,15 +205,11 @@ Fig10Study RunFig10Study(const Fig10Options& options) {
       if (!o.start_solver.initial_guess) {
         // No start from Table I's R branch: the gait finder (homotopy from the references,
         // walking, multi-start).
-        job.find_start = [](const ReturnMap& m,
-                            std::string* reason) -> std::optional<SectionVector> {
+        job.find_start = [](const ReturnMap& m) {
           GaitFinderOptions fo;
           fo.gait.fixed_point = ContinuationOptions::DefaultStartSolver();
           fo.gait.floquet_exact = fo.gait.floquet_fd = false;
-          const GaitResult g = FindGait(m, fo);
-          if (g.converged) return g.fixed_point.z;
-          *reason = g.fixed_point.message;
-          return std::nullopt;
+          return StartSearchOf(FindGait(m, fo));
         };
       }
       jobs.push_back(std::move(job));

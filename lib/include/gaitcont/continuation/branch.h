@@ -206,8 +206,11 @@ struct [[nodiscard]] BranchSummary {
 
   long map_evaluations = 0;       // evaluations of P without the Jacobian
   long jacobian_evaluations = 0;  // evaluations of P with DP
+  // Evaluations of P, with or without DP, that the search for the start's gait took
+  // (BranchJob::find_start), not counted above: the gait finder's, found or not.
+  long start_search_evaluations = 0;
   int rejected_steps = 0;
-  double seconds = 0.0;
+  double seconds = 0.0;  // wall time, the search for the start included
 
   // A branch with at least one point (the start was found).
   bool IsSolutionUsable() const { return !points.empty(); }
@@ -237,6 +240,13 @@ BranchSummary ContinueBranch(const ReturnMap& map, const ContinuationOptions& op
 BranchSummary ContinuePeriodDoubled(const ReturnMap& map, const BranchEvent& event,
                                     const ContinuationOptions& options);
 
+// What the search for a branch's first gait found (BranchJob::find_start).
+struct StartSearch {
+  std::optional<SectionVector> z;  // the gait's fixed point; none found: empty
+  std::string why;                 // without z: why there is none
+  long map_evaluations = 0;        // evaluations of P, with or without DP, the search took
+};
+
 // One branch of a family: parameters set on a clone of the map, then a continuation.
 struct BranchJob {
   std::string label;
@@ -246,8 +256,9 @@ struct BranchJob {
   bool switch_period_doubling = false;
   // Finds the first gait on the job's map (settings applied, the continued parameter at the
   // start): its fixed point becomes the start solver's guess, or, when it finds none, the
-  // branch has no start and `why` says why. Empty: the start solver's own start.
-  std::function<std::optional<SectionVector>(const ReturnMap& map, std::string* why)> find_start;
+  // branch has no start and the search's `why` says why; its evaluations are the branch's
+  // start_search_evaluations. Empty: the start solver's own start.
+  std::function<StartSearch(const ReturnMap& map)> find_start;
 };
 
 // Runs the jobs on `threads` threads (0: the machine's cores), each on its own clone of

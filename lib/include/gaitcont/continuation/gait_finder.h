@@ -97,6 +97,10 @@ std::string GaitSearchSummary(const GaitResult& result);
 double DefaultBranchStart(const ReturnMap& map, const std::string& parameter, double from,
                           double to);
 
+// A branch's start search (BranchJob::find_start) from the gait finder's result: its fixed
+// point when it found a gait, else why not; the finder's evaluations of P either way.
+StartSearch StartSearchOf(const GaitResult& result);
+
 // Gives every job the gait finder as its find_start (`gaitcont continue` and Python's
 // continue_/branch): the base gait (`map` with the continued parameter at options.start,
 // found from `guess` or by the finder) is solved once here, and each job's first gait is
