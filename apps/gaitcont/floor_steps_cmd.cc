@@ -14,6 +14,7 @@ namespace gaitcont::cli {
 namespace {
 
 std::string Line(const char* what, const FloorStepLimit& l, const FloorStepLimitOptions& o) {
+  if (!l.ok) return fmt::format("{:<10} no limit: {}\n", what, l.failure);
   if (!l.bracketed) {
     return fmt::format(
         "{:<10} at least {:.6g} (recovered from --max-height itself, in {} "
@@ -53,7 +54,9 @@ Command AddFloorStepsCommand(CLI::App& app) {
   sub->add_option("--json", args->json, "Write the result as JSON");
   sub->footer(
       "A floor-height change needs the model's floor-height hook (torso_biped, kneed_walker\n"
-      "and rimless_wheel have it). Exit status: 0 both limits, 3 no gait, 2 bad input.");
+      "and rimless_wheel have it). Exit status: 0 both limits, 3 no gait, an unstable gait\n"
+      "(nothing measured) or a direction without a limit (no height tried was recovered\n"
+      "from: the reason printed), 2 bad input.");
   return {sub, [args, sub]() {
             const Args& a = *args;
             CheckFiles(*sub, {{"--json", a.json, FileUse::kOutput},
@@ -74,6 +77,19 @@ Command AddFloorStepsCommand(CLI::App& app) {
             }
             const GaitResult g = FindAnalysisGait(*map, a.guess, "floor-steps");
             if (!g.converged) return kExitNumericalFailure;
+            if (!g.stable()) {
+              // A disturbance of an unstable gait grows: no height is recovered from.
+              const FloquetResult* f = g.floquet();
+              std::cout << (f != nullptr && f->ok
+                                ? fmt::format("floor-steps: the gait is not stable (max "
+                                              "|multiplier| = {:.9g}): a walk disturbed from it "
+                                              "does not come back, no floor-step limits\n",
+                                              f->max_abs)
+                                : fmt::format("floor-steps: the gait's multipliers are not "
+                                              "known ({}): no floor-step limits\n",
+                                              f != nullptr ? f->message : "not computed"));
+              return kExitNumericalFailure;
+            }
             const FloorStepLimits l = LargestFloorSteps(*map, g.fixed_point.z, a.o);
             ThrowIfInterrupted();
             std::cout << fmt::format(
@@ -85,7 +101,7 @@ Command AddFloorStepsCommand(CLI::App& app) {
             if (!a.json.empty()) {
               WriteFileAtomically(a.json, FloorStepsJson(*map, g.fixed_point.z, a.o, l));
             }
-            return kExitOk;
+            return l.ok() ? kExitOk : kExitNumericalFailure;
           }};
 }
 

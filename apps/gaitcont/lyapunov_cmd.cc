@@ -40,8 +40,10 @@ Command AddLyapunovCommand(CLI::App& app) {
   sub->add_option("--json", args->json, "Write the result as JSON");
   sub->add_flag("--quiet", args->quiet, "No progress on stderr");
   sub->footer(
-      "Exit status: 0 the exponents, 3 the walk failed (fall, singularity: the step and its\n"
-      "outcome printed), 2 bad input. Ctrl-C stops it (exit 130, nothing written).");
+      "A direction the Jacobian maps to zero (to round-off) has the exponent -inf (JSON: null,\n"
+      "counted in zero_directions). Exit status: 0 the exponents, 3 the walk failed (fall,\n"
+      "singularity: the step and its outcome printed), 2 bad input. Ctrl-C stops it (exit\n"
+      "130, nothing written).");
   return {sub, [args, sub]() {
             const Args& a = *args;
             CheckFiles(*sub, {{"--json", a.json, FileUse::kOutput},
@@ -76,8 +78,12 @@ Command AddLyapunovCommand(CLI::App& app) {
               std::cout << "exponents (per step, natural log; exp = the multipliers' moduli "
                            "on a periodic gait)\n";
               for (double e : l.exponents) {
-                std::cout << fmt::format("  {:+.12f}   exp = {:.12f}\n", e, std::exp(e));
+                std::cout << (std::isfinite(e)
+                                  ? fmt::format("  {:+.12f}   exp = {:.12f}\n", e, std::exp(e))
+                                  : fmt::format("  {:<15}   exp = 0 (a direction mapped to zero)\n",
+                                                "-inf"));
               }
+              if (!l.note.empty()) std::cout << fmt::format("note      {}\n", l.note);
               std::cout << fmt::format("largest   {:+.12f} ({})\n", l.largest(),
                                        l.largest() < 0 ? "the walk contracts onto its attractor"
                                                        : "not negative: no contraction (chaos "

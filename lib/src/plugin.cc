@@ -36,7 +36,10 @@ std::set<std::pair<const ModelRegistry*, void*>>& Loaded() {
 
 }  // namespace
 
-const char* PluginAbi() { return GAITCONT_PLUGIN_ABI; }
+const char* PluginAbi() {
+  static const std::string abi = internal::PluginAbiText();
+  return abi.c_str();
+}
 
 std::vector<std::string> LoadPlugin(const std::string& path, ModelRegistry& registry) {
   if (path.empty()) throw std::invalid_argument("plugin: the path must not be empty");

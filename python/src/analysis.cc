@@ -124,7 +124,8 @@ found.
             RunInterruptible<LyapunovResult>([&] { return LyapunovExponents(map, z0, o); });
         py::dict d = Header(map);
         Merge(&d, OrderedJson(l));
-        d["exponents"] = Array(l.exponents);
+        d["exponents"] = Array(l.exponents);    // -inf where the JSON has null
+        if (l.ok) d["largest"] = l.largest();   // -inf when every direction is mapped to zero
         if (l.ok) d["z_end"] = Array(l.z_end);  // an array where the JSON has a list
         d["start"] = Array(z0);
         d["transient"] = transient;
@@ -137,7 +138,9 @@ found.
 Lyapunov exponents of the return map along a walk from `initial` (default: the model's start),
 by the QR method with the exact Jacobians, as `gaitcont lyapunov`: `transient` steps walked,
 then `steps` counted. Returns a gaitcont.Lyapunov: ok, message, exponents (numpy, largest
-first, per step), largest, steps, z_end, map_evaluations.
+first, per step; -inf for a direction the Jacobian maps to zero), largest, zero_directions
+(how many exponents are -inf), note (which, from which step), steps, z_end,
+map_evaluations.
 )doc");
 
   m.def(
@@ -223,10 +226,22 @@ first_period_doubling (None when none is seen).
               "model: {} declares no floor-height hook (SwingFootHeight)", map.model_name()));
         }
         const GaitResult g = FindGaitOrThrow(map, guess);
+        if (!g.stable()) {
+          // As the command: a disturbance of an unstable gait grows, there is no limit.
+          const FloquetResult* f = g.floquet();
+          throw std::runtime_error(
+              f != nullptr && f->ok
+                  ? fmt::format("the gait is not stable (max |multiplier| = {:.9g}): a walk "
+                                "disturbed from it does not come back",
+                                f->max_abs)
+                  : fmt::format("the gait's multipliers are not known ({})",
+                                f != nullptr ? f->message : "not computed"));
+        }
         const FloorStepLimits l = RunInterruptible<FloorStepLimits>(
             [&] { return LargestFloorSteps(map, g.fixed_point.z, o); });
         py::dict d = Header(map);
         d["fixed_point"] = Array(g.fixed_point.z);
+        d["ok"] = l.ok();
         d["step_down"] = ToPython(OrderedJson(l.down));
         d["step_up"] = ToPython(OrderedJson(l.up));
         d["walks"] = l.walks;
@@ -239,9 +254,11 @@ first_period_doubling (None when none is seen).
       py::arg("recovery_tolerance") = FloorStepLimitOptions{}.recovery_tolerance,
       R"doc(
 The largest single step down and step up of the floor the gait recovers from, as `gaitcont
-floor-steps`. Returns a gaitcont.FloorSteps: fixed_point, step_down / step_up ({height,
-bracketed, failed_height, failure, recovery_steps}), walks. RuntimeError when no gait is
-found (there is none to disturb).
+floor-steps`. Returns a gaitcont.FloorSteps: fixed_point, ok (a limit in both directions),
+step_down / step_up ({ok, height, bracketed, failed_height, failure, recovery_steps}; height
+and recovery_steps None and the reason in failure when no height tried was recovered from),
+walks. RuntimeError when no gait is found (there is none to disturb) or the gait is not
+stable (a disturbance of it grows).
 )doc");
 }
 

@@ -118,6 +118,88 @@ TEST(AnalysisCliTest, OrbitCsvAndFloorSteps) {
   EXPECT_NE(r.out.find("step up"), std::string::npos) << r.out;
 }
 
+// floor-steps where there is no limit: an unstable gait is refused before any walk (exit 3,
+// no number that looks like a limit), and a direction where no height tried is recovered
+// from is a reported failure (exit 3; JSON: ok false, height null, the reason), never a limit
+// of 0 "back in 0 steps".
+TEST(AnalysisCliTest, FloorStepsWithoutALimitPrintNone) {
+  const std::string dir = TempDir("analysis_cli_floor_none");
+  const std::string compass = std::string(GAITCONT_DATA_DIR) + "/params/compass_gait.yaml";
+  auto r = RunCliArgs({"floor-steps", "--params", compass, "--set", "gamma=0.08", "--json",
+                       dir + "/unstable.json"});
+  EXPECT_EQ(r.exit_code, 3) << r.out;
+  EXPECT_NE(r.out.find("not stable"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("step down"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("walks of up to"), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/unstable.json"));
+  // A recovery tolerance below the accuracy of z*: not even the undisturbed walk is back.
+  const std::string json = dir + "/tight.json";
+  r = RunCliArgs({"floor-steps", "--params", TableOneFile(), "--recovery-tolerance", "1e-14",
+                  "--max-height", "0.02", "--tolerance", "1e-3", "--recovery-steps", "30", "--json",
+                  json});
+  EXPECT_EQ(r.exit_code, 3) << r.out;
+  EXPECT_NE(r.out.find("step down  no limit: no height recovered from"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("step up    no limit: no height recovered from"), std::string::npos)
+      << r.out;
+  EXPECT_EQ(r.out.find("in 0 steps"), std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(ReadFile(json));
+  EXPECT_FALSE(j["ok"].get<bool>());
+  for (const char* side : {"step_down", "step_up"}) {
+    EXPECT_FALSE(j[side]["ok"].get<bool>()) << side;
+    EXPECT_TRUE(j[side]["height"].is_null()) << side;
+    EXPECT_TRUE(j[side]["recovery_steps"].is_null()) << side;
+    EXPECT_NE(j[side]["failure"].get<std::string>().find("undisturbed walk"), std::string::npos)
+        << j[side]["failure"];
+  }
+}
+
+// The simplest walker's structural zero multiplier: the exponent -inf (text "-inf", JSON null
+// with zero_directions and a note), the other two reported, exit 0.
+TEST(AnalysisCliTest, LyapunovOfAZeroMultiplierIsMinusInfinity) {
+  const std::string dir = TempDir("analysis_cli_lyapunov_zero");
+  const std::string json = dir + "/l.json";
+  const auto r = RunCliArgs({"lyapunov", "--model", "simplest_walker", "--quiet", "--json", json});
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("  -inf "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("directions mapped to zero"), std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(ReadFile(json))["lyapunov"];
+  ASSERT_TRUE(j["ok"].get<bool>());
+  ASSERT_EQ(j["exponents"].size(), 3u);
+  EXPECT_TRUE(j["exponents"][0].is_number());
+  EXPECT_TRUE(j["exponents"][1].is_number());
+  EXPECT_TRUE(j["exponents"][2].is_null());
+  EXPECT_EQ(j["zero_directions"].get<int>(), 1);
+  EXPECT_FALSE(j["note"].get<std::string>().empty());
+  // The walk settles on the stable gait (|mu| < 1): the largest exponent is negative.
+  EXPECT_LT(j["largest"].get<double>(), 0.0);
+}
+
+// orbit: period 1 then no period (chaos at 0.089 rad) is no period doubling; a grid where
+// every walk falls draws an empty figure saying so and exits 0 as a completed diagram.
+TEST(AnalysisCliTest, OrbitWithoutADoublingOrWithoutPoints) {
+  const std::string dir = TempDir("analysis_cli_orbit_none");
+  const std::string compass = std::string(GAITCONT_DATA_DIR) + "/params/compass_gait.yaml";
+  const std::string json = dir + "/pd.json";
+  auto r = RunCliArgs({"orbit", "--params", compass, "--param", "gamma", "--from", "0.07", "--to",
+                       "0.089", "--points", "2", "--transient", "1500", "--start",
+                       "-0.2989,1.1399,0.2164", "--quiet", "--json", json});
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("no period doubling seen on this grid"), std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(ReadFile(json))["orbit"];
+  EXPECT_TRUE(j["first_period_doubling"].is_null());
+  EXPECT_EQ(j["columns"][0]["period"].get<int>(), 1);
+  EXPECT_EQ(j["columns"][1]["period"].get<int>(), 0);
+  const std::string svg = dir + "/o.svg";
+  r = RunCliArgs({"orbit", "--params", compass,    "--param",   "gamma",       "--from", "0.07",
+                  "--to",  "0.08",     "--points", "3",         "--transient", "10",     "--keep",
+                  "4",     "--figure", svg,        "--threads", "1",           "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_EQ(r.out.find("invalid"), std::string::npos) << r.out;
+  ASSERT_TRUE(std::filesystem::is_regular_file(svg)) << r.out;
+  EXPECT_NE(ReadFile(svg).find("no value kept a walk"), std::string::npos);
+}
+
 // Ctrl-C: `timeout -s INT --preserve-status 0.5` delivers SIGINT after 0.5 s to a run that
 // needs minutes (an orbit diagram of 10^4 values, 10^7 Lyapunov steps); it exits 130 within a
 // few map evaluations and writes nothing.

@@ -58,6 +58,53 @@ TEST(LyapunovTest, AWalkFromElsewhereSettlesOnTheSameExponent) {
   EXPECT_LT((l.z_end - g.fixed_point.z).cwiseAbs().maxCoeff(), 1e-9);
 }
 
+// The simplest walker's post-strike state keeps phidot = (1 - cos 2 theta) thetadot, so DP
+// has a structural zero multiplier (model/simplest_walker.h): its exponent is -infinity, not
+// the average of log round-off (~ -36.7 per step over 100 steps, or a failure once a step's
+// R(2,2) comes out exactly 0), and the other two are those of the gait's complex pair
+// mu = -0.190 +- 0.558i (|mu| = 0.589). From z* the walk stays on the gait, and after one step
+// Q's first two columns span DP's range, the pair's invariant plane, where the area grows by
+// |mu|^2 per step whatever the frame: their sum is 2 log |mu| to round-off (measured 2e-11;
+// kAgreement claimed). Each alone is not: the frame turns with the pair, and how the area
+// growth splits between the two directions is a bounded sum over the walk divided by n
+// (measured 0.64 / n at n = 100, 0.37 / n at n = 1000); 1 / n is the bound asserted.
+TEST(LyapunovTest, ADirectionMappedToZeroHasTheExponentMinusInfinity) {
+  auto map = MakeReturnMap("simplest_walker");
+  const GaitResult g = SolveOrDie(*map);
+  const FloquetResult* fl = g.floquet();
+  ASSERT_NE(fl, nullptr);
+  ASSERT_EQ(fl->multipliers.size(), 3u);
+  ASSERT_LT(fl->multipliers[2].abs, 1e-12);  // the structural zero, to round-off
+  for (int steps : {100, 1000}) {
+    LyapunovOptions o;
+    o.transient = 40;
+    o.steps = steps;
+    const LyapunovResult l = LyapunovExponents(*map, g.fixed_point.z, o);
+    ASSERT_TRUE(l.ok) << l.message;
+    ASSERT_EQ(l.exponents.size(), 3u);
+    EXPECT_EQ(l.zero_directions, 1);
+    EXPECT_FALSE(l.note.empty());
+    EXPECT_TRUE(std::isinf(l.exponents[2]) && l.exponents[2] < 0) << l.exponents[2];
+    const double pair = std::log(fl->multipliers[0].abs) + std::log(fl->multipliers[1].abs);
+    std::printf("%d steps: %.12f %.12f, sum - 2 log|mu| = %.2e\n", steps, l.exponents[0],
+                l.exponents[1], l.exponents[0] + l.exponents[1] - pair);
+    EXPECT_NEAR(l.exponents[0] + l.exponents[1], pair, kAgreement);
+    EXPECT_NEAR(l.exponents[0], std::log(fl->multipliers[0].abs), 1.0 / steps);
+    EXPECT_NEAR(l.exponents[1], std::log(fl->multipliers[1].abs), 1.0 / steps);
+  }
+  // Table I has no zero multiplier (the smallest, 2.1e-4, is far above round-off): none.
+  auto table = TableOne();
+  const GaitResult t = SolveOrDie(*table);
+  LyapunovOptions o;
+  o.transient = 10;
+  o.steps = 20;
+  const LyapunovResult l = LyapunovExponents(*table, t.fixed_point.z, o);
+  ASSERT_TRUE(l.ok) << l.message;
+  EXPECT_EQ(l.zero_directions, 0);
+  EXPECT_TRUE(l.note.empty());
+  for (double e : l.exponents) EXPECT_TRUE(std::isfinite(e)) << e;
+}
+
 TEST(LyapunovTest, AFailedStepIsReportedNotAveraged) {
   auto map = TableOne();
   SectionVector z(3);

@@ -3,12 +3,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 
 #include "analysis/analysis_test_util.h"
 #include "gaitcont/analysis/orbit_diagram.h"
 #include "gaitcont/continuation/branch.h"
+#include "gaitcont/io/analysis_output.h"
 
 namespace gaitcont {
 namespace {
@@ -78,6 +82,91 @@ TEST(OrbitDiagramTest, CompassGaitFirstDoublingIsTheContinuationsFlip) {
     ASSERT_TRUE(c.ok) << c.value << ": " << c.message;
     EXPECT_EQ(c.period, c.value < flip ? 1 : 2) << c.value / kDeg;
   }
+}
+
+OrbitColumn ColumnOfPeriod(double value, int period, bool ok = true) {
+  OrbitColumn c;
+  c.value = value;
+  c.ok = ok;
+  c.period = period;
+  return c;
+}
+
+// Only period 1 followed by period 2 is a period doubling: no period (chaos, a walk not
+// settled), a longer period or a fall next to period 1 is not.
+TEST(OrbitDiagramTest, FirstPeriodDoublingIsPeriodOneToPeriodTwo) {
+  OrbitDiagram d;
+  d.columns = {ColumnOfPeriod(0.07, 1), ColumnOfPeriod(0.089, 0)};
+  EXPECT_FALSE(d.FirstPeriodDoubling().has_value());
+  d.columns = {ColumnOfPeriod(0.07, 1), ColumnOfPeriod(0.08, 4)};
+  EXPECT_FALSE(d.FirstPeriodDoubling().has_value());
+  d.columns = {ColumnOfPeriod(0.07, 1), ColumnOfPeriod(0.08, 0, false)};
+  EXPECT_FALSE(d.FirstPeriodDoubling().has_value());
+  // A period 2 after no period is not a doubling seen from period 1 either.
+  d.columns = {ColumnOfPeriod(0.07, 1), ColumnOfPeriod(0.075, 0), ColumnOfPeriod(0.08, 2)};
+  EXPECT_FALSE(d.FirstPeriodDoubling().has_value());
+  d.columns = {ColumnOfPeriod(0.07, 1), ColumnOfPeriod(0.075, 0), ColumnOfPeriod(0.08, 1),
+               ColumnOfPeriod(0.085, 2), ColumnOfPeriod(0.09, 4)};
+  ASSERT_TRUE(d.FirstPeriodDoubling().has_value());
+  EXPECT_EQ(*d.FirstPeriodDoubling(), 0.085);
+}
+
+// The compass gait at 4 deg (period 1, from near its gait) and at 0.089 rad (chaos: no
+// period in the kept states; docs/analysis.md): a change from period 1 to none, not a period
+// doubling.
+TEST(OrbitDiagramTest, PeriodOneThenChaosIsNoPeriodDoubling) {
+  auto map = CompassGait(0.07);
+  OrbitDiagramOptions o;
+  o.parameter = "gamma";
+  o.from = 0.07;
+  o.to = 0.089;
+  o.points = 2;
+  o.transient = 1500;
+  o.keep = 64;
+  SectionVector start(3);
+  start << -0.2989, 1.1399, 0.2164;  // the 4 deg gait, as docs/analysis.md starts the walks
+  o.start = start;
+  o.threads = 2;
+  const OrbitDiagram d = ComputeOrbitDiagram(*map, o);
+  ASSERT_EQ(d.columns.size(), 2u);
+  ASSERT_TRUE(d.columns[0].ok) << d.columns[0].message;
+  ASSERT_TRUE(d.columns[1].ok) << d.columns[1].message;
+  EXPECT_EQ(d.columns[0].period, 1);
+  EXPECT_EQ(d.columns[1].period, 0);
+  EXPECT_FALSE(d.FirstPeriodDoubling().has_value()) << *d.FirstPeriodDoubling();
+}
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A diagram whose every walk failed has no point: the figure is an empty frame over the grid
+// saying so (gnuplot would refuse to autoscale an empty plot: "x range is invalid").
+TEST(OrbitDiagramTest, TheFigureOfADiagramWithoutPointsSaysSo) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "gaitcont_orbit_figure_empty";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  auto map = CompassGait(0.07);
+  OrbitDiagram d;
+  d.parameter = "gamma";
+  for (double v : {0.07, 0.075, 0.08}) d.columns.push_back(ColumnOfPeriod(v, 0, false));
+  const std::string csv = (dir / "o.csv").string(), out = (dir / "o.svg").string();
+  { std::ofstream(csv) << OrbitDiagramCsv(*map, d); }
+  const std::vector<std::string> files =
+      RenderOrbitDiagram(csv, "gamma", "theta1", 5, out, "all falls", FigureOptions{});
+  ASSERT_EQ(files.size(), 2u);
+  ASSERT_TRUE(fs::is_regular_file(out));
+  EXPECT_NE(Slurp(out).find("no value kept a walk"), std::string::npos);
+  // The frame spans the grid, where the walks failed.
+  EXPECT_NE(Slurp(files[1]).find("set xrange [0.070000000000000007:0.080000000000000002]"),
+            std::string::npos)
+      << Slurp(files[1]);
+  EXPECT_FALSE(fs::exists(dir / "o.tmp.svg"));
+  fs::remove_all(dir);
 }
 
 TEST(OrbitDiagramTest, TheThreadCountDoesNotChangeTheDiagram) {

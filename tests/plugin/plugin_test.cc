@@ -45,6 +45,35 @@ TEST(ModelRegistry, RefusesANameTwice) {
               HasSubstr("already registered"));
 }
 
+// The example's walker with names that do not match its dimensions.
+struct FewSectionNames : own_model::CompassGait {
+  using CompassGait::CompassGait;
+  static constexpr const char* kName = "few_section_names";
+  static std::vector<std::string> SectionNames() { return {"theta"}; }
+};
+struct ShortTrajectoryRows : own_model::CompassGait {
+  using CompassGait::CompassGait;
+  static constexpr const char* kName = "short_trajectory_rows";
+  std::vector<double> TrajectoryRow(const State& x, double x_offset) const {
+    std::vector<double> row = CompassGait::TrajectoryRow(x, x_offset);
+    row.pop_back();
+    return row;
+  }
+};
+
+TEST(ModelRegistry, RefusesNamesThatDoNotMatchTheDimensions) {
+  ModelRegistry r;
+  EXPECT_THAT(MessageOf([&] { RegisterModel<FewSectionNames>(r, "x"); }),
+              HasSubstr("model few_section_names: SectionNames() has 1 names; kSectionDim is " +
+                        std::to_string(own_model::CompassGait::kSectionDim)));
+  const std::size_t columns = own_model::CompassGait::TrajectoryColumns().size();
+  EXPECT_THAT(
+      MessageOf([&] { RegisterModel<ShortTrajectoryRows>(r, "x"); }),
+      HasSubstr("model short_trajectory_rows: TrajectoryColumns() has " + std::to_string(columns) +
+                " names; TrajectoryRow() returns " + std::to_string(columns - 1) + " values"));
+  EXPECT_TRUE(r.Names().empty());
+}
+
 TEST(ModelRegistry, BuiltInsAreRegisteredAndNamedInTheUnknownModelMessage) {
   EXPECT_THAT(Models().Names(),
               ::testing::IsSupersetOf({"torso_biped", "rimless_wheel", "simplest_walker"}));

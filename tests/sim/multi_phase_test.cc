@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <complex>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -101,9 +102,23 @@ struct SimplestAsTwoPhases : SimplestWalker {
   using SimplestWalker::SimplestWalker;
   static constexpr int kNumPhases = 2;
 };
+// Dimensions beyond the records' storage (kMaxStateDim, kMaxSectionDim) or inconsistent.
+struct TenStates {
+  static constexpr int kStateDim = 10, kSectionDim = 3, kQuadratureDim = 0, kNumFailures = 0;
+};
+struct SevenSections {
+  static constexpr int kStateDim = 8, kSectionDim = 7, kQuadratureDim = 0, kNumFailures = 0;
+};
+struct SectionBeyondState {
+  static constexpr int kStateDim = 2, kSectionDim = 3, kQuadratureDim = 0, kNumFailures = 0;
+};
 namespace req = model_requirements;
 static_assert(!HybridModel<Empty> && !req::HasDimensions<Empty> && !req::HasName<Empty>);
 static_assert(req::HasDimensions<OnlyDimensions> && !req::HasTypes<OnlyDimensions>);
+static_assert(req::HasDimensionsInRange<OnlyDimensions>);
+static_assert(req::HasDimensions<TenStates> && !req::HasDimensionsInRange<TenStates>);
+static_assert(!req::HasDimensionsInRange<SevenSections>);
+static_assert(!req::HasDimensionsInRange<SectionBeyondState>);
 static_assert(HybridModel<SimplestWalker>);
 static_assert(!HybridModel<SimplestAsTwoPhases>);
 static_assert(!req::HasFlowAndReset<SimplestAsTwoPhases>);
@@ -180,6 +195,33 @@ TEST(MultiPhaseStep, TimeAndSamplesRunOnAcrossPhases) {
   ASSERT_FALSE(grid.t.empty());
   for (size_t i = 0; i < grid.t.size(); ++i) EXPECT_NEAR(grid.t[i], i * grid.dt, 1e-12) << i;
   EXPECT_GE(grid.t.back() + grid.dt, r.duration);
+}
+
+// A model whose flow is NaN (a defect of the model, or a region where it is undefined): the
+// step's outcome is non_finite, the flow named, not an integrator that gave up.
+struct NanFlowWalker : SimplestWalker {
+  using SimplestWalker::SimplestWalker;
+  template <class T>
+  Eigen::Matrix<T, 4, 1> Flow(const Eigen::Matrix<T, 4, 1>& x) const {
+    Eigen::Matrix<T, 4, 1> f = SimplestWalker::Flow<T>(x);
+    f[1] = T(std::numeric_limits<double>::quiet_NaN());
+    return f;
+  }
+};
+
+TEST(HybridStepDefects, ANonFiniteFlowIsNamed) {
+  const NanFlowWalker w{SimplestWalkerParams{}};
+  const SimplestWalker::State x0 = w.Embed(w.DefaultStart());
+  for (IntegrationMethod method : {IntegrationMethod::kDop853, IntegrationMethod::kDopri5}) {
+    IntegratorOptions o = Accurate();
+    o.method = method;
+    const StepRecord r = SimulateStep(w, x0, o);
+    EXPECT_EQ(r.outcome, StepOutcome::kNonFinite) << ToString(r.outcome) << ": " << r.message;
+    EXPECT_EQ(r.message, "the model's flow is not finite at t = 0");
+    Eigen::Matrix<double, 4, 4> J;
+    const StepRecord rj = SimulateStepWithJacobian(w, x0, o, &J);
+    EXPECT_EQ(rj.outcome, StepOutcome::kNonFinite) << rj.message;
+  }
 }
 
 }  // namespace

@@ -49,6 +49,12 @@ TEST(SimulateCli, ThreeStepsWriteCsvAndJson) {
       RunCli("simulate --params " + TableOneFile() + " --steps 3 --csv " + csv + " --json " + json);
   ASSERT_EQ(r.exit_code, 0) << r.out;
   EXPECT_THAT(r.out, HasSubstr("All 3 steps completed"));
+  // The table's monitor column is named by the model's symbol.
+  EXPECT_THAT(r.out, HasSubstr("min thetadot_H"));
+  const CliResult sw = RunCli("simulate --model simplest_walker --steps 1");
+  ASSERT_EQ(sw.exit_code, 0) << sw.out;
+  EXPECT_THAT(sw.out, HasSubstr("min -thetadot"));
+  EXPECT_THAT(sw.out, Not(HasSubstr("thetadot_H")));
 
   const auto rows = ReadCsv(csv);
   ASSERT_GT(rows.size(), 50u);

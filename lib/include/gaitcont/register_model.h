@@ -15,6 +15,7 @@
 #pragma once
 
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <utility>
 
@@ -23,11 +24,13 @@
 #include "gaitcont/poincare/model_return_map.h"
 #include "gaitcont/version.h"
 
-// Bumped when ModelRegistry, ModelInfo, ReturnMap or the entry point change in a way that an
-// older plugin cannot follow. A plugin is loaded only when its string equals the host's: the
-// same plugin interface, the same gaitcont major.minor, the same C++ ABI (a std::string or a
-// std::function crosses the boundary).
-#define GAITCONT_PLUGIN_INTERFACE 3
+// Bumped when ModelRegistry, ModelInfo, ReturnMap, the records a ReturnMap returns
+// (StepRecord) or takes (IntegratorOptions, StepExtras) or the entry point change in a way
+// that an older plugin cannot follow. A plugin is loaded only when its string equals the
+// host's: the same plugin interface, the same gaitcont major.minor, the same C++ ABI (a
+// std::string or a std::function crosses the boundary), and the same sizes of the types that
+// cross it (PluginLayout below), which a member added without a bump still changes.
+#define GAITCONT_PLUGIN_INTERFACE 4
 #define GAITCONT_PLUGIN_STRINGIFY_(x) #x
 #define GAITCONT_PLUGIN_STRINGIFY(x) GAITCONT_PLUGIN_STRINGIFY_(x)
 #define GAITCONT_PLUGIN_ABI \
@@ -39,19 +42,53 @@
 #define GAITCONT_PLUGIN_EXPORT __attribute__((visibility("default")))
 
 // The entry point of a plugin; the body that follows registers its models into `registry`.
-#define GAITCONT_PLUGIN(registry)                                       \
-  extern "C" GAITCONT_PLUGIN_EXPORT const char* gaitcont_plugin_abi() { \
-    return GAITCONT_PLUGIN_ABI;                                         \
-  }                                                                     \
-  extern "C" GAITCONT_PLUGIN_EXPORT void gaitcont_register_models(      \
+#define GAITCONT_PLUGIN(registry)                                         \
+  extern "C" GAITCONT_PLUGIN_EXPORT const char* gaitcont_plugin_abi() {   \
+    static const std::string abi = ::gaitcont::internal::PluginAbiText(); \
+    return abi.c_str();                                                   \
+  }                                                                       \
+  extern "C" GAITCONT_PLUGIN_EXPORT void gaitcont_register_models(        \
       ::gaitcont::ModelRegistry& registry)
 
 namespace gaitcont {
 
+namespace internal {
+
+// The sizes of the types a plugin and its host pass each other, in the headers it is
+// compiled with.
+inline std::string PluginLayout() {
+  return "layout " + std::to_string(sizeof(ModelInfo)) + "." + std::to_string(sizeof(StepRecord)) +
+         "." + std::to_string(sizeof(IntegratorOptions)) + "." +
+         std::to_string(sizeof(StepExtras)) + "." + std::to_string(sizeof(StepFigures)) + "." +
+         std::to_string(sizeof(SectionVector)) + "." + std::to_string(sizeof(StateVector));
+}
+
+// What gaitcont_plugin_abi() returns, and what the host requires of it.
+inline std::string PluginAbiText() { return GAITCONT_PLUGIN_ABI " " + PluginLayout(); }
+
+}  // namespace internal
+
 // The ModelInfo of a hybrid model M (model/hybrid_model.h) whose Params offer Info() and
-// Choices().
+// Choices(). Throws std::invalid_argument when its names do not match its dimensions: one
+// section name per section coordinate, one trajectory column per value of a trajectory row.
 template <HybridModel M>
 ModelInfo InfoOf(std::string description) {
+  const auto names = M::SectionNames();
+  if (names.size() != static_cast<std::size_t>(M::kSectionDim)) {
+    throw std::invalid_argument(std::string("model ") + M::kName + ": SectionNames() has " +
+                                std::to_string(names.size()) + " names; kSectionDim is " +
+                                std::to_string(M::kSectionDim));
+  }
+  {
+    const M m{typename M::Params{}};
+    const std::size_t columns = M::TrajectoryColumns().size();
+    const std::size_t values = m.TrajectoryRow(m.Embed(m.DefaultStart()), 0.0).size();
+    if (columns != values) {
+      throw std::invalid_argument(std::string("model ") + M::kName + ": TrajectoryColumns() has " +
+                                  std::to_string(columns) + " names; TrajectoryRow() returns " +
+                                  std::to_string(values) + " values");
+    }
+  }
   ModelInfo info;
   info.name = M::kName;
   info.description = std::move(description);

@@ -70,6 +70,7 @@ FloorStepLimit Limit(const ReturnMap& map, const SectionVector& z_star, double s
   ++*walks;
   const int at_max = RecoveryAfterFloorStep(map, z_star, sign * o.max_height, o, &failure);
   if (at_max > 0) {
+    lim.ok = true;
     lim.height = o.max_height;
     lim.recovery_steps = at_max;
     return lim;
@@ -90,10 +91,29 @@ FloorStepLimit Limit(const ReturnMap& map, const SectionVector& z_star, double s
       hi_failure = failure;
     }
   }
-  lim.height = lo;
   lim.failed_height = hi;
   lim.failure = hi_failure;
-  lim.recovery_steps = lo_steps;
+  if (lo_steps > 0) {
+    lim.ok = true;
+    lim.height = lo;
+    lim.recovery_steps = lo_steps;
+    return lim;
+  }
+  // lo is still the bracket's start, 0, which was never walked: no height tried was
+  // recovered from, down to hi <= height_tolerance. Whether the undisturbed walk from z*
+  // comes back tells an unstable or inaccurate z* from a gait that fails at any step.
+  if (InterruptRequested()) return lim;
+  std::string undisturbed;
+  ++*walks;
+  if (RecoveryAfterFloorStep(map, z_star, 0.0, o, &undisturbed) == 0) {
+    lim.failure = fmt::format(
+        "no height recovered from, and the undisturbed walk from z* fails too ({}): z* is "
+        "not a fixed point to within recovery_tolerance = {}, or not a stable one",
+        undisturbed, o.recovery_tolerance);
+  } else {
+    lim.failure = fmt::format("no height recovered from: the smallest tried, {:.6g}, fails: {}", hi,
+                              hi_failure);
+  }
   return lim;
 }
 

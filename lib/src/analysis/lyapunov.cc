@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <stdexcept>
 
 #include <Eigen/QR>
@@ -34,6 +35,7 @@ LyapunovResult LyapunovExponents(const ReturnMap& map, const SectionVector& z0,
   LyapunovResult res;
   SectionMatrix Q = SectionMatrix::Identity(n, n), DP(n, n), M(n, n);
   std::vector<double> sums(static_cast<std::size_t>(n), 0.0);
+  std::vector<int> zero_at(static_cast<std::size_t>(n), 0);  // first step mapped to zero
   SectionVector z = z0;
   const int total = options.transient + options.steps;
   for (int k = 0; k < total; ++k) {
@@ -49,23 +51,52 @@ LyapunovResult LyapunovExponents(const ReturnMap& map, const SectionVector& z0,
     Q = qr.householderQ() * SectionMatrix::Identity(n, n);
     const SectionMatrix R = qr.matrixQR().triangularView<Eigen::Upper>();
     if (k >= options.transient) {
+      // Zero to working precision: Householder QR's R is exact for M + dM with ||dM e_j||_2
+      // <= c n eps ||M e_j||_2 (Higham, Accuracy and Stability of Numerical Algorithms, 2nd
+      // ed., Thm. 19.4), and M = DP Q carries the round-off of its own product, ~ n eps ||M||.
+      // A diagonal at or below 64 eps times the largest column of M (64 >= c n with room for
+      // the section dimensions of the models) cannot be told from 0: column i's image lies in
+      // the span of the columns before it, and log |R(i, i)| would be log of round-off.
+      const double zero_level =
+          64 * std::numeric_limits<double>::epsilon() * M.colwise().norm().maxCoeff();
       for (int i = 0; i < n; ++i) {
         const double rii = std::abs(R(i, i));
-        if (!(rii > 0.0) || !std::isfinite(rii)) {
+        if (!std::isfinite(rii)) {
           res.message = fmt::format(
-              "step {}: the Jacobian maps a direction to zero or to a non-finite vector "
-              "(|R({},{})| = {})",
+              "step {}: the Jacobian maps a direction to a non-finite vector (|R({},{})| = {})",
               k + 1, i, i, rii);
           return res;
         }
-        sums[static_cast<std::size_t>(i)] += std::log(rii);
+        auto& first_zero = zero_at[static_cast<std::size_t>(i)];
+        if (rii <= zero_level) {
+          if (first_zero == 0) first_zero = k + 1;  // exponent i is -infinity from here on
+        } else {
+          sums[static_cast<std::size_t>(i)] += std::log(rii);
+        }
       }
     }
     z = r.z_next;
     if (options.progress && (k + 1) % 1000 == 0) options.progress(k + 1, total);
   }
   res.steps = options.steps;
-  for (double s : sums) res.exponents.push_back(s / options.steps);
+  int first = 0;
+  for (int i = 0; i < n; ++i) {
+    const int at = zero_at[static_cast<std::size_t>(i)];
+    if (at > 0) {
+      res.exponents.push_back(-std::numeric_limits<double>::infinity());
+      ++res.zero_directions;
+      first = first == 0 ? at : std::min(first, at);
+    } else {
+      res.exponents.push_back(sums[static_cast<std::size_t>(i)] / options.steps);
+    }
+  }
+  if (res.zero_directions > 0) {
+    res.note = fmt::format(
+        "{} of {} directions mapped to zero (|R(i,i)| <= 64 eps max_j ||(DP Q)_j||, first at "
+        "step {}): {} -infinity",
+        res.zero_directions, n, first,
+        res.zero_directions == 1 ? "its exponent is" : "their exponents are");
+  }
   // The QR method orders them already in the limit; sorted for finite walks.
   std::sort(res.exponents.begin(), res.exponents.end(), std::greater<>());
   res.z_end = z;

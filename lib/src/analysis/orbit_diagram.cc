@@ -60,7 +60,9 @@ std::optional<double> OrbitDiagram::FirstPeriodDoubling() const {
   for (std::size_t i = 1; i < columns.size(); ++i) {
     const OrbitColumn& a = columns[i - 1];
     const OrbitColumn& b = columns[i];
-    if (a.ok && a.period == 1 && b.ok && b.period != 1) return b.value;
+    // Period 1 to period 2 only: a period-1 column next to a fall, to no period (chaos, a
+    // walk not settled) or to a longer period is not a flip seen on this grid.
+    if (a.ok && a.period == 1 && b.ok && b.period == 2) return b.value;
   }
   return std::nullopt;
 }

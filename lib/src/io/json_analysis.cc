@@ -48,8 +48,12 @@ void to_json(OrderedJson& j, const LyapunovResult& l) {
   j = OrderedJson::object();
   j["ok"] = l.ok;
   j["message"] = l.message;
+  // An exponent -infinity (a direction mapped to zero) is null; zero_directions and note
+  // say so.
   j["exponents"] = JsonArray(l.exponents);
   j["largest"] = l.ok ? JsonNumber(l.largest()) : OrderedJson(nullptr);
+  j["zero_directions"] = l.zero_directions;
+  j["note"] = l.note;
   j["steps"] = l.steps;
   j["z_end"] = l.ok ? JsonArray(l.z_end) : OrderedJson(nullptr);
   j["map_evaluations"] = l.map_evaluations;
@@ -57,11 +61,13 @@ void to_json(OrderedJson& j, const LyapunovResult& l) {
 
 void to_json(OrderedJson& j, const FloorStepLimit& l) {
   j = OrderedJson::object();
-  j["height"] = JsonNumber(l.height);
+  // No height recovered from: no number that could be read as a limit, the reason in failure.
+  j["ok"] = l.ok;
+  j["height"] = l.ok ? JsonNumber(l.height) : OrderedJson(nullptr);
   j["bracketed"] = l.bracketed;
   j["failed_height"] = l.bracketed ? JsonNumber(l.failed_height) : OrderedJson(nullptr);
   j["failure"] = l.failure;
-  j["recovery_steps"] = l.recovery_steps;
+  j["recovery_steps"] = l.ok ? OrderedJson(l.recovery_steps) : OrderedJson(nullptr);
 }
 
 void to_json(OrderedJson& j, const OrbitDiagram& d) {
@@ -107,6 +113,7 @@ std::string FloorStepsJson(const ReturnMap& map, const SectionVector& z_star,
   j["height_tolerance"] = JsonNumber(options.height_tolerance);
   j["recovery_steps"] = options.recovery_steps;
   j["recovery_tolerance"] = JsonNumber(options.recovery_tolerance);
+  j["ok"] = l.ok();
   j["step_down"] = l.down;
   j["step_up"] = l.up;
   j["walks"] = l.walks;

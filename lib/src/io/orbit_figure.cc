@@ -1,7 +1,11 @@
 // The orbit diagram's CSV and figure (io/analysis_output.h).
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 
 #include "gaitcont/common/output_file.h"
@@ -32,6 +36,37 @@ std::string OrbitDiagramCsv(const ReturnMap& map, const OrbitDiagram& d) {
   return s;
 }
 
+namespace {
+
+// What the figure needs of OrbitDiagramCsv's rows: the grid's extent and whether any value
+// kept a walk (a row with ok = 1).
+struct CsvExtent {
+  double lo = INFINITY, hi = -INFINITY;
+  bool any_kept = false;
+};
+
+CsvExtent ReadExtent(const std::string& csv) {
+  std::ifstream in(csv);
+  if (!in) throw std::runtime_error(fmt::format("orbit figure: cannot read '{}'", csv));
+  CsvExtent e;
+  std::string line;
+  std::getline(in, line);  // the header
+  while (std::getline(in, line)) {
+    const double v = std::strtod(line.c_str(), nullptr);
+    if (std::isfinite(v)) {
+      e.lo = std::min(e.lo, v);
+      e.hi = std::max(e.hi, v);
+    }
+    // PARAM,k,ok,...: the third field.
+    const std::size_t c1 = line.find(',');
+    const std::size_t c2 = c1 == std::string::npos ? c1 : line.find(',', c1 + 1);
+    if (c2 != std::string::npos && line.compare(c2 + 1, 2, "1,") == 0) e.any_kept = true;
+  }
+  return e;
+}
+
+}  // namespace
+
 std::vector<std::string> RenderOrbitDiagram(const std::string& csv, const std::string& parameter,
                                             const std::string& coordinate, int column,
                                             const std::string& out, const std::string& title,
@@ -47,11 +82,30 @@ std::vector<std::string> RenderOrbitDiagram(const std::string& csv, const std::s
   // Columns of OrbitDiagramCsv: the parameter, k, ok, period, then the section coordinates.
   s += fmt::format(
       "set output {}\nset datafile separator ','\nset datafile missing ''\nset grid\n"
-      "set key off\nset title {}\nset xlabel {}\nset ylabel {}\n"
-      "plot {} every ::1 using 1:($3==1?${}:NaN) with points pt 7 ps 0.25 lc rgb '#1f3a93'\n"
-      "unset output\n",
+      "set key off\nset title {}\nset xlabel {}\nset ylabel {}\n",
       internal::GpFile(internal::TempImage(out)), internal::GpText(title),
-      internal::GpText(parameter), internal::GpText(coordinate), internal::GpFile(csv), column);
+      internal::GpText(parameter), internal::GpText(coordinate));
+  // The grid's extent, also where the walker fell (a single value: gnuplot widens it).
+  const CsvExtent e = ReadExtent(csv);
+  if (e.lo < e.hi) s += fmt::format("set xrange [{:.17g}:{:.17g}]\n", e.lo, e.hi);
+  if (e.any_kept) {
+    s += fmt::format(
+        "plot {} every ::1 using 1:($3==1?${}:NaN) with points pt 7 ps 0.25 lc rgb '#1f3a93'\n",
+        internal::GpFile(csv), column);
+  } else {
+    // No point to draw, so no range for gnuplot to scale to ("x range is invalid"): an empty
+    // frame with fixed ranges saying so, as the scan's figures draw an all-failed grid.
+    if (!(e.lo < e.hi)) {
+      const double x = std::isfinite(e.lo) ? e.lo : 0.0;
+      const double w = std::max(1e-3, 1e-3 * std::abs(x));
+      s += fmt::format("set xrange [{:.17g}:{:.17g}]\n", x - w, x + w);
+    }
+    s += fmt::format(
+        "set yrange [-1:1]\nset format y ''\nset label 1 {} at graph 0.5, graph 0.5 center\n"
+        "plot NaN notitle\n",
+        internal::GpString("no value kept a walk: the walk failed at every value"));
+  }
+  s += "unset output\n";
   const std::string gp = out + ".gp";
   WriteFileAtomically(gp, s);
   internal::RunGnuplotFor(o.gnuplot, gp, {out});

@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 namespace gaitcont {
 
 namespace {
@@ -113,19 +115,22 @@ std::string WalkReportText(const ReturnMap& map, const WalkResult& w) {
   std::string out = fmt::format("gaitcont {} — walking model {}\n\nParameters\n{}\n",
                                 GAITCONT_VERSION, map.model_name(), ParametersText(map));
   const auto names = map.section_names();
-  out += fmt::format("{:>4} {:>12} {:>10} {:>10} {:>12} {:>11} {:>10} {:>9}  outcome\n", "step",
-                     "T", "dX_g", "speed", "spec.resist", "min thHdot", "E loss", "drift");
+  // The monitor's column is named by the model's symbol (min thetadot_H for the seed walker).
+  const std::string monitor = fmt::format("min {}", map.monitor().symbol);
+  const int mw = std::max(11, static_cast<int>(monitor.size()));
+  out += fmt::format("{:>4} {:>12} {:>10} {:>10} {:>12} {:>{}} {:>10} {:>9}  outcome\n", "step",
+                     "T", "dX_g", "speed", "spec.resist", monitor, mw, "E loss", "drift");
   for (std::size_t k = 0; k < w.steps.size(); ++k) {
     const StepRecord& r = w.steps[k];
     if (r.ok()) {
       out += fmt::format(
-          "{:>4} {:>12.9f} {:>10.7f} {:>10.7f} {:>12.9f} {:>11.7f} {:>10.3e} {:>9.1e}  {}\n", k + 1,
-          r.duration, r.figures.step_length, r.speed(), r.specific_resistance(), r.min_monitor,
+          "{:>4} {:>12.9f} {:>10.7f} {:>10.7f} {:>12.9f} {:>{}.7f} {:>10.3e} {:>9.1e}  {}\n", k + 1,
+          r.duration, r.figures.step_length, r.speed(), r.specific_resistance(), r.min_monitor, mw,
           r.impact_energy_loss(), r.invariant_drift, ToString(r.outcome));
     } else {
       // No period: the step did not end (its message gives the time of the failure).
-      out += fmt::format("{:>4} {:>12} {:>10} {:>10} {:>12} {:>11} {:>10} {:>9}  {}: {}\n", k + 1,
-                         "-", "-", "-", "-", "-", "-", "-", ToString(r.outcome), r.message);
+      out += fmt::format("{:>4} {:>12} {:>10} {:>10} {:>12} {:>{}} {:>10} {:>9}  {}: {}\n", k + 1,
+                         "-", "-", "-", "-", "-", mw, "-", "-", ToString(r.outcome), r.message);
     }
   }
   if (!w.steps.empty() && w.steps.back().ok()) {

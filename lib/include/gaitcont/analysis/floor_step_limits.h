@@ -4,7 +4,9 @@
 // `recovery_steps` steps. Found by bisection on the height: the largest height recovered
 // from, to `height_tolerance`, assuming the heights recovered from form an interval from 0
 // (checked at the bracket's ends only; a gait that recovers from larger changes again past
-// a failure is not seen).
+// a failure is not seen). When no height tried is recovered from (the bisection's smallest,
+// height_tolerance or less, fails too: an unstable gait, or a recovery_tolerance below the
+// accuracy of z*), the direction has no limit: `ok` false and `failure` says why.
 #pragma once
 
 #include <string>
@@ -23,7 +25,10 @@ struct FloorStepLimitOptions {
 
 // One direction's limit.
 struct FloorStepLimit {
-  double height = 0.0;         // the largest change recovered from (>= 0: its size)
+  // Some height tried was recovered from. False: none was, `height` and `recovery_steps`
+  // mean nothing (0), `failed_height` is the smallest height tried and `failure` the reason.
+  bool ok = false;
+  double height = 0.0;         // the largest change recovered from (> 0: its size)
   bool bracketed = false;      // false: max_height itself was recovered from (a lower bound)
   double failed_height = 0.0;  // the smallest change not recovered from (when bracketed)
   std::string failure;         // what happened there: "fall at step 3", "not back in 200 steps"
@@ -35,6 +40,7 @@ struct FloorStepLimits {
   FloorStepLimit up;    // floor higher: h > 0
   long walks = 0;
   bool interrupted = false;
+  bool ok() const { return down.ok && up.ok; }  // a limit in both directions
 };
 
 // Whether the walk after a floor change `h` comes back to z*: the number of steps it took

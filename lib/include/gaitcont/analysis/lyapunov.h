@@ -6,6 +6,12 @@
 // its attractor and turn Q towards the most expanding directions; they are not counted. On a
 // stable period-1 gait the exponents are log |mu_i| of its Floquet multipliers, the largest
 // log |mu_max| (a test checks this); lambda_1 > 0 on a walk marks chaos.
+//
+// A direction the Jacobian maps to zero (a multiplier 0, as the simplest walker's, whose
+// post-impact state forgets one coordinate) has the exponent -infinity: a counted step with
+// |R(i, i)| at round-off level, <= 64 eps max_j ||(DP Q)_j||_2 (see lyapunov.cc), makes
+// exponent i -infinity rather than the average of log round-off (~ -36 per step), and the
+// other exponents are still reported.
 #pragma once
 
 #include <functional>
@@ -27,7 +33,9 @@ struct LyapunovOptions {
 struct LyapunovResult {
   bool ok = false;
   std::string message;            // why not (a failed step: its outcome and step number)
-  std::vector<double> exponents;  // largest first, one per section coordinate
+  std::vector<double> exponents;  // largest first, one per section coordinate (-inf: above)
+  int zero_directions = 0;        // exponents that are -infinity (directions mapped to zero)
+  std::string note;               // when zero_directions > 0: which and from which step
   int steps = 0;                  // steps counted
   SectionVector z_end;            // the walk's last section state
   long map_evaluations = 0;

@@ -45,9 +45,10 @@ struct OrbitDiagram {
   std::string parameter;
   std::vector<OrbitColumn> columns;  // in grid order
   bool interrupted = false;          // stopped on request: columns incomplete
-  // The first grid value, going from `from` to `to`, whose period is 2 or more (or 0, no
-  // period) after a column of period 1: the first period doubling seen; none when no
-  // period-1 column is followed by one.
+  // The first grid value, going from `from` to `to`, of period 2 right after a column of
+  // period 1: the first period doubling seen; none when no period-1 column is followed by a
+  // period-2 one (a change from period 1 to no period, a longer period or a fall is not a
+  // period doubling).
   std::optional<double> FirstPeriodDoubling() const;
 };
 

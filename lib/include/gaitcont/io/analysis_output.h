@@ -16,9 +16,11 @@ namespace gaitcont {
 // {ok, message, indicators, fixed_point, max_multiplier_abs, responses: [{disturbance, norm,
 // steps, e: [[...], ...] (the first `e_steps` steps)}], map_evaluations}.
 void to_json(OrderedJson& j, const SensitivityResult& s);
-// {ok, message, exponents, largest, steps, z_end, map_evaluations}.
+// {ok, message, exponents, largest, zero_directions, note, steps, z_end, map_evaluations};
+// an exponent -infinity (a direction mapped to zero) is null, counted in zero_directions.
 void to_json(OrderedJson& j, const LyapunovResult& l);
-// {height, bracketed, failed_height, failure, recovery_steps}.
+// {ok, height, bracketed, failed_height, failure, recovery_steps}; height and recovery_steps
+// null when no height was recovered from (ok false, the reason in failure).
 void to_json(OrderedJson& j, const FloorStepLimit& l);
 // {parameter, first_period_doubling, columns: [{value, ok, message, period, states}]}.
 void to_json(OrderedJson& j, const OrbitDiagram& d);

@@ -126,6 +126,14 @@ concept HasDimensions = requires {
   { M::kQuadratureDim } -> std::convertible_to<int>;
   { M::kNumFailures } -> std::convertible_to<int>;
 };
+// The records hold states and sections in storage of kMaxStateDim and kMaxSectionDim
+// (model/step_record.h).
+template <class M>
+concept HasDimensionsInRange =
+    HasDimensions<M> && M::kSectionDim >= 1 &&
+    M::kSectionDim <= kMaxSectionDim&& M::kSectionDim <= M::kStateDim&& M::kStateDim <=
+        kMaxStateDim&& M::kQuadratureDim >= 0 &&
+    M::kNumFailures >= 0;
 template <class M>
 concept HasTypes = requires {
   typename M::State;
@@ -263,7 +271,8 @@ concept HasDesignVariables = !requires {
 }  // namespace model_requirements
 
 template <class M>
-concept HybridModel = model_requirements::HasDimensions<M> && model_requirements::HasTypes<M> &&
+concept HybridModel =
+    model_requirements::HasDimensionsInRange<M> && model_requirements::HasTypes<M> &&
     model_requirements::HasName<M> && model_requirements::HasParams<M> &&
     model_requirements::HasNames<M> && model_requirements::HasPhases<M> &&
     model_requirements::HasFlowAndReset<M> && model_requirements::HasGuard<M> &&
@@ -281,6 +290,10 @@ consteval bool CheckModel() {
                 "a model needs static constexpr int kStateDim, kSectionDim, kQuadratureDim and "
                 "kNumFailures");
   if constexpr (r::HasDimensions<M>) {
+    static_assert(r::HasDimensionsInRange<M>,
+                  "a model's dimensions must satisfy 1 <= kSectionDim <= kStateDim, "
+                  "kSectionDim <= kMaxSectionDim (6), kStateDim <= kMaxStateDim (8), "
+                  "kQuadratureDim >= 0 and kNumFailures >= 0");
     static_assert(r::HasTypes<M>,
                   "a model needs the types State = Eigen::Matrix<double, kStateDim, 1>, Section "
                   "= Eigen::Matrix<double, kSectionDim, 1> and Params");

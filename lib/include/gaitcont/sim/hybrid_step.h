@@ -200,6 +200,8 @@ void FillRecord(const M& model, const typename M::State& x0, const typename M::S
   rec->x_plus = x_end;
   if (end.outcome == StepOutcome::kNoHeelStrike) {
     rec->message = fmt::format("no heel strike within the time limit of {} s", end.t);
+  } else if (end.outcome == StepOutcome::kNonFinite && end.non_finite_flow) {
+    rec->message = fmt::format("the model's flow is not finite at t = {:.6g}", end.t);
   } else if (end.outcome == StepOutcome::kNonFinite) {
     rec->message = fmt::format("the state became non-finite at t = {:.6g}", end.t);
   } else if (end.outcome == StepOutcome::kIntegratorFailure &&
@@ -269,6 +271,7 @@ PhasedEnd RunPhases(const M& model, const typename System<PhaseModel<M>>::S& s0,
     total.outcome = e.outcome;
     total.failure_index = e.failure_index;
     total.anticipated = e.anticipated;
+    total.non_finite_flow = e.non_finite_flow;
     total.failure_value = e.failure_value;
     total.t += e.t;
     total.steps += e.steps;

@@ -55,6 +55,8 @@ struct StanceEnd {
   double invariant_drift = 0.0;
   double min_monitor = std::numeric_limits<double>::infinity();
   long min_monitor_step = 0;
+  // kNonFinite where the model's flow, not the state, is NaN or infinite.
+  bool non_finite_flow = false;
   // For a failure ended early (its zero anticipated, not reached): the failure's value there.
   bool anticipated = false;
   double failure_value = 0.0;
@@ -153,6 +155,7 @@ class StanceLoop {
       end_.outcome = StepOutcome::kNonFinite;
       end_.t = stepper_.t_prev();
       *s_end = stepper_.x_prev();
+      end_.non_finite_flow = !AllFinite<N>(model_.template Flow<double>(StateOf(*s_end)));
       return true;
     }
     const double t0 = stepper_.t_prev(), t1 = stepper_.t();
@@ -206,6 +209,13 @@ class StanceLoop {
     end_.t = finite ? stepper_.t() : stepper_.t_prev();
     *s_end = finite ? stepper_.x() : stepper_.x_prev();
     if (!finite) return;
+    // A flow that is NaN or infinite at the state reached (a model's defect, or a region where
+    // it is undefined) makes every trial step non-finite until the stepper gives up.
+    if (!AllFinite<N>(model_.template Flow<double>(StateOf(stepper_.x())))) {
+      end_.outcome = StepOutcome::kNonFinite;
+      end_.non_finite_flow = true;
+      return;
+    }
     // A failure that makes the vector field singular (the seed's UVPDW law at
     // thetadot_H = 0) collapses the step size just before its function reaches 0: it is the
     // cause when, extrapolated along the last accepted step, it reaches 0 within
