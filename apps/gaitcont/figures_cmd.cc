@@ -188,6 +188,20 @@ Command AddFiguresCommand(CLI::App& app) {
           for (const auto& f : files) std::cout << "wrote " << f << "\n";
           return kExitOk;
         }
+        // Fig. 9 and the animation draw the model's stick figure: refused before any work for
+        // a model that draws none, left out of `all`.
+        const bool draws = DrawsStickFigure(*map);
+        if (!draws && (a.which == "fig9" || a.which == "animation")) {
+          throw std::invalid_argument(
+              fmt::format("{}: model {} draws no stick figure (it has no Draw(x, x_offset))",
+                          a.which, map->model_name()));
+        }
+        if (!draws && a.which == "all") {
+          std::cerr << fmt::format(
+              "figures all: model {} draws no stick figure: fig9 and the animation are left "
+              "out\n",
+              map->model_name());
+        }
         GaitOptions go;
         go.floquet_exact = false;
         if (!a.guess.empty()) go.fixed_point.initial_guess = ParseSection(a.guess, *map, "--guess");
@@ -197,8 +211,9 @@ Command AddFiguresCommand(CLI::App& app) {
           return kExitNumericalFailure;
         }
         if (a.which == "fig8" || a.which == "all") add(RenderFig8(*map, g.fixed_point.z, a.fig));
-        if (a.which == "fig9" || a.which == "all") add(RenderFig9(*map, g.fixed_point.z, a.fig));
-        if (a.which == "animation" || a.which == "all")
+        if (a.which == "fig9" || (a.which == "all" && draws))
+          add(RenderFig9(*map, g.fixed_point.z, a.fig));
+        if (a.which == "animation" || (a.which == "all" && draws))
           add(RenderAnimation(*map, g.fixed_point.z, a.fig));
         if (a.which == "all" && seed) add(Fig10Files(a.study, a.fig));
         for (const auto& f : files) std::cout << "wrote " << f << "\n";

@@ -68,6 +68,27 @@ TEST(FiguresCliTest, AllFiguresAreValidImagesOfTheStatedSize) {
   EXPECT_EQ(std::uint8_t(gif[8]) | (std::uint8_t(gif[9]) << 8), 480);
 }
 
+// A model that draws no stick figure: fig9 and the animation are refused before any work,
+// and `all` leaves them out.
+TEST(FiguresCliTest, AModelWithoutAStickFigureHasFigEightOnly) {
+  const std::string dir = TempDir("figures_rimless");
+  for (const char* which : {"fig9", "animation"}) {
+    const CliResult r =
+        RunCli(std::string("figures ") + which + " --model rimless_wheel --out " + dir);
+    EXPECT_EQ(r.exit_code, 2) << which << "\n" << r.out;
+    EXPECT_NE(r.out.find(std::string(which) + ": model rimless_wheel draws no stick figure"),
+              std::string::npos)
+        << r.out;
+  }
+  EXPECT_TRUE(std::filesystem::is_empty(dir));
+  const CliResult all = RunCli("figures all --model rimless_wheel --out " + dir);
+  ASSERT_EQ(all.exit_code, 0) << all.out;
+  EXPECT_NE(all.out.find("fig9 and the animation are left out"), std::string::npos) << all.out;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/fig8.svg"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/fig9.svg"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/animation.gif"));
+}
+
 TEST(FiguresCliTest, FigureEightDataIsTheComputedGait) {
   const std::string dir = TempDir("figures_data");
   ASSERT_EQ(RunCli("gait --params " + TableOneFile() + " --json " + dir + "/g.json").exit_code, 0);

@@ -248,6 +248,10 @@ std::vector<std::pair<double, StateVector>> StatesOfOneStep(const ReturnMap& map
 
 }  // namespace
 
+bool DrawsStickFigure(const ReturnMap& map) {
+  return !map.Draw(map.Embed(map.DefaultStart()), 0.0).empty();
+}
+
 std::vector<std::string> RenderFig9(const ReturnMap& map, const SectionVector& z_star,
                                     const FigureOptions& o) {
   Check(map, z_star, o);
@@ -329,7 +333,10 @@ std::vector<std::string> RenderAnimation(const ReturnMap& map, const SectionVect
     for (const auto& [t, s] : states) {
       ShapeData d;
       const auto shapes = map.Draw(s, x_offset);
-      if (shapes.empty()) throw std::invalid_argument("animation: model draws no stick figure");
+      if (shapes.empty()) {
+        throw std::invalid_argument("animation: model " + std::string(map.model_name()) +
+                                    " draws no stick figure");
+      }
       d.Add(shapes);
       for (const auto& sh : shapes) {
         xmin = std::min({xmin, sh.x0 - sh.radius, sh.x1});

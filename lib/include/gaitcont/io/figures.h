@@ -36,6 +36,9 @@ struct FigureOptions {
 // Fig. 8 of [UVPDW] over `steps` steps of the periodic gait from z_star. Returns the files.
 std::vector<std::string> RenderFig8(const ReturnMap& map, const SectionVector& z_star,
                                     const FigureOptions& options);
+// Whether the model draws a stick figure (ReturnMap::Draw at its default start is not
+// empty): what Fig. 9 and the animation need.
+bool DrawsStickFigure(const ReturnMap& map);
 // Fig. 9: poses over one step from z_star, drawn at equal scale.
 std::vector<std::string> RenderFig9(const ReturnMap& map, const SectionVector& z_star,
                                     const FigureOptions& options);
