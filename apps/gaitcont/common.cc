@@ -99,6 +99,14 @@ void MakeOutputDirectory(const std::string& path, const char* flag) {
   }
 }
 
+CLI::Validator SectionStateText() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        return text.empty() ? "the value is empty: allowed a section state A,B,..." : "";
+      },
+      "A,B,...");
+}
+
 CLI::Validator IntegerIn(long lo, long hi, std::string note) {
   return CLI::Validator(
       [lo, hi, note](std::string& text) -> std::string {

@@ -74,6 +74,9 @@ void SetStrategies(const std::string& text, GaitFinderOptions* options);
 // "-1") is refused with the range: "--steps: '1.5' is not allowed: an integer 1..100000".
 // `note` follows the range, e.g. " (0: all cores)".
 CLI::Validator IntegerIn(long lo, long hi, std::string note = "");
+// Refuses an empty section state (--guess '', --initial ''), which would otherwise read as the
+// option not given; the numbers themselves are checked against the model by ParseSection.
+CLI::Validator SectionStateText();
 
 // A file named on the command line, read or written by the command.
 enum class FileUse { kInput, kOutput };

@@ -101,7 +101,8 @@ Command AddContinueCommand(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--guess", args->guess,
                   "Initial guess of the first gait (section coordinates), tried before the gait "
-                  "finder's other strategies");
+                  "finder's other strategies")
+      ->check(SectionStateText());
   sub->add_option("--stop-at", args->stop_at,
                   std::string("Events that end a branch, comma-separated: ") + kStopAtNames);
   sub->add_option("--max-step-time", args->max_step_time,

@@ -124,7 +124,8 @@ Command AddFiguresCommand(CLI::App& app) {
   sub->add_option("--steps", args->fig.steps, "Steps shown in Fig. 8 and the animation (1..100)")
       ->check(IntegerIn(1, 100))
       ->capture_default_str();
-  sub->add_option("--guess", args->guess, "Initial guess of the fixed point (as for `gait`)");
+  sub->add_option("--guess", args->guess, "Initial guess of the fixed point (as for `gait`)")
+      ->check(SectionStateText());
   sub->add_option("--study", args->study,
                   "fig10, stability: draw the CSVs of `study fig10|stability --out DIR` from DIR "
                   "instead of running "

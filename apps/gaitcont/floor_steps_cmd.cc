@@ -39,7 +39,8 @@ Command AddFloorStepsCommand(CLI::App& app) {
                          "The largest single step down and step up of the floor the gait recovers "
                          "from (bisection over simulated walks)");
   args->model.Add(sub);
-  sub->add_option("--guess", args->guess, "Initial guess of the fixed point, tried first");
+  sub->add_option("--guess", args->guess, "Initial guess of the fixed point, tried first")
+      ->check(SectionStateText());
   sub->add_option("--max-height", args->o.max_height, "Largest height tried (model length unit)")
       ->capture_default_str();
   sub->add_option("--tolerance", args->o.height_tolerance, "Bisection's final width")

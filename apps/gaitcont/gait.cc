@@ -27,7 +27,8 @@ Command AddGaitCommand(CLI::App& app) {
       app.add_subcommand("gait", "Find the periodic gait, its figures and Floquet multipliers");
   args->model.Add(sub);
   sub->add_option("--guess", args->guess,
-                  "Initial guess of the fixed point (torso_biped: TH1,DTH1,DTH2), tried first");
+                  "Initial guess of the fixed point (torso_biped: TH1,DTH1,DTH2), tried first")
+      ->check(SectionStateText());
   sub->add_option("--period", args->period,
                   "Steps per period: 2 (or k <= 8) finds period-k gaits, fixed points of the "
                   "k-th iterate of the map")

@@ -30,7 +30,8 @@ Command AddLyapunovCommand(CLI::App& app) {
                          "Jacobians); on a stable gait log |mu| of its multipliers");
   args->model.Add(sub);
   sub->add_option("--initial", args->initial,
-                  "Section state the walk starts from (default: the model's start)");
+                  "Section state the walk starts from (default: the model's start)")
+      ->check(SectionStateText());
   sub->add_option("--transient", args->transient, "Steps walked before counting")
       ->capture_default_str()
       ->check(IntegerIn(0, 1000000));

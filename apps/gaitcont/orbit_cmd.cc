@@ -47,7 +47,8 @@ Command AddOrbitCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(IntegerIn(2, 100000));
   sub->add_option("--start", args->start,
-                  "Section state every walk starts from (default: the model's start)");
+                  "Section state every walk starts from (default: the model's start)")
+      ->check(SectionStateText());
   sub->add_option("--period-tolerance", args->tolerance,
                   "Relative tolerance of the period detection")
       ->capture_default_str();

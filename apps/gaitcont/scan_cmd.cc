@@ -85,7 +85,8 @@ Command AddScanCommand(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--guess", args->guess,
                   "Gait: an initial guess of the fixed point (section coordinates), tried first "
-                  "at a cell without a solved neighbour");
+                  "at a cell without a solved neighbour")
+      ->check(SectionStateText());
   sub->add_flag("--all-gaits", args->all_gaits,
                 "Gait: also run every gait-finder strategy at each cell and report every "
                 "distinct gait (columns gaits, other_gaits; slower)");

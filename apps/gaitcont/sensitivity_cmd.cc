@@ -63,7 +63,8 @@ Command AddSensitivityCommand(CLI::App& app) {
                          "Gait sensitivity norm: the linearised response of step time, length and "
                          "speed to a floor-height change or a push (Hobbelen and Wisse 2007)");
   args->model.Add(sub);
-  sub->add_option("--guess", args->guess, "Initial guess of the fixed point, tried first");
+  sub->add_option("--guess", args->guess, "Initial guess of the fixed point, tried first")
+      ->check(SectionStateText());
   sub->add_option("--disturbances", args->disturbances,
                   "Comma-separated: floor (a floor-height change at the next heel strike) "
                   "and/or push:NAME (a change of section coordinate NAME just after heel "

@@ -76,7 +76,8 @@ Command AddSimulateCommand(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--initial", args->initial,
                   "Initial section state (torso_biped: TH1,DTH1,DTH2 just after heel strike); "
-                  "default: the model's default start");
+                  "default: the model's default start")
+      ->check(SectionStateText());
   sub->add_option(
       "--csv", args->csv,
       "Write the dense trajectory (t, theta1, theta2, theta3, dtheta1, dtheta2, "
@@ -92,10 +93,6 @@ Command AddSimulateCommand(CLI::App& app) {
         CheckFiles(*sub, {{"--csv", a.csv, FileUse::kOutput},
                           {"--json", a.json, FileUse::kOutput},
                           {"--params", a.model.params_file, FileUse::kInput}});
-        if (a.initial.empty() && sub->get_option("--initial")->count() > 0) {
-          throw std::invalid_argument(
-              "--initial: the value is empty: allowed a section state A,B,...");
-        }
         auto map = a.model.Build();
         const SectionVector z0 =
             a.initial.empty() ? map->DefaultStart() : ParseSection(a.initial, *map, "--initial");

@@ -65,6 +65,15 @@ TEST(CommandLine, ValuesThatAreNotNumbersOrEmptyAreRefusedNamingTheFlag) {
       {{"study", "fig10", "--step-scale", "0"}, "--step-scale: step_scale = 0"},
       {{"continue", "--param", "control", "--from", "0", "--to", "1"},
        "parameter 'control' is a choice (uvpdw, uvpdw_u2 or passive), not a number"},
+      // An empty section state is refused by every command that takes one (it read as the
+      // option not given).
+      {{"gait", "--guess", ""}, "--guess: the value is empty: allowed a section state"},
+      {{"simulate", "--initial", ""}, "--initial: the value is empty"},
+      {{"lyapunov", "--initial", ""}, "--initial: the value is empty"},
+      {{"orbit", "--param", "psi", "--from", "0", "--to", "0.01", "--start", ""},
+       "--start: the value is empty"},
+      {{"sensitivity", "--guess", ""}, "--guess: the value is empty"},
+      {{"floor-steps", "--guess", ""}, "--guess: the value is empty"},
   };
   for (const auto& [args, message] : cases) {
     const CliResult r = RunCliArgs(args);
