@@ -3,25 +3,17 @@
 #include <fmt/format.h>
 
 #include <iostream>
-#include <sstream>
 
 #include "analysis_gait.h"
 #include "common.h"
 #include "gaitcont/analysis/gait_sensitivity.h"
 #include "gaitcont/common/output_file.h"
 #include "gaitcont/io/analysis_output.h"
+#include "gaitcont/io/specs.h"
 #include "gaitcont/version.h"
 
 namespace gaitcont::cli {
 namespace {
-
-std::vector<std::string> SplitList(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) out.push_back(item);
-  return out;
-}
 
 std::string Report(const ReturnMap& map, const SensitivityResult& s) {
   std::string r = fmt::format("gaitcont {} — gait sensitivity norm of model {}\n\n",
@@ -89,10 +81,11 @@ Command AddSensitivityCommand(CLI::App& app) {
             SensitivityOptions o;
             o.fd_step = a.fd_step;
             o.indicators.clear();
-            for (const std::string& i : SplitList(a.indicators)) {
+            // Names once each: a repeated one would count twice in the norm.
+            for (const std::string& i : ParseNameList(a.indicators, "--indicators")) {
               o.indicators.push_back(IndicatorFromString(i, "--indicators"));
             }
-            for (const std::string& d : SplitList(a.disturbances)) {
+            for (const std::string& d : ParseNameList(a.disturbances, "--disturbances")) {
               o.disturbances.push_back(ParseDisturbance(*map, d, "--disturbances"));
             }
             std::string why;

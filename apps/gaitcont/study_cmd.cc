@@ -119,7 +119,8 @@ Command AddStudyCommand(CLI::App& app) {
                   "stability: a plane P2=LO:HI:N,P1=LO:HI:N (P1 across, P2 up; repeatable; default "
                   "R=0:0.45:19,psi=-0.2:0.1:31 and R=0:0.45:19,l_T=0:1.2:31)");
   sub->add_option("--step-scale", args->step_scale,
-                  "Multiplies the sweeps' steps (l_T 1/60 m, m_T 1/3 kg, psi 0.003 rad)")
+                  "Multiplies the sweeps' steps (l_T 1/60 m, m_T 1/3 kg, psi 0.003 rad); "
+                  "0.01..50")
       ->capture_default_str();
   sub->add_option("--max-step-time", args->max_step_time,
                   "A step that has not struck the ground after this long fails (s)")

@@ -198,6 +198,13 @@ TEST(BadInput, RangesAndLists) {
       {"optimize --margin 2", {"--margin", "2", "margin < 1"}},
       {"study fig10 --R 0.1,nan", {"--R", "nan"}},
       {"study fig10 --step-scale 0", {"step_scale", "0"}},
+      // Beyond the scales whose branches are the same (docs/continuation.md): a first step
+      // onto the other branch, or a budget of points that no longer crosses the sweep.
+      {"study fig10 --step-scale 100", {"--step-scale", "allowed 0.01..50"}},
+      {"study fig10 --step-scale 0.001", {"--step-scale", "allowed 0.01..50"}},
+      {"study fig10 --R 0.3,0.2,0.3", {"--R", "R = 0.3 is given twice"}},
+      {"sensitivity --indicators speed,speed", {"--indicators", "'speed' is named twice"}},
+      {"sensitivity --disturbances floor,floor", {"--disturbances", "'floor' is named twice"}},
       {"figures fig8 --width 5", {"--width", "5", "100..8000"}},
       {"figures fig8 --steps 0", {"steps", "0"}},
       {"plot TMP/none.csv --x t --y E --out TMP/p.svg", {"none.csv", "cannot open"}},

@@ -27,11 +27,16 @@ bool Fig10Options::IsValid(std::string* why) const {
     return false;
   };
   if (foot_radii.empty()) return fail("foot_radii must list at least one radius");
-  for (double r : foot_radii) {
+  for (std::size_t i = 0; i < foot_radii.size(); ++i) {
+    const double r = foot_radii[i];
     // R < l = a + b = 1 m (Table I) is the model's own bound; checked again by the model.
     if (!(r >= 0.0 && r < 1.0)) {
       return fail(fmt::format("foot radius R = {} is out of range: allowed 0 <= R < 1 (m)",
                               FormatDouble(r)));
+    }
+    // Each radius once: a repeated one would compute and print its branches twice.
+    if (std::find(foot_radii.begin(), foot_radii.begin() + i, r) != foot_radii.begin() + i) {
+      return fail(fmt::format("foot radius R = {} is given twice", FormatDouble(r)));
     }
   }
   if (sweeps.empty()) return fail("sweeps must list at least one parameter");
@@ -51,9 +56,12 @@ bool Fig10Options::IsValid(std::string* why) const {
                               FormatDouble(s.to)));
     }
   }
-  if (!(step_scale > 0 && step_scale <= 100)) {
-    return fail(fmt::format("step_scale = {} is out of range: allowed 0 < scale <= 100",
-                            FormatDouble(step_scale)));
+  // Above 50 the first step of the psi sweep (0.003 x 100 = 0.3 rad of its 0.8) can land on
+  // the unstable branch beyond the fold at R = 0.3; below 0.01 the branches' 5000 points
+  // each way no longer cross the sweeps (0.01: 6400-8600 points in all, measured).
+  if (!(step_scale >= 0.01 && step_scale <= 50)) {
+    return fail(
+        fmt::format("step_scale = {} is out of range: allowed 0.01..50", FormatDouble(step_scale)));
   }
   if (!(max_step_time > 0 && std::isfinite(max_step_time))) {
     return fail(fmt::format("max_step_time = {} is out of range: allowed > 0 (s)", max_step_time));
