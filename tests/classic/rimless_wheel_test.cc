@@ -16,6 +16,7 @@
 #include <string>
 
 #include "benchmarks.h"
+#include "gaitcont/continuation/branch.h"
 #include "gaitcont/poincare/fixed_point.h"
 #include "gaitcont/poincare/floquet.h"
 #include "gaitcont/poincare/model_return_map.h"
@@ -297,6 +298,41 @@ TEST(RimlessWheel, TooSlowToVaultIsAReportedFailure) {
   EXPECT_THAT(slow.message, ::testing::HasSubstr("rear spoke"));
   EXPECT_TRUE(Step(map, 1.001 * w1).ok());
   EXPECT_EQ(Step(map, -0.1).outcome.name(), "rolls_back");
+}
+
+// Down the slope, the rolling gait ends where its post-impact rate z*(gamma) falls to the
+// vault threshold omega_1(gamma): a physical end, located at the closed-form slope. The
+// points next to it are within the parameter's finite-difference step of the end, where the
+// step on the far side fails: their dF/dgamma one-sided (0.0682326, 3.2e-6 short, when such
+// a point ended the branch).
+TEST(RimlessWheel, TheBranchEndsAtTheClosedFormSlowestSlope) {
+  const RimlessWheelParams p0;
+  // z*(gamma) = omega_1(gamma) by bisection on the closed forms, to round-off.
+  double lo = 0.01, hi = p0.gamma;
+  for (int i = 0; i < 200; ++i) {
+    RimlessWheelParams p = p0;
+    p.gamma = 0.5 * (lo + hi);
+    const ClosedForm cf{p};
+    (cf.FixedPoint() > cf.Omega1() ? hi : lo) = p.gamma;
+  }
+  const double gamma_min = 0.5 * (lo + hi);  // 0.0682294524523 for Tedrake's wheel
+  const Map map = MakeMap(p0);
+  ContinuationOptions o;
+  o.parameter = "gamma";
+  o.from = 0.0;
+  o.to = p0.gamma;
+  o.start = p0.gamma;  // the default gait, continued down the slope
+  const BranchSummary b = ContinueBranch(map, o);
+  ASSERT_TRUE(b.IsSolutionUsable()) << b.FullReport();
+  EXPECT_EQ(b.backward_termination, BranchTermination::kPhysicalEnd) << b.FullReport();
+  const auto ends = b.EventsOf(BranchEventType::kPhysicalEnd);
+  ASSERT_EQ(ends.size(), 1u) << b.FullReport();
+  EXPECT_EQ(ends[0]->outcome.name(), "rolls_back");
+  // The end is bracketed to 1e-10; the gaits next to it are integrated to rtol 1e-12 on a
+  // map whose slope in gamma is finite at the end: measured 4.6e-11 from the closed form.
+  EXPECT_NEAR(ends[0]->parameter, gamma_min, 1e-9) << b.FullReport();
+  std::printf("[ measured ] branch end gamma %.13f, closed form %.13f\n", ends[0]->parameter,
+              gamma_min);
 }
 
 TEST(RimlessWheel, NoRollingGaitIsAReportedOutcome) {

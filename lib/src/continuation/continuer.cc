@@ -141,9 +141,10 @@ bool Continuer::Plain(const SectionVector& z, double p, SectionVector* out, Fail
   return true;
 }
 
-// dF/dq at pt by central differences in p (one-sided, second order, at a range bound).
-// The two steps' input work gives the input work at p to second order in h as well (a
-// relative error of order h^2 ~ 1e-10), which spares a third evaluation per point.
+// dF/dq at pt by central differences in p (one-sided, second order, at a range bound, or
+// where the step fails on one side: a point within h of the branch's physical end, whose
+// own step succeeds). The two steps' input work gives the input work at p to second order in
+// h as well (a relative error of order h^2 ~ 1e-10), which spares a third evaluation per point.
 bool Continuer::ComputeFq(Point* pt, Failure* f) {
   const double p = pt->p;
   const double h = fd_step_ * std::max(1.0, std::abs(p));
@@ -151,16 +152,24 @@ bool Continuer::ComputeFq(Point* pt, Failure* f) {
   SectionVector dPdp;
   SectionVector a, b;
   double wa = 0, wb = 0;
-  if (info_.Admits(p + h) && info_.Admits(p - h)) {
-    if (!Plain(z, p + h, &a, f, &wa) || !Plain(z, p - h, &b, f, &wb)) return false;
-    dPdp = (a - b) / (2 * h);
-    pt->input_work = 0.5 * (wa + wb);
-  } else {
-    const double s = info_.Admits(p + 2 * h) ? 1.0 : -1.0;
-    if (!Plain(z, p + s * h, &a, f, &wa) || !Plain(z, p + 2 * s * h, &b, f, &wb)) return false;
-    // (-3 P(p) + 4 P(p + h) - P(p + 2h)) / (2h), P(p) = z + F.
+  // (-3 P(p) + 4 P(p + s h) - P(p + 2 s h)) / (2 s h), P(p) = z + F.
+  auto one_sided = [&](double s, Failure* fs) {
+    if (!info_.Admits(p + 2 * s * h)) return false;
+    if (!Plain(z, p + s * h, &a, fs, &wa) || !Plain(z, p + 2 * s * h, &b, fs, &wb)) return false;
     dPdp = s * (-3.0 * (z + pt->F) + 4.0 * a - b) / (2 * h);
     pt->input_work = 2.0 * wa - wb;
+    return true;
+  };
+  if (info_.Admits(p + h) && info_.Admits(p - h)) {
+    if (Plain(z, p + h, &a, f, &wa) && Plain(z, p - h, &b, f, &wb)) {
+      dPdp = (a - b) / (2 * h);
+      pt->input_work = 0.5 * (wa + wb);
+    } else {
+      Failure ignored;
+      if (!one_sided(1.0, &ignored) && !one_sided(-1.0, &ignored)) return false;  // *f: central
+    }
+  } else if (!one_sided(info_.Admits(p + 2 * h) ? 1.0 : -1.0, f)) {
+    return false;
   }
   pt->Fq = sigma_ * dPdp;
   SetP(p, f);
