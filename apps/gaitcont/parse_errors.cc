@@ -103,6 +103,12 @@ std::string ParseErrorMessage(const CLI::App& app, const CLI::ParseError& error,
       if (a.size() < 3 || a.rfind("--", 0) != 0) continue;
       const std::string name = a.substr(0, a.find('='));
       if (std::find(flags.begin(), flags.end(), name) != flags.end()) continue;
+      if (name == "--plugin") {
+        // The program's option, not the subcommand's: it loads the models first.
+        return fmt::format(
+            "{0}: --plugin goes before the subcommand: gaitcont --plugin FILE {0} ...",
+            sub->get_name());
+      }
       return fmt::format("{}: unknown option '{}'{}; see gaitcont {} --help", sub->get_name(),
                          Printable(name), Suggestion(NearestName(name, flags)), sub->get_name());
     }

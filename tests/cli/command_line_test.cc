@@ -85,6 +85,13 @@ TEST(CommandLine, ValuesThatAreNotNumbersOrEmptyAreRefusedNamingTheFlag) {
   }
 }
 
+TEST(CommandLine, APluginAfterTheSubcommandIsPointedBeforeIt) {
+  const CliResult r = RunCliArgs({"models", "--plugin", "x.so"});
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("models: --plugin goes before the subcommand: gaitcont --plugin "
+                               "FILE models ..."));
+}
+
 TEST(CommandLine, AFlagGivenTwiceIsNamed) {
   const CliResult r = RunCliArgs({"continue", "--param", "l_T", "--from", "0", "--to", "1", "--for",
                                   "R=0.1", "--for", "R=0.2"});
