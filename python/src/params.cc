@@ -235,9 +235,24 @@ p.replace(**overrides) returns a modified copy; p.to_dict() gives {name: value}.
           "The parameters as {'model': name, name: value, ...} (a plain dict; Params(d) reads it "
           "back, for any model).")
       .def("keys", [](const Params& p) { return ParamsDict(*p.map).attr("keys")(); })
-      // Pickled as its dict (multiprocessing sends Params to its workers this way).
-      .def(py::pickle([](const Params& p) { return WithModel(p); },
-                      [](const py::dict& d) { return ResolveParams(d, py::none(), py::none()); }))
+      // Pickled as its dict (multiprocessing sends Params to its workers this way), with the
+      // plugin that added its model: a fresh worker (a spawned process) loads it first.
+      .def(py::pickle(
+          [](const Params& p) {
+            py::dict state;
+            state["params"] = WithModel(p);
+            const ModelInfo info = FindModel(p.map->model_name());
+            state["plugin"] = info.origin == "built-in" ? py::object(py::none())
+                                                        : py::object(py::str(info.origin));
+            return state;
+          },
+          [](const py::dict& state) {
+            if (!state.contains("params")) {
+              return ResolveParams(state, py::none(), py::none());  // the dict alone
+            }
+            if (!state["plugin"].is_none()) LoadPlugin(state["plugin"].cast<std::string>());
+            return ResolveParams(state["params"], py::none(), py::none());
+          }))
       .def(
           "info",
           [](const Params& p) {

@@ -51,3 +51,18 @@ def test_plugin_built_against_other_headers_is_refused():
         pytest.skip("GAITCONT_WRONG_ABI_PLUGIN is not set")
     with pytest.raises(ValueError, match="built against other gaitcont headers"):
         gaitcont.load_plugin(path)
+
+
+def _speed_of(params):
+    return gaitcont.gait(params).speed
+
+
+def test_params_of_a_plugin_model_go_to_spawned_workers(plugin):
+    # A spawned worker starts without the plugin: the pickle carries it and loads it there.
+    import multiprocessing
+    gaitcont.load_plugin(plugin)
+    p = gaitcont.Params(model="compass_gait", phi=0.05)
+    ctx = multiprocessing.get_context("spawn")
+    with ctx.Pool(1) as pool:
+        speeds = pool.map_async(_speed_of, [p]).get(timeout=120)
+    assert speeds == [gaitcont.gait(p).speed]
