@@ -61,6 +61,26 @@ struct ShortTrajectoryRows : own_model::CompassGait {
   }
 };
 
+// A default changed in the parameters' struct but not in their Info(): `gaitcont models`
+// would state the old one.
+struct OtherDefaultParams : own_model::CompassGaitParams {
+  OtherDefaultParams() { phi = 2 * phi; }
+};
+struct MisstatedDefaults : own_model::CompassGait {
+  using Params = OtherDefaultParams;
+  static constexpr const char* kName = "misstated_defaults";
+  explicit MisstatedDefaults(const Params& p) : CompassGait(p), own_(p) {}
+  const Params& params() const { return own_; }
+  Params own_;
+};
+
+TEST(ModelRegistry, RefusesInfoDefaultsThatAreNotTheParamsDefaults) {
+  ModelRegistry r;
+  EXPECT_THAT(MessageOf([&] { RegisterModel<MisstatedDefaults>(r, "x"); }),
+              HasSubstr("model misstated_defaults: parameter phi: Info() states the default"));
+  EXPECT_TRUE(r.Names().empty());
+}
+
 TEST(ModelRegistry, RefusesNamesThatDoNotMatchTheDimensions) {
   ModelRegistry r;
   EXPECT_THAT(MessageOf([&] { RegisterModel<FewSectionNames>(r, "x"); }),

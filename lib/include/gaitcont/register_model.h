@@ -69,8 +69,9 @@ inline std::string PluginAbiText() { return GAITCONT_PLUGIN_ABI " " + PluginLayo
 }  // namespace internal
 
 // The ModelInfo of a hybrid model M (model/hybrid_model.h) whose Params offer Info() and
-// Choices(). Throws std::invalid_argument when its names do not match its dimensions: one
-// section name per section coordinate, one trajectory column per value of a trajectory row.
+// Choices(). Throws std::invalid_argument when its names do not match its dimensions (one
+// section name per section coordinate, one trajectory column per value of a trajectory row)
+// or its parameters' stated defaults are not those of Params{}.
 template <HybridModel M>
 ModelInfo InfoOf(std::string description) {
   const auto names = M::SectionNames();
@@ -87,6 +88,14 @@ ModelInfo InfoOf(std::string description) {
       throw std::invalid_argument(std::string("model ") + M::kName + ": TrajectoryColumns() has " +
                                   std::to_string(columns) + " names; TrajectoryRow() returns " +
                                   std::to_string(values) + " values");
+    }
+  }
+  const typename M::Params defaults{};
+  for (const ParameterInfo& p : M::Params::Info()) {
+    if (!(defaults.Get(p.name) == p.default_value)) {
+      throw std::invalid_argument(std::string("model ") + M::kName + ": parameter " + p.name +
+                                  ": Info() states the default " + std::to_string(p.default_value) +
+                                  ", Params{} has " + std::to_string(defaults.Get(p.name)));
     }
   }
   ModelInfo info;
