@@ -140,7 +140,7 @@ TEST(RimlessWheel, ReturnMapMatchesClosedForm) {
   const Map map = MakeMap({});
   const ClosedForm cf{map.model().params()};
   for (double w : {0.99, 1.05, 1.5, 2.5, 4.0}) {
-    SectionMatrix DP;
+    SectionMatrix DP = SectionMatrix::Zero(1, 1);  // written on success only
     const StepRecord r = map.EvaluateWithJacobian(Z(w), &DP);
     ASSERT_TRUE(r.ok()) << r.message;
     EXPECT_NEAR(r.z_next[0], cf.Map(w), kMapTolerance) << "omega = " << w;

@@ -239,7 +239,9 @@ class ModelReturnMap final : public ReturnMap {
       StepExtras extras;
       return SimulateStep(model, x, integrator_, extras);
     }
-    Eigen::Matrix<double, M::kStateDim, M::kStateDim> J;
+    // Zeroed: written only on a heel strike, which g++ cannot see (-Wmaybe-uninitialized).
+    Eigen::Matrix<double, M::kStateDim, M::kStateDim> J =
+        Eigen::Matrix<double, M::kStateDim, M::kStateDim>::Zero();
     StepRecord rec = SimulateStepWithJacobian(model, x, integrator_, &J);
     if (rec.ok()) {
       jacobian->resize(M::kStateDim, M::kStateDim);
