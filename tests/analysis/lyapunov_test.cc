@@ -64,10 +64,10 @@ TEST(LyapunovTest, AWalkFromElsewhereSettlesOnTheSameExponent) {
 // R(2,2) comes out exactly 0), and the other two are those of the gait's complex pair
 // mu = -0.190 +- 0.558i (|mu| = 0.589). From z* the walk stays on the gait, and after one step
 // Q's first two columns span DP's range, the pair's invariant plane, where the area grows by
-// |mu|^2 per step whatever the frame: their sum is 2 log |mu| to round-off (measured 2e-11;
-// kAgreement claimed). Each alone is not: the frame turns with the pair, and how the area
-// growth splits between the two directions is a bounded sum over the walk divided by n
-// (measured 0.64 / n at n = 100, 0.37 / n at n = 1000); 1 / n is the bound asserted.
+// |mu|^2 per step whatever the frame: their sum is 2 log |mu| to round-off (measured 2e-11). Each
+// alone is not: the frame turns with the pair, and how the area growth splits between the two
+// directions is a bounded sum over the walk divided by n (measured 0.64 / n at n = 100, 0.37 / n at
+// n = 1000); 1 / n is the bound asserted.
 TEST(LyapunovTest, ADirectionMappedToZeroHasTheExponentMinusInfinity) {
   auto map = MakeReturnMap("simplest_walker");
   const GaitResult g = SolveOrDie(*map);
@@ -88,7 +88,9 @@ TEST(LyapunovTest, ADirectionMappedToZeroHasTheExponentMinusInfinity) {
     const double pair = std::log(fl->multipliers[0].abs) + std::log(fl->multipliers[1].abs);
     std::printf("%d steps: %.12f %.12f, sum - 2 log|mu| = %.2e\n", steps, l.exponents[0],
                 l.exponents[1], l.exponents[0] + l.exponents[1] - pair);
-    EXPECT_NEAR(l.exponents[0] + l.exponents[1], pair, kAgreement);
+    // DP to ~1e-11 relative makes each step's area growth exact to as much: the mean of its
+    // log to ~1e-11 (measured 2e-11), and 1e-9 leaves a factor 50.
+    EXPECT_NEAR(l.exponents[0] + l.exponents[1], pair, 1e-9);
     EXPECT_NEAR(l.exponents[0], std::log(fl->multipliers[0].abs), 1.0 / steps);
     EXPECT_NEAR(l.exponents[1], std::log(fl->multipliers[1].abs), 1.0 / steps);
   }

@@ -14,6 +14,8 @@
 // gaitcont_register_models(registry).
 #pragma once
 
+#include <fmt/format.h>
+
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -74,39 +76,36 @@ inline std::string PluginAbiText() { return GAITCONT_PLUGIN_ABI " " + PluginLayo
 // or its parameters' stated defaults are not those of Params{}.
 template <HybridModel M>
 ModelInfo InfoOf(std::string description) {
-  const auto names = M::SectionNames();
+  auto refuse = [](const std::string& why) {
+    throw std::invalid_argument(fmt::format("model {}: {}", M::kName, why));
+  };
+  std::vector<std::string> names = M::SectionNames();
   if (names.size() != static_cast<std::size_t>(M::kSectionDim)) {
-    throw std::invalid_argument(std::string("model ") + M::kName + ": SectionNames() has " +
-                                std::to_string(names.size()) + " names; kSectionDim is " +
-                                std::to_string(M::kSectionDim));
-  }
-  {
-    const M m{typename M::Params{}};
-    const std::size_t columns = M::TrajectoryColumns().size();
-    const std::size_t values = m.TrajectoryRow(m.Embed(m.DefaultStart()), 0.0).size();
-    if (columns != values) {
-      throw std::invalid_argument(std::string("model ") + M::kName + ": TrajectoryColumns() has " +
-                                  std::to_string(columns) + " names; TrajectoryRow() returns " +
-                                  std::to_string(values) + " values");
-    }
+    refuse(fmt::format("SectionNames() has {} names; kSectionDim is {}", names.size(),
+                       M::kSectionDim));
   }
   const typename M::Params defaults{};
   for (const ParameterInfo& p : M::Params::Info()) {
     if (!(defaults.Get(p.name) == p.default_value)) {
-      throw std::invalid_argument(std::string("model ") + M::kName + ": parameter " + p.name +
-                                  ": Info() states the default " + std::to_string(p.default_value) +
-                                  ", Params{} has " + std::to_string(defaults.Get(p.name)));
+      refuse(fmt::format("parameter {}: Info() states the default {}, Params{{}} has {}", p.name,
+                         p.default_value, defaults.Get(p.name)));
     }
+  }
+  const M model{defaults};
+  const std::size_t columns = M::TrajectoryColumns().size();
+  const std::size_t values = model.TrajectoryRow(model.Embed(model.DefaultStart()), 0.0).size();
+  if (columns != values) {
+    refuse(fmt::format("TrajectoryColumns() has {} names; TrajectoryRow() returns {} values",
+                       columns, values));
   }
   ModelInfo info;
   info.name = M::kName;
   info.description = std::move(description);
   info.section = M::SectionDescription();
-  info.section_names = M::SectionNames();
+  info.section_names = std::move(names);
   info.parameters = M::Params::Info();
   info.choices = M::Params::Choices();
   info.monitor = MonitorOf<M>();
-  const M model{typename M::Params{}};
   for (int k = 0; k < M::kNumFailures; ++k) info.failures.push_back(model.FailureOutcome(k));
   info.design_variables = DesignVariablesOf<M>();
   return info;

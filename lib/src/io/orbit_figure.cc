@@ -8,6 +8,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "csv_record.h"
 #include "gaitcont/common/output_file.h"
 #include "gaitcont/io/analysis_output.h"
 #include "gaitcont/io/figures.h"
@@ -50,17 +51,16 @@ CsvExtent ReadExtent(const std::string& csv) {
   if (!in) throw std::runtime_error(fmt::format("orbit figure: cannot read '{}'", csv));
   CsvExtent e;
   std::string line;
-  std::getline(in, line);  // the header
+  std::getline(in, line);
+  const int ok = internal::ColumnIndex(internal::SplitCsvRecord(line), "ok");
   while (std::getline(in, line)) {
-    const double v = std::strtod(line.c_str(), nullptr);
+    const std::vector<std::string> f = internal::SplitCsvRecord(line);
+    const double v = std::strtod(f[0].c_str(), nullptr);
     if (std::isfinite(v)) {
       e.lo = std::min(e.lo, v);
       e.hi = std::max(e.hi, v);
     }
-    // PARAM,k,ok,...: the third field.
-    const std::size_t c1 = line.find(',');
-    const std::size_t c2 = c1 == std::string::npos ? c1 : line.find(',', c1 + 1);
-    if (c2 != std::string::npos && line.compare(c2 + 1, 2, "1,") == 0) e.any_kept = true;
+    if (ok >= 0 && static_cast<std::size_t>(ok) < f.size() && f[ok] == "1") e.any_kept = true;
   }
   return e;
 }

@@ -195,8 +195,9 @@ bool ScanSetup::WarmStart(ReturnMap* work, const ScanPoint& previous, Behind beh
   if (const ScanPoint* b1 = behind.one) {
     // z* and DP extrapolated along the line, equally spaced cells: through two (the secant)
     // to second order in the grid spacing, through three (the quadratic) to third, where the
-    // previous cell's are first order. Maps a cell on the 61 x 51 psi x R map: 6 from the
-    // previous cell, 3.9 from the secant, 3.0 from the quadratic (docs/performance.md).
+    // previous cell's are first order. On the 61 x 51 psi x R map: 6 maps a cell from the
+    // previous cell, 3.9 from the secant; the quadratic then takes the map's Broyden
+    // iterations from 6260 to 4501 (docs/performance.md).
     const ScanPoint* b2 = behind.two;
     GaitOptions predicted = go;
     if (b2 != nullptr) {
