@@ -138,6 +138,40 @@ void BM_ReturnMapWithJacobian(benchmark::State& state) {
 }
 BENCHMARK(BM_ReturnMapWithJacobian)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
 
+// A stiff stance: the gait at psi = -0.2, R = 0.4, next to the branch's end, where for 1.6 s
+// of its 2.57 s stance thetadot_H stays near 0.004 rad/s on the UVPDW law's slow manifold.
+// range(0) = 1: IntegratorOptions::stiff_switching (the default), 0: DOP853 alone; range(1) =
+// 1: with the Jacobian (variational equations, sensitivities out of the error norm as in scans).
+void BM_ReturnMapStiff(benchmark::State& state) {
+  auto map = MakeReturnMap("torso_biped");
+  map->SetParameters({{"psi", -0.2}, {"R", 0.4}}, {});
+  // Its fixed point (`gaitcont gait --set psi=-0.2,R=0.4`, found by the homotopy).
+  SectionVector z(3);
+  z << -0.320915264693212, 0.895404418344830, 0.627151090824913;
+  IntegratorOptions io = map->integrator();
+  io.stiff_switching = state.range(0) != 0;
+  io.sensitivity_error_control = false;
+  map->set_integrator(io);
+  const bool jacobian = state.range(1) != 0;
+  SectionMatrix DP(3, 3);
+  long rhs = 0;
+  StepOutcome outcome = StepOutcome::kHeelStrike;
+  for (auto _ : state) {
+    const StepRecord r = jacobian ? map->EvaluateWithJacobian(z, &DP) : map->Evaluate(z);
+    rhs = r.rhs_evaluations;
+    outcome = r.outcome;
+    benchmark::DoNotOptimize(r.z_next);
+  }
+  state.counters["rhs_per_map"] = static_cast<double>(rhs);
+  state.SetLabel(std::string(ToString(outcome)));
+}
+BENCHMARK(BM_ReturnMapStiff)
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({0, 1})
+    ->Args({1, 1})
+    ->Unit(benchmark::kMicrosecond);
+
 void BM_GaitSolve(benchmark::State& state) {
   auto map = MakeReturnMap("torso_biped");
   GaitOptions o;  // no guess: walk from the default start, Newton (FD), exact multipliers

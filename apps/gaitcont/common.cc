@@ -35,6 +35,9 @@ void ModelOptions::Add(CLI::App* app) {
   app->add_flag("--no-anticipation", no_anticipation,
                 "Integrate a failing step to the failure's zero instead of ending it once the "
                 "approach is recognised (slower; for checking a result)");
+  app->add_flag("--no-stiff-switching", no_stiff_switching,
+                "Integrate every stance with DOP853 alone, also where it turns stiff next to the "
+                "controller singularity (slower there; for checking a result)");
 }
 
 std::unique_ptr<ReturnMap> ModelOptions::Build() const {
@@ -62,6 +65,7 @@ std::unique_ptr<ReturnMap> ModelOptions::Build() const {
   io.atol = atol;
   io.method = WithFlag("--integrator", [&] { return IntegrationMethodFromString(method); });
   io.anticipate_failures = !no_anticipation;
+  io.stiff_switching = !no_stiff_switching;
   try {
     map->set_integrator(io);
   } catch (const std::invalid_argument& e) {

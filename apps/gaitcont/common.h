@@ -41,6 +41,7 @@ struct ModelOptions {
   double atol = IntegratorOptions{}.atol;
   std::string method = "dop853";
   bool no_anticipation = false;
+  bool no_stiff_switching = false;
 
   void Add(CLI::App* app);
   // The model's return map with the file's and --set's parameters; throws invalid_argument.

@@ -189,8 +189,8 @@ TEST(HybridStep, SingularityIsLocated) {
   const Section z(-0.2, 0.5, -0.5);
   std::vector<double> times;
   for (const double rtol : {1e-11, 1e-12, 1e-13}) {
-    IntegratorOptions o = Options(rtol);
-    o.anticipate_failures = false;
+    IntegratorOptions o = Options(rtol);  // DOP853 alone (the stiff method: stiff_stance_test)
+    o.anticipate_failures = o.stiff_switching = false;
     const StepRecord r = SimulateStep(model, model.Embed(z), o);
     ASSERT_EQ(r.outcome, StepOutcome::kControllerSingularity) << r.message;
     EXPECT_LT(std::abs(r.x_minus[2] - r.x_minus[3]), 1e-6);
@@ -235,28 +235,28 @@ TEST(HybridStep, AnticipatesTheSingularityOfACollapsingStep) {
   }
 }
 
-// A step that crawls stiffly into the singularity (psi = -0.2, R = 0.1: thetadot_H falls
-// linearly in time to 0 at t = 1.207 with the step size shrinking with it) ends with the
-// singularity after a few thousand right-hand sides rather than ~56,000 (~86,000 with the
-// variational equations). Measured: 6544 (12629 with the variational equations).
+// A stiff crawl into the singularity (psi = -0.2, R = 0.1: thetadot_H falls linearly to 0 at
+// t = 1.207): DOP853 alone, anticipating it, ends it after 6544 right-hand sides (12629 with
+// the variational equations) rather than ~56,000 (~86,000). The stiff method: stiff_stance_test.
 TEST(HybridStep, AnticipatesTheSingularityOfAStiffCrawl) {
   TorsoBipedParams p = WithControl(Control::kUvpdw);
   p.psi = -0.2;
   p.R = 0.1;
   const TorsoBiped model(p);
   const State x0 = model.Embed(Section(-0.4, 1.3, -0.4));
-  IntegratorOptions located = Options(1e-11);
+  IntegratorOptions dop853 = Options(1e-11), located = Options(1e-11);
+  dop853.stiff_switching = located.stiff_switching = false;
   located.anticipate_failures = false;
   const StepRecord full = SimulateStep(model, x0, located);
   ASSERT_EQ(full.outcome, StepOutcome::kControllerSingularity) << full.message;
   EXPECT_GT(full.rhs_evaluations, 40000);
-  const StepRecord r = SimulateStep(model, x0, Options(1e-11));
+  const StepRecord r = SimulateStep(model, x0, dop853);
   ASSERT_EQ(r.outcome, StepOutcome::kControllerSingularity) << r.message;
   EXPECT_LT(r.rhs_evaluations, 8000);
   EXPECT_LT(r.duration, full.duration);
   EXPECT_GT(r.duration, full.duration - 0.2);
   Eigen::Matrix4d jacobian;
-  const StepRecord rj = SimulateStepWithJacobian(model, x0, Options(1e-11), &jacobian);
+  const StepRecord rj = SimulateStepWithJacobian(model, x0, dop853, &jacobian);
   ASSERT_EQ(rj.outcome, StepOutcome::kControllerSingularity) << rj.message;
   EXPECT_LT(rj.rhs_evaluations, 15000);
 }

@@ -163,6 +163,7 @@ std::string ScanSetup::Signature() const {
   // another step control is resumed into this one.
   if (!io.sensitivity_error_control) s += " sensitivity_error_control=0";
   if (io.method == IntegrationMethod::kDop853) s += " step_control=predictive";
+  if (io.method == IntegrationMethod::kDop853 && io.stiff_switching) s += " stiff=extrapolation8";
   s += " record=solver_step predictor=quadratic";
   s += '\n';
   const FixedPointOptions& f = options_.gait.fixed_point;

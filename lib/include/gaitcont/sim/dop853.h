@@ -13,8 +13,10 @@
 // Differences from Hairer's driver, by design:
 //  * no end point: Step() never shortens a step to hit a target time; land on
 //    a time with Interpolate() (dense output) or SingleStep().
-//  * no stiffness detection and no nmax; failure is reported instead when the
-//    step size underflows, the state becomes non-finite, or more than
+//  * no nmax, and the stiffness test is not acted on: StiffnessIndicator() reports
+//    Hairer's h |lambda| estimate for a caller to switch methods
+//    (sim/stiffness_switching.h); failure is reported when the step size
+//    underflows, the state becomes non-finite, or more than
 //    kMaxConsecutiveRejections rejections happen in a row.
 //  * a trial step that produces a non-finite error estimate (e.g. the RHS
 //    returned NaN/Inf at a stage) is rejected and retried with h * min_factor.
@@ -23,6 +25,10 @@
 //  * a negative Dop853Options::initial_step integrates backwards in time.
 //  * Dop853Options::predictive adds Gustafsson's predictive step-size proposal
 //    (sim/step_size_control.h); off by default, as in dopcor.
+
+//
+// The file is longer than 500 lines: one integrator (the stages written out as in Hairer's
+// code, the dense output's coefficients, the initial step), which reads best whole.
 
 #ifndef GAITCONT_SIM_DOP853_H_
 #define GAITCONT_SIM_DOP853_H_
@@ -81,18 +87,14 @@ class Dop853 {
   // options.initial_step == 0. Resets the counters.
   template <class F>
   void Initialize(F& f, double t0, const State& x0) {
-    t_ = t_prev_ = t0;
-    x_ = x_prev_ = x0;
-    h_last_ = 0.0;
-    rhs_evaluations_ = accepted_steps_ = rejected_steps_ = 0;
-    dense_ready_ = false;
-    stages_valid_ = true;
-    control_.Reset();
-    f(x_, f_, t_);
-    ++rhs_evaluations_;
-    direction_ = opt_.initial_step < 0.0 ? -1.0 : 1.0;
+    Start(f, t0, x0);
     h_ = opt_.initial_step != 0.0 ? opt_.initial_step : InitialStep(f);
-    initialized_ = true;
+  }
+  // The same with the first step h0 (e.g. from another stepper that ran before).
+  template <class F>
+  void Initialize(F& f, double t0, const State& x0, double h0) {
+    Start(f, t0, x0);
+    h_ = h0;
   }
 
   // Takes one accepted step (retrying rejected ones internally). Returns
@@ -120,7 +122,7 @@ class Dop853 {
         return false;
       }
 
-      RkStages(f, t_, x_, f_, h, k_, y1_);
+      RkStages(f, t_, x_, f_, h, k_, y1_, &y12_);
       rhs_evaluations_ += 11;
 
       // Error estimate, as in Hairer's dop853: err5 and err3 are the
@@ -252,6 +254,21 @@ class Dop853 {
     rhs_evaluations_ += 12;
   }
 
+  // Hairer's stiffness indicator of the last accepted step, h |lambda| estimated from the two
+  // stages at t + h: h ||f(y1) - f(y12)|| / ||y1 - y12|| over the error components. It stays
+  // near the stability bound of the method's real interval (about 6) while the step is held
+  // there by a stiff decay, and far below it where accuracy sets the step.
+  double StiffnessIndicator() const {
+    double num = 0.0, den = 0.0;
+    for (int i = 0; i < ne_; ++i) {
+      num += (f_[i] - k_[11][i]) * (f_[i] - k_[11][i]);
+      den += (x_[i] - y12_[i]) * (x_[i] - y12_[i]);
+    }
+    return den > 0.0 ? std::abs(h_last_) * std::sqrt(num / den) : 0.0;
+  }
+  double last_step() const { return h_last_; }
+
+  const Dop853Options& options() const { return opt_; }
   long rhs_evaluations() const { return rhs_evaluations_; }
   long accepted_steps() const { return accepted_steps_; }
   long rejected_steps() const { return rejected_steps_; }
@@ -261,6 +278,21 @@ class Dop853 {
   // used by RkStages (k1 is passed separately, FSAL) and k[3] is reused for
   // the weighted increment sum_j b_j k_j once stage 4 is no longer needed.
   using Stages = std::array<State, 12>;
+
+  template <class F>
+  void Start(F& f, double t0, const State& x0) {
+    t_ = t_prev_ = t0;
+    x_ = x_prev_ = x0;
+    h_last_ = 0.0;
+    rhs_evaluations_ = accepted_steps_ = rejected_steps_ = 0;
+    dense_ready_ = false;
+    stages_valid_ = true;
+    control_.Reset();
+    f(x_, f_, t_);
+    ++rhs_evaluations_;
+    direction_ = opt_.initial_step < 0.0 ? -1.0 : 1.0;
+    initialized_ = true;
+  }
 
   static bool AllFinite(const State& v) {
     for (double vi : v) {
@@ -274,7 +306,7 @@ class Dop853 {
   // k[3], and the 8th order solution into y1. 11 RHS evaluations.
   template <class F>
   static void RkStages(F& f, double t0, const State& x0, const State& k1, double h, Stages& k,
-                       State& y1) {
+                       State& y1, State* y12 = nullptr) {
     using T = dop853_detail::Tableau;
     State& k2 = k[1];
     State& k3 = k[2];
@@ -337,6 +369,7 @@ class Dop853 {
                           T::kA12_6 * k6[i] + T::kA12_7 * k7[i] + T::kA12_8 * k8[i] +
                           T::kA12_9 * k9[i] + T::kA12_10 * k10[i] + T::kA12_11 * k11[i]);
     }
+    if (y12 != nullptr) *y12 = y;
     f(y, k12, t0 + h);
     for (int i = 0; i < N; ++i) {
       k4[i] = T::kB1 * k1[i] + T::kB6 * k6[i] + T::kB7 * k7[i] + T::kB8 * k8[i] + T::kB9 * k9[i] +
@@ -469,6 +502,7 @@ class Dop853 {
   State f_{};   // f(t, x): FSAL stage k13 of the last step, k1 of the next
   State k1_{};  // f(t_prev, x_prev): k1 of the last accepted step
   State y1_{};
+  State y12_{};  // the state of stage 12 (at t + h) of the last trial, for StiffnessIndicator
   Stages k_{};
   std::array<State, 8> r_{};  // Hairer's rcont1..rcont8
   long rhs_evaluations_ = 0;

@@ -38,7 +38,9 @@
 #include "gaitcont/sim/odeint_dopri5.h"
 #include "gaitcont/sim/phase_model.h"
 #include "gaitcont/sim/stance_loop.h"
+#include "gaitcont/sim/stance_systems.h"
 #include "gaitcont/sim/step_extras.h"
+#include "gaitcont/sim/stiffness_switching.h"
 
 namespace gaitcont {
 
@@ -52,59 +54,6 @@ struct NoSampler {
 
 namespace internal {
 
-template <class T, int N>
-using Vec = Eigen::Matrix<T, N, 1>;
-
-// The flow with the model's quadratures appended: s = [x, q].
-template <class M>
-struct QuadratureSystem {
-  static constexpr int N = M::kStateDim;
-  static constexpr int kDim = N + M::kQuadratureDim;
-  using S = std::array<double, kDim>;
-  const M* model;
-  void operator()(const S& s, S& ds, double) const {
-    const Eigen::Map<const Vec<double, N>> x(s.data());
-    if constexpr (requires(Vec<double, M::kQuadratureDim> * q) {
-                    model->FlowWithIntegrands(x, q);
-                  }) {
-      // A model may compute both from one evaluation of its trigonometry.
-      Vec<double, M::kQuadratureDim> q;
-      Eigen::Map<Vec<double, N>>(ds.data()) = model->FlowWithIntegrands(x, &q);
-      Eigen::Map<Vec<double, M::kQuadratureDim>>(ds.data() + N) = q;
-    } else {
-      Eigen::Map<Vec<double, N>>(ds.data()) = model->template Flow<double>(x);
-      if constexpr (M::kQuadratureDim > 0) {
-        Eigen::Map<Vec<double, M::kQuadratureDim>>(ds.data() + N) = model->Integrands(x);
-      }
-    }
-  }
-};
-
-// The flow with its variational equations: s = [x, vec(Phi)] (Phi column-major). Without
-// IntegratorOptions::sensitivity_error_control, DOP853 controls the step by the state's error
-// alone (its first kErrorComponents components): Phi rides on the steps the state needs.
-template <class M>
-struct VariationalSystem {
-  static constexpr int N = M::kStateDim;
-  static constexpr int kDim = N + N * N;
-  static constexpr int kErrorComponents = N;
-  using S = std::array<double, kDim>;
-  using Jet = ceres::Jet<double, N>;
-  const M* model;
-  void operator()(const S& s, S& ds, double) const {
-    Vec<Jet, N> xj;
-    for (int i = 0; i < N; ++i) xj[i] = Jet(s[i], i);
-    const Vec<Jet, N> fj = model->template Flow<Jet>(xj);
-    Eigen::Matrix<double, N, N> Df;
-    for (int i = 0; i < N; ++i) {
-      ds[i] = fj[i].a;
-      Df.row(i) = fj[i].v.transpose();
-    }
-    const Eigen::Map<const Eigen::Matrix<double, N, N>> Phi(s.data() + N);
-    Eigen::Map<Eigen::Matrix<double, N, N>>(ds.data() + N) = Df * Phi;
-  }
-};
-
 template <int Dim>
 struct Steppers {
   // error_components: Dop853Options::error_components (0: all).
@@ -117,6 +66,19 @@ struct Steppers {
     // rejected trials that find each shrink (docs/performance.md).
     d.predictive = true;
     return sim::Dop853<Dim>(d);
+  }
+  template <int N, int Blocks, bool Sensitivities>
+  static sim::StiffnessSwitching<Dim, N, Blocks, Sensitivities> MakeSwitching(
+      const IntegratorOptions& o, int error_components) {
+    // The stiff method's local tolerances a tenth of DOP853's: at the same ones its global error
+    // over a stiff stance reached ten times theirs (the 61 x 51 scan's multipliers moved by up
+    // to 1.2e-9 against DOP853 alone; with a tenth, 2.9e-11; docs/performance.md).
+    sim::ExtrapolationOptions e;
+    e.rtol = 0.1 * o.rtol;
+    e.atol = 0.1 * o.atol;
+    e.error_components = error_components;
+    return sim::StiffnessSwitching<Dim, N, Blocks, Sensitivities>(
+        MakeDop853(o, error_components).options(), e);
   }
   static sim::OdeintDopri5<Dim> MakeDopri5(const IntegratorOptions& o) {
     sim::OdeintDopri5Options d;
@@ -143,8 +105,23 @@ StanceEnd RunStanceWithMethod(const M& model, Sys& sys, const typename Sys::S& s
         return 0;
       }
     }();
-    auto stepper = Steppers<Sys::kDim>::MakeDop853(
-        options, options.sensitivity_error_control ? 0 : kErrorComponents);
+    const int error_components = options.sensitivity_error_control ? 0 : kErrorComponents;
+    if constexpr (requires { Sys::kImplicitBlocks; }) {
+      constexpr bool kSensitivities = [] {
+        if constexpr (requires { Sys::kSensitivities; }) {
+          return Sys::kSensitivities;
+        } else {
+          return false;
+        }
+      }();
+      if (options.stiff_switching) {
+        auto stepper =
+            Steppers<Sys::kDim>::template MakeSwitching<M::kStateDim, Sys::kImplicitBlocks,
+                                                        kSensitivities>(options, error_components);
+        return run(stepper);
+      }
+    }
+    auto stepper = Steppers<Sys::kDim>::MakeDop853(options, error_components);
     return run(stepper);
   }
   auto stepper = Steppers<Sys::kDim>::MakeDopri5(options);

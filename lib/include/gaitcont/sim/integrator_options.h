@@ -35,6 +35,10 @@ struct IntegratorOptions {
   // and DP is accurate to a few times the tolerance instead of about the tolerance
   // (docs/performance.md). Odeint's dopri5 always controls all components.
   bool sensitivity_error_control = true;
+  // DOP853 hands the stance to a stiff method (sim/stiffness_switching.h) where its step is
+  // held at its stability bound (next to the UVPDW singularity), and takes it back after.
+  // false integrates every stance with DOP853 alone.
+  bool stiff_switching = true;
 
   // Returns false and a reason naming the field when an option is out of range.
   bool IsValid(std::string* why) const;
