@@ -39,11 +39,13 @@ long CountOk(const std::string& csv) {
 }
 
 // The 61 x 51 (psi, R) map of the seed walker on state.range(0) threads, with or without the
-// anticipation of singular failures (sim/failure_approach.h).
-void GaitMap61x51(benchmark::State& state, bool anticipate) {
+// anticipation of singular failures (sim/failure_approach.h) and the stiff method
+// (sim/stiffness_switching.h).
+void GaitMap61x51(benchmark::State& state, bool anticipate, bool stiff_switching = true) {
   auto map = SeedMap();
   IntegratorOptions io = map->integrator();
   io.anticipate_failures = anticipate;
+  io.stiff_switching = stiff_switching;
   map->set_integrator(io);
   ScanOptions o;
   o.grid = ParseGrid("psi=-0.2:0.1:61,R=0:0.5:51");
@@ -66,6 +68,14 @@ void BM_GaitMap61x51NoAnticipation(benchmark::State& state) { GaitMap61x51(state
 BENCHMARK(BM_GaitMap61x51NoAnticipation)
     ->Arg(1)
     ->Arg(2)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
+
+// The same map with every stance integrated by DOP853 alone: what the stiff method buys.
+void BM_GaitMap61x51NoStiffSwitching(benchmark::State& state) { GaitMap61x51(state, true, false); }
+BENCHMARK(BM_GaitMap61x51NoStiffSwitching)
+    ->Arg(1)
     ->Unit(benchmark::kSecond)
     ->UseRealTime()
     ->Iterations(1);
