@@ -45,7 +45,8 @@ void Merge(py::dict* d, const OrderedJson& j) {
   py::arg("params") = py::none(), py::kw_only(), py::arg("model") = py::none(),                \
   py::arg("set") = py::none(), py::arg("rtol") = io.rtol, py::arg("atol") = io.atol,           \
   py::arg("integrator") = std::string(ToString(io.method)), py::arg("max_time") = io.max_time, \
-  py::arg("anticipate_failures") = io.anticipate_failures
+  py::arg("anticipate_failures") = io.anticipate_failures,                                     \
+  py::arg("stiff_switching") = io.stiff_switching
 
 }  // namespace
 
@@ -55,11 +56,12 @@ void BindAnalysis(py::module_& m) {
       "sensitivity",
       [](const py::object& params, const py::object& model, const py::object& set, double rtol,
          double atol, const std::string& integrator, double max_time, bool anticipate_failures,
-         const py::object& guess, const py::object& disturbances, const py::object& indicators,
-         double fd_step) {
+         bool stiff_switching, const py::object& guess, const py::object& disturbances,
+         const py::object& indicators, double fd_step) {
         Params p = ResolveParams(params, model, set);
         ReturnMap& map = *p.map;
-        ApplyIntegrator(&map, rtol, atol, integrator, max_time, anticipate_failures);
+        ApplyIntegrator(&map, rtol, atol, integrator, max_time, anticipate_failures,
+                        stiff_switching);
         SensitivityOptions o;
         o.fd_step = fd_step;
         o.indicators.clear();
@@ -109,10 +111,11 @@ found.
       "lyapunov",
       [](const py::object& params, const py::object& model, const py::object& set, double rtol,
          double atol, const std::string& integrator, double max_time, bool anticipate_failures,
-         const py::object& initial, int transient, int steps) {
+         bool stiff_switching, const py::object& initial, int transient, int steps) {
         Params p = ResolveParams(params, model, set);
         ReturnMap& map = *p.map;
-        ApplyIntegrator(&map, rtol, atol, integrator, max_time, anticipate_failures);
+        ApplyIntegrator(&map, rtol, atol, integrator, max_time, anticipate_failures,
+                        stiff_switching);
         const SectionVector z0 =
             initial.is_none() ? map.DefaultStart() : ToSection(initial, map, "initial");
         LyapunovOptions o;
@@ -147,11 +150,12 @@ map_evaluations.
       "orbit",
       [](const py::object& params, const py::object& model, const py::object& set, double rtol,
          double atol, const std::string& integrator, double max_time, bool anticipate_failures,
-         const std::string& param, double from, double to, int points, int transient, int keep,
-         const py::object& start, double period_tolerance, int threads) {
+         bool stiff_switching, const std::string& param, double from, double to, int points,
+         int transient, int keep, const py::object& start, double period_tolerance, int threads) {
         Params p = ResolveParams(params, model, set);
         ReturnMap& map = *p.map;
-        ApplyIntegrator(&map, rtol, atol, integrator, max_time, anticipate_failures);
+        ApplyIntegrator(&map, rtol, atol, integrator, max_time, anticipate_failures,
+                        stiff_switching);
         OrbitDiagramOptions o;
         o.parameter = param;
         o.from = from;
@@ -208,11 +212,12 @@ first_period_doubling (None when none is seen).
       "floor_steps",
       [](const py::object& params, const py::object& model, const py::object& set, double rtol,
          double atol, const std::string& integrator, double max_time, bool anticipate_failures,
-         const py::object& guess, double max_height, double tolerance, int recovery_steps,
-         double recovery_tolerance) {
+         bool stiff_switching, const py::object& guess, double max_height, double tolerance,
+         int recovery_steps, double recovery_tolerance) {
         Params p = ResolveParams(params, model, set);
         ReturnMap& map = *p.map;
-        ApplyIntegrator(&map, rtol, atol, integrator, max_time, anticipate_failures);
+        ApplyIntegrator(&map, rtol, atol, integrator, max_time, anticipate_failures,
+                        stiff_switching);
         FloorStepLimitOptions o;
         o.max_height = max_height;
         o.height_tolerance = tolerance;

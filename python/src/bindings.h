@@ -55,9 +55,10 @@ Params ResolveParams(const py::object& source, const py::object& model,
                      const py::object& overrides);
 
 // The integrator options of the keyword arguments rtol, atol, integrator, max_time,
-// anticipate_failures, applied to the map (validated; std::invalid_argument names the field).
+// anticipate_failures, stiff_switching, applied to the map (validated; std::invalid_argument names
+// the field).
 void ApplyIntegrator(ReturnMap* map, double rtol, double atol, const std::string& integrator,
-                     double max_time, bool anticipate_failures);
+                     double max_time, bool anticipate_failures, bool stiff_switching);
 
 // Runs `work` with the GIL released on a worker thread, while the calling thread checks for
 // Python signals every ~50 ms. On KeyboardInterrupt (or any exception a signal handler

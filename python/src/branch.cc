@@ -217,6 +217,7 @@ struct ContinueArgs {
   std::string integrator;
   double max_time;
   bool anticipate_failures;
+  bool stiff_switching;
   std::string param;
   double from, to;
   py::object start, family;
@@ -235,7 +236,8 @@ struct ContinueArgs {
 py::object RunContinuation(const ContinueArgs& a, bool single) {
   Params p = ResolveParams(a.params, a.model, a.set);
   ReturnMap& map = *p.map;
-  ApplyIntegrator(&map, a.rtol, a.atol, a.integrator, a.max_time, a.anticipate_failures);
+  ApplyIntegrator(&map, a.rtol, a.atol, a.integrator, a.max_time, a.anticipate_failures,
+                  a.stiff_switching);
   ContinuationOptions o;
   o.parameter = a.param;
   o.from = a.from;
@@ -342,14 +344,14 @@ end_tolerance, fd_relative_step, switch_offset.
         name,
         [single](const py::object& params, const py::object& model, const py::object& set,
                  double rtol, double atol, const std::string& integrator, double max_time,
-                 bool anticipate_failures, const std::string& param, double from, double to,
-                 const py::object& start, const py::object& family, double step, double min_step,
-                 double max_step, const std::string& method, const py::object& guess,
-                 const py::object& stop_at, bool period2, bool refine_figures, int max_points,
-                 int threads, double parameter_scale, int max_corrector_iterations,
-                 double residual_tolerance, double max_turn, bool detect_bifurcations,
-                 double event_tolerance, double end_tolerance, double fd_relative_step,
-                 double switch_offset) {
+                 bool anticipate_failures, bool stiff_switching, const std::string& param,
+                 double from, double to, const py::object& start, const py::object& family,
+                 double step, double min_step, double max_step, const std::string& method,
+                 const py::object& guess, const py::object& stop_at, bool period2,
+                 bool refine_figures, int max_points, int threads, double parameter_scale,
+                 int max_corrector_iterations, double residual_tolerance, double max_turn,
+                 bool detect_bifurcations, double event_tolerance, double end_tolerance,
+                 double fd_relative_step, double switch_offset) {
           if (single && !family.is_none()) {
             throw std::invalid_argument("for_: gaitcont.branch computes one branch; use continue_");
           }
@@ -365,6 +367,7 @@ end_tolerance, fd_relative_step, switch_offset.
                                integrator,
                                max_time,
                                anticipate_failures,
+                               stiff_switching,
                                param,
                                from,
                                to,
@@ -394,7 +397,8 @@ end_tolerance, fd_relative_step, switch_offset.
         py::arg("params") = py::none(), py::kw_only(), py::arg("model") = py::none(),
         py::arg("set") = py::none(), py::arg("rtol") = io.rtol, py::arg("atol") = io.atol,
         py::arg("integrator") = std::string(ToString(io.method)), py::arg("max_time") = io.max_time,
-        py::arg("anticipate_failures") = io.anticipate_failures, py::arg("param"), py::arg("from_"),
+        py::arg("anticipate_failures") = io.anticipate_failures,
+        py::arg("stiff_switching") = io.stiff_switching, py::arg("param"), py::arg("from_"),
         py::arg("to"), py::arg("start") = py::none(), py::arg("for_") = py::none(),
         py::arg("step") = 0.0, py::arg("min_step") = 0.0, py::arg("max_step") = 0.0,
         py::arg("method") = std::string(ToString(co.method)), py::arg("guess") = py::none(),

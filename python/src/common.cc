@@ -20,9 +20,10 @@
 namespace gaitcont::python {
 
 void ApplyIntegrator(ReturnMap* map, double rtol, double atol, const std::string& integrator,
-                     double max_time, bool anticipate_failures) {
+                     double max_time, bool anticipate_failures, bool stiff_switching) {
   IntegratorOptions io;
   io.anticipate_failures = anticipate_failures;
+  io.stiff_switching = stiff_switching;
   io.rtol = rtol;
   io.atol = atol;
   io.max_time = max_time;

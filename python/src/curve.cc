@@ -20,12 +20,14 @@ void BindCurve(py::module_& m) {
       "curve",
       [](const py::object& params, const py::object& model, const py::object& set, double rtol,
          double atol, const std::string& integrator, double max_time, bool anticipate_failures,
-         const std::string& event, const std::string& param, const py::object& from,
-         const py::object& to, const py::object& start_at, const std::string& param2, double from2,
-         double to2, double step, double max_step, int max_points, double residual_tolerance) {
+         bool stiff_switching, const std::string& event, const std::string& param,
+         const py::object& from, const py::object& to, const py::object& start_at,
+         const std::string& param2, double from2, double to2, double step, double max_step,
+         int max_points, double residual_tolerance) {
         Params p = ResolveParams(params, model, set);
         ReturnMap& map = *p.map;
-        ApplyIntegrator(&map, rtol, atol, integrator, max_time, anticipate_failures);
+        ApplyIntegrator(&map, rtol, atol, integrator, max_time, anticipate_failures,
+                        stiff_switching);
         CurveOptions o;
         o.kind = CurveKindFromString(event, "from_event");
         o.parameter = param;
@@ -124,11 +126,12 @@ void BindCurve(py::module_& m) {
       py::arg("params") = py::none(), py::kw_only(), py::arg("model") = py::none(),
       py::arg("set") = py::none(), py::arg("rtol") = io.rtol, py::arg("atol") = io.atol,
       py::arg("integrator") = std::string(ToString(io.method)), py::arg("max_time") = io.max_time,
-      py::arg("anticipate_failures") = io.anticipate_failures, py::arg("from_event"),
-      py::arg("param"), py::arg("from_") = py::none(), py::arg("to") = py::none(),
-      py::arg("start_at") = py::none(), py::arg("param2"), py::arg("from2"), py::arg("to2"),
-      py::arg("step") = co.initial_step, py::arg("max_step") = co.max_step,
-      py::arg("max_points") = co.max_points, py::arg("residual_tolerance") = co.residual_tolerance,
+      py::arg("anticipate_failures") = io.anticipate_failures,
+      py::arg("stiff_switching") = io.stiff_switching, py::arg("from_event"), py::arg("param"),
+      py::arg("from_") = py::none(), py::arg("to") = py::none(), py::arg("start_at") = py::none(),
+      py::arg("param2"), py::arg("from2"), py::arg("to2"), py::arg("step") = co.initial_step,
+      py::arg("max_step") = co.max_step, py::arg("max_points") = co.max_points,
+      py::arg("residual_tolerance") = co.residual_tolerance,
       R"doc(
 Follows a bifurcation of the gaits in two parameters, as `gaitcont curve` (same numbers as its
 --json): from_event 'fold' | 'pd' | 'ns'; the start is the first such event on the branch in

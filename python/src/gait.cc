@@ -69,10 +69,10 @@ void BindGait(py::module_& m) {
       "gait",
       [](const py::object& params, const py::object& model, const py::object& set, double rtol,
          double atol, const std::string& integrator, double max_time, bool anticipate_failures,
-         const py::object& guess, const std::string& solver, const std::string& floquet,
-         int warmup_steps, double warmup_tolerance, int max_iterations, double residual_tolerance,
-         const std::string& jacobian, double fd_relative_step, bool trajectory, double sample_dt,
-         int period, const py::object& strategies) {
+         bool stiff_switching, const py::object& guess, const std::string& solver,
+         const std::string& floquet, int warmup_steps, double warmup_tolerance, int max_iterations,
+         double residual_tolerance, const std::string& jacobian, double fd_relative_step,
+         bool trajectory, double sample_dt, int period, const py::object& strategies) {
         if (floquet != "fd" && floquet != "exact" && floquet != "both") {
           throw std::invalid_argument(
               fmt::format("floquet: '{}' is not allowed: one of fd, exact, both", floquet));
@@ -83,7 +83,8 @@ void BindGait(py::module_& m) {
         }
         Params p = ResolveParams(params, model, set);
         ReturnMap& map = *p.map;
-        ApplyIntegrator(&map, rtol, atol, integrator, max_time, anticipate_failures);
+        ApplyIntegrator(&map, rtol, atol, integrator, max_time, anticipate_failures,
+                        stiff_switching);
         GaitFinderOptions fo;
         GaitOptions& o = fo.gait;
         if (period < 1 || period > 8) {
@@ -136,7 +137,8 @@ void BindGait(py::module_& m) {
       py::arg("params") = py::none(), py::kw_only(), py::arg("model") = py::none(),
       py::arg("set") = py::none(), py::arg("rtol") = io.rtol, py::arg("atol") = io.atol,
       py::arg("integrator") = std::string(ToString(io.method)), py::arg("max_time") = io.max_time,
-      py::arg("anticipate_failures") = io.anticipate_failures, py::arg("guess") = py::none(),
+      py::arg("anticipate_failures") = io.anticipate_failures,
+      py::arg("stiff_switching") = io.stiff_switching, py::arg("guess") = py::none(),
       py::arg("solver") = std::string(ToString(defaults.solver)), py::arg("floquet") = "both",
       py::arg("warmup_steps") = defaults.warmup_steps,
       py::arg("warmup_tolerance") = defaults.warmup_tolerance,
@@ -151,7 +153,8 @@ As `gaitcont gait` (same defaults, same numbers as its --json to the last digit)
 params: None (Table I), a gaitcont.Params, a dict or a YAML file path; model: a model name;
 set: {name: value} overrides (as --set). rtol, atol, integrator ('dop853' | 'dopri5'),
 max_time: the stance integration; anticipate_failures=False integrates a failing step on to
-the failure itself (as --no-anticipation). guess: initial fixed point (sequence of the section's
+the failure itself (as --no-anticipation); stiff_switching=False integrates every stance with
+DOP853 alone (as --no-stiff-switching). guess: initial fixed point (sequence of the section's
 dimension; default: the gait finder's strategies, homotopy from the model's reference gait,
 then walking warmup_steps steps from its start, then a multi-start). solver: 'newton' |
 'ceres'; floquet: 'fd' | 'exact' | 'both'; jacobian ('fd' | 'exact'), warmup_steps,

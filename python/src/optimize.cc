@@ -75,15 +75,16 @@ void BindOptimize(py::module_& m) {
       "optimize",
       [](const py::object& params, const py::object& model, const py::object& set, double rtol,
          double atol, const std::string& integrator, double max_time, bool anticipate_failures,
-         const py::object& vars, const py::object& bounds, const std::string& algorithm,
-         double margin, const py::object& min_monitor, const std::string& objective,
-         double target_speed, double speed_tolerance, int max_evaluations,
-         int max_local_evaluations, double xtol, unsigned long seed, double max_seconds,
-         bool polish, double initial_step, double polish_initial_step, int cache_size,
-         bool cold_retry) {
+         bool stiff_switching, const py::object& vars, const py::object& bounds,
+         const std::string& algorithm, double margin, const py::object& min_monitor,
+         const std::string& objective, double target_speed, double speed_tolerance,
+         int max_evaluations, int max_local_evaluations, double xtol, unsigned long seed,
+         double max_seconds, bool polish, double initial_step, double polish_initial_step,
+         int cache_size, bool cold_retry) {
         Params p = ResolveParams(params, model, set);
         ReturnMap& map = *p.map;
-        ApplyIntegrator(&map, rtol, atol, integrator, max_time, anticipate_failures);
+        ApplyIntegrator(&map, rtol, atol, integrator, max_time, anticipate_failures,
+                        stiff_switching);
         GaitOptimizationOptions o;
         const std::vector<std::string> names =
             vars.is_none() ? std::vector<std::string>{} : Names(vars);
@@ -174,7 +175,8 @@ void BindOptimize(py::module_& m) {
       py::arg("params") = py::none(), py::kw_only(), py::arg("model") = py::none(),
       py::arg("set") = py::none(), py::arg("rtol") = io.rtol, py::arg("atol") = io.atol,
       py::arg("integrator") = std::string(ToString(io.method)), py::arg("max_time") = io.max_time,
-      py::arg("anticipate_failures") = io.anticipate_failures, py::arg("vars") = py::none(),
+      py::arg("anticipate_failures") = io.anticipate_failures,
+      py::arg("stiff_switching") = io.stiff_switching, py::arg("vars") = py::none(),
       py::arg("bounds") = py::none(), py::arg("algorithm") = std::string(ToString(oo.algorithm)),
       py::arg("margin") = go.margin, py::arg("min_monitor") = py::none(),
       py::arg("objective") = "speed", py::arg("target_speed") = go.target_speed,

@@ -37,10 +37,12 @@ void BindSimulate(py::module_& m) {
       "simulate",
       [](const py::object& params, const py::object& model, const py::object& set, double rtol,
          double atol, const std::string& integrator, double max_time, bool anticipate_failures,
-         int steps, const py::object& initial, double sample_dt, bool trajectory) {
+         bool stiff_switching, int steps, const py::object& initial, double sample_dt,
+         bool trajectory) {
         Params p = ResolveParams(params, model, set);
         ReturnMap& map = *p.map;
-        ApplyIntegrator(&map, rtol, atol, integrator, max_time, anticipate_failures);
+        ApplyIntegrator(&map, rtol, atol, integrator, max_time, anticipate_failures,
+                        stiff_switching);
         const SectionVector z0 =
             initial.is_none() ? map.DefaultStart() : ToSection(initial, map, "initial");
         WalkOptions o;
@@ -126,7 +128,8 @@ void BindSimulate(py::module_& m) {
       py::arg("params") = py::none(), py::kw_only(), py::arg("model") = py::none(),
       py::arg("set") = py::none(), py::arg("rtol") = io.rtol, py::arg("atol") = io.atol,
       py::arg("integrator") = std::string(ToString(io.method)), py::arg("max_time") = io.max_time,
-      py::arg("anticipate_failures") = io.anticipate_failures, py::arg("steps") = wo.steps,
+      py::arg("anticipate_failures") = io.anticipate_failures,
+      py::arg("stiff_switching") = io.stiff_switching, py::arg("steps") = wo.steps,
       py::arg("initial") = py::none(), py::arg("sample_dt") = wo.sample_dt,
       py::arg("trajectory") = true,
       R"doc(

@@ -89,6 +89,24 @@ def test_anticipation_switched_off_equals_the_command_line(run_cli):
     assert "anticipated" in early.messages[-1]
 
 
+def test_stiff_switching_off_equals_the_command_line(run_cli):
+    # The stiff gait next to the branch's end (psi = -0.2, R = 0.4): DOP853 alone with
+    # stiff_switching=False, as --no-stiff-switching; switched (the default), the same step to
+    # the integration's accuracy (9e-14 in the state, 9e-12 s in the time against a reference
+    # at rtol 1e-13: tests/sim/stiff_stance_test.cc).
+    z = "-0.320915264693212,0.895404418344830,0.627151090824913"
+    args = ("simulate", "--set", "psi=-0.2,R=0.4", "--initial", z, "--steps", "1")
+    code, out = run_cli(*args, "--no-stiff-switching", outputs=("--json", "--csv"))
+    assert code == 0
+    kw = dict(set={"psi": -0.2, "R": 0.4}, initial=[float(v) for v in z.split(",")], steps=1)
+    alone = gaitcont.simulate(stiff_switching=False, **kw)
+    assert_walk_equals_json(alone, json_of(out["--json"]))
+    switched = gaitcont.simulate(**kw)
+    assert switched.outcomes[-1] == alone.outcomes[-1] == "heel_strike"
+    assert np.abs(switched.z_after - alone.z_after).max() < 1e-11
+    assert abs(switched.total_time - alone.total_time) < 1e-10
+
+
 @pytest.mark.parametrize("kwargs, field", [
     ({"steps": 0}, "steps"),
     ({"sample_dt": -1.0}, "sample_dt"),
