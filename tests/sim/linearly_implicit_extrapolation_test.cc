@@ -1,13 +1,14 @@
 // Tests of the stiff stepper (sim/linearly_implicit_extrapolation.h) and of the switching
 // stepper (sim/stiffness_switching.h) on problems with closed-form solutions: the order of
-// the extrapolation, stiff linear decays, an explicit quadrature block, the dense output, the
-// evaluation counts, and a switch to the stiff method and back.
+// the extrapolation, stiff linear decays, an explicit quadrature block, the state inside a step,
+// the evaluation counts, and a switch to the stiff method and back.
 #include "gaitcont/sim/linearly_implicit_extrapolation.h"
 
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Eigenvalues>
 #include <unsupported/Eigen/MatrixFunctions>
@@ -64,11 +65,13 @@ double SingleStepError(double h) {
 }
 
 TEST(LinearlyImplicitExtrapolation, SingleStepsConvergeAtTheMethodsOrder) {
-  // Order K = 8: one step's error ~ C h^9, so halving h divides it by 2^9. The exponent is
-  // approached from below at these steps (8.35 measured); a tableau one column short would
-  // give 8, a broken one 2.
+  // Order K = 8: one step's error ~ C h^9, so halving h divides it by 2^9; the exponent is
+  // approached from below at these steps (8.35 measured). The rate alone does not tell a
+  // tableau one column short (order 7: 8.26), its error does: at h = 0.4, 5.9e-11 against
+  // 1.3e-9 at order 7.
   const double e8 = SingleStepError(0.8), e4 = SingleStepError(0.4);
   EXPECT_NEAR(std::log2(e8 / e4), 9.0, 0.8) << e8 << " " << e4;
+  EXPECT_LT(e4, 2e-10);
 }
 
 TEST(LinearlyImplicitExtrapolation, KeepsRoundOffToTheStepsChange) {
@@ -124,29 +127,32 @@ TEST(LinearlyImplicitExtrapolation, IntegratesTheExplicitBlockAsAQuadrature) {
   EXPECT_NEAR(st.x()[2], q, 3e-10);
 }
 
-TEST(LinearlyImplicitExtrapolation, DenseOutputIsTheCubicHermiteOfTheStep) {
+TEST(LinearlyImplicitExtrapolation, InterpolatesByAnExactStepFromTheStepsStart) {
   Pendulum p;
   LinearlyImplicitExtrapolation<2, 2, 1> st;
   st.Initialize(p, 0.0, {1.0, 0.2}, 0.05);
   ASSERT_TRUE(st.Step(p));
-  const double t0 = st.t_prev(), t1 = st.t(), h = t1 - t0;
-  std::array<double, 2> out;
+  const double t0 = st.t_prev(), t1 = st.t();
+  std::array<double, 2> out, exact;
   st.Interpolate(p, t0, out);
   EXPECT_EQ(out, st.x_prev());
   st.Interpolate(p, t1, out);
   EXPECT_NEAR(out[0], st.x()[0], 1e-15);
   EXPECT_NEAR(out[1], st.x()[1], 1e-15);
-  // Inside: within C h^4 of an exact step to that time (|theta''''| <= 2 here, C = 1/384).
-  const double tm = t0 + 0.37 * h;
-  std::array<double, 2> exact;
-  st.SingleStep(p, t0, st.x_prev(), tm - t0, exact);
+  // Inside: the step from the last step's start with its f and Jacobian, 28 evaluations.
+  const double tm = t0 + 0.37 * (t1 - t0);
+  const long before = st.rhs_evaluations();
   st.Interpolate(p, tm, out);
-  EXPECT_NEAR(out[0], exact[0], 2.0 * std::pow(h, 4) / 384.0);
+  EXPECT_EQ(st.rhs_evaluations() - before, 28);
+  st.SingleStep(p, t0, st.x_prev(), tm - t0, exact);
+  EXPECT_EQ(out, exact);
+  EXPECT_EQ(st.jacobian_evaluations(), 1);  // the step's, reused
 }
 
 TEST(LinearlyImplicitExtrapolation, GivesUpOnANonFiniteFlow) {
-  // y' = 2 + sqrt(1 - y): y reaches 1 at a finite time, beyond which the flow is NaN; every
-  // trial reaching past it is rejected until the step size underflows.
+  // y' = 2 + sqrt(1 - y): y reaches 1 at a finite time, beyond which the flow is NaN. Trials
+  // reaching past it are rejected; the step that is accepted just past 1 (the extrapolated
+  // value can be, by 1.5e-8) has a NaN f at its end, and Step() returns false there.
   struct Edge {
     void operator()(const std::array<double, 2>& s, std::array<double, 2>& ds, double) const {
       ds = {2.0 + std::sqrt(1.0 - s[0]), 0.0};
@@ -160,7 +166,7 @@ TEST(LinearlyImplicitExtrapolation, GivesUpOnANonFiniteFlow) {
   bool failed = false;
   for (int i = 0; i < 100000 && !failed; ++i) failed = !st.Step(f);
   EXPECT_TRUE(failed);
-  EXPECT_LE(st.x()[0], 1.0);
+  EXPECT_LE(st.x()[0], 1.0);  // the last good state
   EXPECT_TRUE(std::isfinite(st.x()[0]));
 }
 
@@ -189,6 +195,38 @@ TEST(StiffnessSwitching, HandsAStiffDecayToTheStiffMethodAndAgrees) {
   alone.Initialize(q, 0.0, {1.0, 2.0, 0.0});
   while (alone.t() < 5.0) ASSERT_TRUE(alone.Step(q));
   EXPECT_LT(5 * st.rhs_evaluations(), alone.rhs_evaluations());
+}
+
+TEST(StiffnessSwitching, GoesOnWithDop853WhereTheStiffMethodFailsAtOnce) {
+  // A Jacobian that is NaN: every trial of the stiff method is rejected until it gives up.
+  // DOP853, which still holds its last step, goes on alone, exactly as without the switch.
+  struct NoJacobian : StiffLinear {
+    using StiffLinear::StiffLinear;
+    void StateJacobian(const std::array<double, 3>&, Eigen::Matrix2d* J) const {
+      J->setConstant(std::numeric_limits<double>::quiet_NaN());
+    }
+  };
+  NoJacobian p(1e4), q(1e4);
+  Dop853Options d;
+  d.rtol = 1e-10;
+  d.error_components = 2;
+  StiffnessSwitching<3, 2, 1> st(d, {});
+  Dop853<3> alone(d);
+  st.Initialize(p, 0.0, {1.0, 2.0, 0.0});
+  alone.Initialize(q, 0.0, {1.0, 2.0, 0.0});
+  while (alone.t() < 0.5) {
+    ASSERT_TRUE(st.Step(p));
+    ASSERT_TRUE(alone.Step(q));
+    EXPECT_EQ(st.t(), alone.t());
+    EXPECT_EQ(st.t_prev(), alone.t_prev());
+  }
+  EXPECT_EQ(st.switches(), 1);
+  EXPECT_FALSE(st.stiff());
+  EXPECT_EQ(st.x(), alone.x());
+  EXPECT_EQ(st.x_prev(), alone.x_prev());
+  // Counted: DOP853's evaluations and those of the stiff method's failed attempt.
+  EXPECT_EQ(st.rhs_evaluations(), p.calls);
+  EXPECT_GT(st.rhs_evaluations(), alone.rhs_evaluations());
 }
 
 TEST(StiffnessSwitching, StaysWithDop853ToTheBitWhereNothingIsStiff) {

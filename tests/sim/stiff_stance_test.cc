@@ -110,9 +110,8 @@ TEST(HybridStep, StiffMethodCrawlsToTheSingularityCheaply) {
 }
 
 // A start whose thetadot_H crosses 0 inside a step (hybrid_step_test's SingularityIsLocated):
-// with the stiff method switched in on the approach, the zero is located on its cubic dense
-// output (a failure's time is not polished), within the 2e-9 that DOP853 at rtol 1e-11 is of
-// DOP853 at 1e-13.
+// with the stiff method switched in on the approach, the zero is located on its exact steps
+// inside the step, within the 2e-9 that DOP853 at rtol 1e-11 is of DOP853 at 1e-13.
 TEST(StiffStance, LocatesACrossingOfTheSingularity) {
   const TorsoBiped model{TorsoBipedParams{}};
   const State x0 = model.Embed(Section(-0.2, 0.5, -0.5));

@@ -257,7 +257,8 @@ class Dop853 {
   // Hairer's stiffness indicator of the last accepted step, h |lambda| estimated from the two
   // stages at t + h: h ||f(y1) - f(y12)|| / ||y1 - y12|| over the error components. It stays
   // near the stability bound of the method's real interval (about 6) while the step is held
-  // there by a stiff decay, and far below it where accuracy sets the step.
+  // there by a stiff decay, and far below it where accuracy sets the step. Valid right after
+  // a Step() that returned true (a later redo of the stages for the dense output keeps it).
   double StiffnessIndicator() const {
     double num = 0.0, den = 0.0;
     for (int i = 0; i < ne_; ++i) {

@@ -18,8 +18,8 @@
 // step is held at its stability bound (1-4 ms), this method's at what the slow motion needs
 // (20-70 ms), docs/performance.md.
 //
-// The dense output is the cubic Hermite interpolant through the step's ends and their
-// derivatives (error O(h^4)): it brackets events; landings on them take exact steps.
+// The state inside a step is an exact step from the step's start (Interpolate): events are
+// located on it as on DOP853's dense output, at the cost of a step per evaluation.
 #ifndef GAITCONT_SIM_LINEARLY_IMPLICIT_EXTRAPOLATION_H_
 #define GAITCONT_SIM_LINEARLY_IMPLICIT_EXTRAPOLATION_H_
 
@@ -77,6 +77,7 @@ class LinearlyImplicitExtrapolation {
     h_ = h0;
     h_last_ = 0.0;
     jacobian_valid_ = false;
+    J_ = J_prev_ = Linearization{};
   }
 
   // One accepted step (rejected trials retried inside). false, at the last good state, when
@@ -147,21 +148,16 @@ class LinearlyImplicitExtrapolation {
     return f_prev_;
   }
 
-  // The cubic Hermite interpolant of the last step (no evaluation).
+  // The state at t in the last step, by an exact step from its start (no interpolant: a
+  // cubic one was 1e-9 off in thetadot_H inside the stiff gait's steps, against DOP853's
+  // 1e-13): 28 evaluations, reusing the step's f and Jacobian.
   template <class F>
-  void Interpolate(F&, double t, State& out) const {
+  void Interpolate(F& f, double t, State& out) {
     if (accepted_steps_ == 0) {
       out = x_;
       return;
     }
-    const double h = h_last_;
-    const double s = (t - t_prev_) / h;
-    const double s2 = s * s, s3 = s2 * s;
-    const double h00 = 2.0 * s3 - 3.0 * s2 + 1.0, h10 = s3 - 2.0 * s2 + s;
-    const double h01 = -2.0 * s3 + 3.0 * s2, h11 = s3 - s2;
-    for (int i = 0; i < Dim; ++i) {
-      out[i] = h00 * x_prev_[i] + h10 * h * f_prev_[i] + h01 * x_[i] + h11 * h * f_[i];
-    }
+    SingleStep(f, t_prev_, x_prev_, t - t_prev_, out);
   }
 
   // One step of exactly size h from (t0, x0) without error control. From the last step's

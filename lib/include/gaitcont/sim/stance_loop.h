@@ -366,18 +366,11 @@ class StanceLoop {
     double te = e.t;
     stepper_.SingleStep(sys_, t0, stepper_.x_prev(), te - t0, *s_end);
     if (e.kind == StanceEvent::kGuard) {
-      // A low-order dense output (the stiff stepper's) places the root within its step, not
-      // within round-off: the polish may then move it that far, in more iterations.
-      double slack = 0.0;
-      if constexpr (requires { stepper_.dense_output_time_slack(); }) {
-        slack = stepper_.dense_output_time_slack();
-      }
-      const int iterations = slack > 0.0 ? 8 : 3;
-      for (int it = 0; it < iterations; ++it) {
+      for (int it = 0; it < 3; ++it) {
         const State xe = StateOf(*s_end);
         const double gdot = model_.GuardGradient(xe).dot(model_.template Flow<double>(xe));
         const double dt = -model_.Guard(xe) / gdot;
-        if (!std::isfinite(dt) || std::abs(dt) > std::max(1e-8 * std::max(1.0, te), slack)) break;
+        if (!std::isfinite(dt) || std::abs(dt) > 1e-8 * std::max(1.0, te)) break;
         te += dt;
         stepper_.SingleStep(sys_, t0, stepper_.x_prev(), te - t0, *s_end);
         if (std::abs(dt) <= options_.event_time_tolerance) break;

@@ -1,7 +1,9 @@
 // DOP853 where the stance is not stiff, the linearly implicit extrapolation
 // (sim/linearly_implicit_extrapolation.h) where it is: one stepper with the interface the
 // stance loop uses (sim/stance_loop.h), each query answered by the method that took the last
-// step.
+// step. Where a method's first step after a switch fails, the other, which still holds the
+// last step, goes on alone for the rest of the stance. The Jacobians of the stiff method
+// (Jets: 1 a step, 1 + N with sensitivities) are counted apart from the right-hand sides.
 //
 // To the stiff method: when DOP853's stiffness indicator (h |lambda| of its accepted steps)
 // stays above kStiffIndicator for kStiffSteps steps in a row, i.e. the step is held at the
@@ -37,25 +39,43 @@ class StiffnessSwitching {
   template <class F>
   void Initialize(F& f, double t0, const State& x0) {
     explicit_.Initialize(f, t0, x0);
-    stiff_ = false;
+    stiff_ = settled_ = false;
     stiff_run_ = 0;
     rhs_before_ = jacobians_before_ = switches_ = 0;
   }
 
   template <class F>
   bool Step(F& f) {
-    if (!stiff_ && stiff_run_ >= kStiffSteps) {
+    if (!stiff_ && stiff_run_ >= kStiffSteps && !settled_) {
       rhs_before_ += explicit_.rhs_evaluations();
       implicit_.Initialize(f, explicit_.t(), explicit_.x(), 2.0 * explicit_.last_step());
       stiff_ = true;
       ++switches_;
-    } else if (stiff_ && ExplicitWouldDo()) {
+      if (implicit_.Step(f)) return true;
+      // The stiff method failed at once: DOP853, which still holds its last step, goes on
+      // alone (its state is where the switch was made).
+      rhs_before_ += implicit_.rhs_evaluations() - explicit_.rhs_evaluations();
+      jacobians_before_ += implicit_.jacobian_evaluations();
+      stiff_ = false;
+      settled_ = true;
+    } else if (stiff_ && ExplicitWouldDo() && !settled_) {
+      explicit_back_ = explicit_;  // DOP853 as it was, should the hand-back fail
       rhs_before_ += implicit_.rhs_evaluations();
       jacobians_before_ += implicit_.jacobian_evaluations();
       explicit_.Initialize(f, implicit_.t(), implicit_.x(), implicit_.step_size());
       stiff_ = false;
       stiff_run_ = 0;
       ++switches_;
+      if (explicit_.Step(f)) {
+        stiff_run_ = explicit_.StiffnessIndicator() > kStiffIndicator ? 1 : 0;
+        return true;
+      }
+      // DOP853 failed at once: the stiff method, which still holds its last step, goes on.
+      rhs_before_ += explicit_.rhs_evaluations() - implicit_.rhs_evaluations();
+      jacobians_before_ -= implicit_.jacobian_evaluations();
+      explicit_ = explicit_back_;
+      stiff_ = true;
+      settled_ = true;
     }
     if (stiff_) return implicit_.Step(f);
     if (!explicit_.Step(f)) return false;
@@ -91,12 +111,6 @@ class StiffnessSwitching {
       explicit_.SingleStep(f, t0, x0, h, out);
     }
   }
-  // How far in time the dense output's event may lie from the exact one: DOP853's 7th-order
-  // interpolant lands within round-off of it, the stiff method's cubic within its step.
-  double dense_output_time_slack() const {
-    return stiff_ ? implicit_.t() - implicit_.t_prev() : 0.0;
-  }
-
   long rhs_evaluations() const {
     return rhs_before_ + (stiff_ ? implicit_.rhs_evaluations() : explicit_.rhs_evaluations());
   }
@@ -112,9 +126,11 @@ class StiffnessSwitching {
     return std::abs(implicit_.step_size()) * norm < kExplicitBound;
   }
 
-  Dop853<Dim> explicit_;
+  Dop853<Dim> explicit_, explicit_back_;
   Implicit implicit_;
   bool stiff_ = false;
+  // A switch whose first step failed: the method that held the last step goes on alone.
+  bool settled_ = false;
   int stiff_run_ = 0;
   long rhs_before_ = 0, jacobians_before_ = 0;
   int switches_ = 0;
