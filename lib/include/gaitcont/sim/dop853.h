@@ -25,7 +25,6 @@
 //  * a negative Dop853Options::initial_step integrates backwards in time.
 //  * Dop853Options::predictive adds Gustafsson's predictive step-size proposal
 //    (sim/step_size_control.h); off by default, as in dopcor.
-
 //
 // The file is longer than 500 lines: one integrator (the stages written out as in Hairer's
 // code, the dense output's coefficients, the initial step), which reads best whole.
@@ -269,7 +268,6 @@ class Dop853 {
   }
   double last_step() const { return h_last_; }
 
-  const Dop853Options& options() const { return opt_; }
   long rhs_evaluations() const { return rhs_evaluations_; }
   long accepted_steps() const { return accepted_steps_; }
   long rejected_steps() const { return rejected_steps_; }

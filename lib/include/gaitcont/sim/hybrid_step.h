@@ -57,7 +57,7 @@ namespace internal {
 template <int Dim>
 struct Steppers {
   // error_components: Dop853Options::error_components (0: all).
-  static sim::Dop853<Dim> MakeDop853(const IntegratorOptions& o, int error_components) {
+  static sim::Dop853Options Dop853OptionsFor(const IntegratorOptions& o, int error_components) {
     sim::Dop853Options d;
     d.rtol = o.rtol;
     d.atol = o.atol;
@@ -65,7 +65,10 @@ struct Steppers {
     // Gustafsson's predictive control: the late stance's shrinking steps without most of the
     // rejected trials that find each shrink (docs/performance.md).
     d.predictive = true;
-    return sim::Dop853<Dim>(d);
+    return d;
+  }
+  static sim::Dop853<Dim> MakeDop853(const IntegratorOptions& o, int error_components) {
+    return sim::Dop853<Dim>(Dop853OptionsFor(o, error_components));
   }
   template <int N, int Blocks, bool Sensitivities>
   static sim::StiffnessSwitching<Dim, N, Blocks, Sensitivities> MakeSwitching(
@@ -78,7 +81,7 @@ struct Steppers {
     e.atol = 0.1 * o.atol;
     e.error_components = error_components;
     return sim::StiffnessSwitching<Dim, N, Blocks, Sensitivities>(
-        MakeDop853(o, error_components).options(), e);
+        Dop853OptionsFor(o, error_components), e);
   }
   static sim::OdeintDopri5<Dim> MakeDopri5(const IntegratorOptions& o) {
     sim::OdeintDopri5Options d;
@@ -106,20 +109,11 @@ StanceEnd RunStanceWithMethod(const M& model, Sys& sys, const typename Sys::S& s
       }
     }();
     const int error_components = options.sensitivity_error_control ? 0 : kErrorComponents;
-    if constexpr (requires { Sys::kImplicitBlocks; }) {
-      constexpr bool kSensitivities = [] {
-        if constexpr (requires { Sys::kSensitivities; }) {
-          return Sys::kSensitivities;
-        } else {
-          return false;
-        }
-      }();
-      if (options.stiff_switching) {
-        auto stepper =
-            Steppers<Sys::kDim>::template MakeSwitching<M::kStateDim, Sys::kImplicitBlocks,
-                                                        kSensitivities>(options, error_components);
-        return run(stepper);
-      }
+    if (options.stiff_switching) {
+      auto stepper = Steppers<Sys::kDim>::template MakeSwitching<M::kStateDim, Sys::kImplicitBlocks,
+                                                                 Sys::kSensitivities>(
+          options, error_components);
+      return run(stepper);
     }
     auto stepper = Steppers<Sys::kDim>::MakeDop853(options, error_components);
     return run(stepper);

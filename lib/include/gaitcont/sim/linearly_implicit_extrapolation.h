@@ -14,7 +14,7 @@
 // (quadratures) explicitly.
 //
 // Next to the UVPDW singularity a stance follows the control law's slow manifold, where the
-// Jacobian has an eigenvalue of -2000 s^-1 beside the walker's own +-2.25 s^-1: DOP853's
+// Jacobian has an eigenvalue of about -2250 s^-1 beside the walker's own +-2.25 s^-1: DOP853's
 // step is held at its stability bound (1-4 ms), this method's at what the slow motion needs
 // (20-70 ms), docs/performance.md.
 //
@@ -55,9 +55,9 @@ class LinearlyImplicitExtrapolation {
  public:
   using State = std::array<double, Dim>;
   using Mat = Eigen::Matrix<double, N, N>;
-  // Columns of the extrapolation tableau: the order of the method. At tolerances of 1e-10 to
-  // 1e-11 order 8 took the fewest evaluations over a stiff stance (order 6: 1.7x more, 10:
-  // about the same, docs/performance.md).
+  // Columns of the extrapolation tableau: the order of the method. At rtol 1e-10 order 8 took
+  // 4625 evaluations over a stiff stance, order 6 8040, order 10 4212; at order 10 the
+  // tableau's round-off changed 34 cells of the 61 x 51 scan (docs/performance.md).
   static constexpr int kOrder = 8;
   static constexpr int kMaxConsecutiveRejections = 100;
 

@@ -52,6 +52,7 @@ struct QuadratureSystem {
   // For the stiff stepper (sim/linearly_implicit_extrapolation.h): the flow's Jacobian at s's
   // state by Jets; the quadratures are integrated explicitly (one implicit block).
   static constexpr int kImplicitBlocks = 1;
+  static constexpr bool kSensitivities = false;
   void StateJacobian(const S& s, Eigen::Matrix<double, N, N>* J) const {
     *J = FlowJacobian(*model, s);
   }

@@ -10,8 +10,8 @@
 // explicit method's stability bound (about 6 on the real axis) by a fast decay, not by
 // accuracy. Back to DOP853: when the stiff step h and the Jacobian's norm (a bound on its
 // spectral radius) have h ||J||_inf below kExplicitBound, where DOP853 would be stable with the
-// same step at a third of the evaluations. A stance that is never stiff (the Table I gait)
-// runs DOP853's steps alone, to the bit.
+// same step at less than half the evaluations (12 a step against 29). A stance that is never stiff
+// (the Table I gait) runs DOP853's steps alone, to the bit.
 #ifndef GAITCONT_SIM_STIFFNESS_SWITCHING_H_
 #define GAITCONT_SIM_STIFFNESS_SWITCHING_H_
 
@@ -59,28 +59,20 @@ class StiffnessSwitching {
       stiff_ = false;
       settled_ = true;
     } else if (stiff_ && ExplicitWouldDo() && !settled_) {
-      explicit_back_ = explicit_;  // DOP853 as it was, should the hand-back fail
       rhs_before_ += implicit_.rhs_evaluations();
       jacobians_before_ += implicit_.jacobian_evaluations();
       explicit_.Initialize(f, implicit_.t(), implicit_.x(), implicit_.step_size());
       stiff_ = false;
       stiff_run_ = 0;
       ++switches_;
-      if (explicit_.Step(f)) {
-        stiff_run_ = explicit_.StiffnessIndicator() > kStiffIndicator ? 1 : 0;
-        return true;
-      }
+      if (ExplicitStep(f)) return true;
       // DOP853 failed at once: the stiff method, which still holds its last step, goes on.
       rhs_before_ += explicit_.rhs_evaluations() - implicit_.rhs_evaluations();
       jacobians_before_ -= implicit_.jacobian_evaluations();
-      explicit_ = explicit_back_;
       stiff_ = true;
       settled_ = true;
     }
-    if (stiff_) return implicit_.Step(f);
-    if (!explicit_.Step(f)) return false;
-    stiff_run_ = explicit_.StiffnessIndicator() > kStiffIndicator ? stiff_run_ + 1 : 0;
-    return true;
+    return stiff_ ? implicit_.Step(f) : ExplicitStep(f);
   }
 
   double t() const { return stiff_ ? implicit_.t() : explicit_.t(); }
@@ -121,12 +113,20 @@ class StiffnessSwitching {
   bool stiff() const { return stiff_; }
 
  private:
+  // A DOP853 step, counted in the run of steps at its stability bound.
+  template <class F>
+  bool ExplicitStep(F& f) {
+    if (!explicit_.Step(f)) return false;
+    stiff_run_ = explicit_.StiffnessIndicator() > kStiffIndicator ? stiff_run_ + 1 : 0;
+    return true;
+  }
+
   bool ExplicitWouldDo() const {
     const double norm = implicit_.last_jacobian().cwiseAbs().rowwise().sum().maxCoeff();
     return std::abs(implicit_.step_size()) * norm < kExplicitBound;
   }
 
-  Dop853<Dim> explicit_, explicit_back_;
+  Dop853<Dim> explicit_;
   Implicit implicit_;
   bool stiff_ = false;
   // A switch whose first step failed: the method that held the last step goes on alone.
